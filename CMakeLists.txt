@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(odesim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ODESIM_WERROR "Treat warnings as errors" OFF)
+
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(fmt 9 REQUIRED CONFIG)
+find_package(Boost 1.74 REQUIRED CONFIG)
+find_package(GTest REQUIRED CONFIG)
+
+# Warnings for our own targets only.
+add_library(odesim_warnings INTERFACE)
+target_compile_options(odesim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       $<$<BOOL:${ODESIM_WERROR}>:-Werror>)
+
+# Everything but main: scenes, methods, the loop, analysis, I/O and the subcommands.
+add_library(odesim_core STATIC
+  src/scenes/cannon.cpp
+  src/scenes/spring.cpp
+  src/io/output_file.cpp
+  src/io/summary.cpp
+  src/cli/validators.cpp
+  src/cli/run_options.cpp
+  src/cli/cannon_command.cpp
+  src/cli/spring_command.cpp
+  src/cli/methods_command.cpp
+  src/cli/version.cpp
+)
+target_include_directories(odesim_core PUBLIC src)
+target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 fmt::fmt Boost::headers
+                      PRIVATE odesim_warnings)
+
+target_compile_definitions(odesim_core PRIVATE ODESIM_VERSION="${PROJECT_VERSION}")
+
+add_executable(odesim src/main.cpp)
+target_link_libraries(odesim PRIVATE odesim_core odesim_warnings)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,43 @@
+// Timing of the integration alone: repeated runs after a warm-up, median nanoseconds per step.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+namespace odesim {
+
+/// Times `run_once` (a callable that integrates once, without output, and returns its step count).
+/// Runs are grouped into batches of at least 1 ms (the batch size found during the warm-up), and
+/// batches are repeated until at least `min_total_s` has been measured (and at least 5 batches);
+/// the result is the median over batches of nanoseconds per step.
+template <class F>
+double median_ns_per_step(F&& run_once, double min_total_s = 0.02) {
+    using clock = std::chrono::steady_clock;
+    auto time_batch = [&](std::int64_t runs, std::int64_t& steps) {
+        steps = 0;
+        const auto start = clock::now();
+        for (std::int64_t i = 0; i < runs; ++i) {
+            steps += run_once();
+        }
+        return std::chrono::duration<double>(clock::now() - start).count();
+    };
+    std::int64_t steps = 0;
+    std::int64_t batch = 1;
+    while (time_batch(batch, steps) < 1e-3 && batch < (std::int64_t{1} << 40)) {
+        batch *= 2; // warm-up, and the batch size that reaches 1 ms
+    }
+    std::vector<double> ns_per_step;
+    double total_s = 0.0;
+    while (total_s < min_total_s || ns_per_step.size() < 5) {
+        const double seconds = time_batch(batch, steps);
+        total_s += seconds;
+        ns_per_step.push_back(steps > 0 ? seconds * 1e9 / static_cast<double>(steps) : 0.0);
+    }
+    const auto mid = ns_per_step.begin() + static_cast<std::ptrdiff_t>(ns_per_step.size() / 2);
+    std::nth_element(ns_per_step.begin(), mid, ns_per_step.end());
+    return *mid;
+}
+
+} // namespace odesim

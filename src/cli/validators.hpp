@@ -1,0 +1,47 @@
+// Flag validators: each checks the raw text of a flag while parsing and says what is allowed.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace odesim::cli {
+
+/// Bounds of an allowed interval; a missing bound is unbounded.
+struct Interval {
+    std::optional<double> lo;
+    std::optional<double> hi;
+    bool lo_open = false;
+    bool hi_open = false;
+};
+
+/// Positive: (0, ∞); non-negative: [0, ∞).
+inline constexpr Interval positive{0.0, std::nullopt, true, false};
+inline constexpr Interval non_negative{0.0, std::nullopt, false, false};
+
+/// "a finite number > 0", "a finite number in (0, 90]", ...
+std::string describe(const Interval& allowed);
+
+/// The whole text as a finite double, or nothing ("nan", "inf", "1e999", "2x" and "" give nothing).
+std::optional<double> parse_finite(std::string_view text);
+
+/// A finite number in `allowed`; the message quotes the value and what is allowed.
+CLI::Validator number_in(Interval allowed);
+
+/// A whole number >= min (written as digits, no sign, no exponent).
+CLI::Validator integer_at_least(long long min);
+
+/// The name of a method of the registry.
+CLI::Validator method_name();
+
+/// "X,Z": two finite numbers separated by a comma.
+CLI::Validator point_xz();
+std::optional<std::array<double, 2>> parse_point_xz(std::string_view text);
+
+/// A path ending in .json or .csv.
+CLI::Validator summary_path();
+
+} // namespace odesim::cli

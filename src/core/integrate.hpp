@@ -1,0 +1,137 @@
+// The one time loop: every method and scene is stepped here; output and metrics are observers.
+#pragma once
+
+#include "core/observers.hpp"
+#include "core/scene.hpp"
+#include "methods/method.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace odesim {
+
+enum class Status { completed, landed, diverged };
+
+constexpr const char* to_string(Status s) {
+    switch (s) {
+    case Status::completed:
+        return "completed";
+    case Status::landed:
+        return "landed";
+    case Status::diverged:
+        return "diverged";
+    }
+    return "?";
+}
+
+/// When a run ends: at t_end_s (the last step shortened to land on it exactly), at an event,
+/// or after max_steps. A state with a component at or above divergence_limit (or not finite)
+/// ends the run as diverged.
+struct Horizon {
+    double t_end_s = std::numeric_limits<double>::infinity();
+    std::int64_t max_steps = 1'000'000'000;
+    double divergence_limit = 1e100;
+};
+
+/// The step plan for a horizon: full steps of dt, then at most one shorter final step.
+struct StepPlan {
+    std::int64_t full_steps;
+    double last_step_s; ///< 0 when dt divides t_end (to 1e-9 of a step) or the horizon is open
+};
+
+/// n = t_end/dt full steps when that is an integer to 1e-9, else floor(t_end/dt) full steps and a
+/// final step of t_end - n·dt. Open horizons take max_steps.
+inline StepPlan plan_steps(const Horizon& horizon, double dt_s) {
+    if (!std::isfinite(horizon.t_end_s)) {
+        return {horizon.max_steps, 0.0};
+    }
+    const double q = horizon.t_end_s / dt_s;
+    const double nearest = std::round(q);
+    if (std::abs(q - nearest) <= 1e-9 * std::max(1.0, q)) {
+        return {static_cast<std::int64_t>(nearest), 0.0};
+    }
+    const double full = std::floor(q);
+    return {static_cast<std::int64_t>(full), horizon.t_end_s - full * dt_s};
+}
+
+/// How a run ended. For a diverged run, steps and t_end_s refer to the first unbounded state,
+/// which no observer sees; the observers' last state is the one before it.
+struct Outcome {
+    Status status = Status::completed;
+    std::int64_t steps = 0;     ///< steps taken
+    std::int64_t rhs_evals = 0; ///< acceleration evaluations, events included
+    double t_end_s = 0.0;       ///< time of the last state: t_end, the event time, or the divergence
+    bool out_of_steps = false;  ///< diverged because max_steps passed before the event
+};
+
+/// An event that never happens: the run goes to the end of its horizon.
+struct NoEvent {
+    static constexpr int evaluations = 0;
+    template <class St>
+    static constexpr bool crossed(const St& /*before*/, const St& /*after*/) {
+        return false;
+    }
+    template <class S, class St>
+    static St locate(const S& /*scene*/, const St& /*before*/, const St& after, double /*t0_s*/, double /*h_s*/,
+                     double& /*t_event_s*/) {
+        return after;
+    }
+};
+
+/// Integrate `scene` from its initial state with method M at fixed step dt_s.
+/// The observer sees (n, t_n, state) for n = 0, 1, ... with t_n = n·dt_s from the integer step count
+/// (the shortened final step and an event report their own time), then finish() once with the last state.
+template <Method M, Scene S, class Event, class Observer>
+Outcome integrate(const S& scene, double dt_s, const Horizon& horizon, const Event& event, Observer& observer) {
+    using St = typename S::StateType;
+    St s = scene.initial_state();
+    observer(std::int64_t{0}, 0.0, s);
+    Outcome out;
+    double t_observed = 0.0; // time of the state the observer saw last
+
+    // One step of size h from t0 to t1; false when the run ends with it.
+    auto advance = [&](double h, double t0, double t1) {
+        const St before = s;
+        M::step(scene, s, h);
+        ++out.steps;
+        out.rhs_evals += M::stages;
+        out.t_end_s = t1;
+        if (!is_bounded(s, horizon.divergence_limit)) {
+            out.status = Status::diverged;
+            s = before;
+            return false;
+        }
+        const bool ends = event.crossed(before, s);
+        if (ends) {
+            s = event.locate(scene, before, s, t0, h, out.t_end_s);
+            out.rhs_evals += Event::evaluations;
+            out.status = Status::landed;
+        }
+        t_observed = out.t_end_s;
+        observer(out.steps, t_observed, s);
+        return !ends;
+    };
+
+    const StepPlan plan = plan_steps(horizon, dt_s);
+    const bool closed = std::isfinite(horizon.t_end_s);
+    bool running = true;
+    for (std::int64_t n = 0; running && n < plan.full_steps; ++n) {
+        // The last full step lands on t_end itself when dt divides it.
+        const bool on_end = closed && plan.last_step_s == 0.0 && n + 1 == plan.full_steps;
+        const double t1 = on_end ? horizon.t_end_s : static_cast<double>(n + 1) * dt_s;
+        running = advance(dt_s, static_cast<double>(n) * dt_s, t1);
+    }
+    if (running && plan.last_step_s > 0.0) {
+        running = advance(plan.last_step_s, static_cast<double>(plan.full_steps) * dt_s, horizon.t_end_s);
+    }
+    if (running && !closed) {
+        out.status = Status::diverged;
+        out.out_of_steps = true;
+    }
+    const std::int64_t n_observed = out.status == Status::diverged && !out.out_of_steps ? out.steps - 1 : out.steps;
+    observer.finish(n_observed, t_observed, s);
+    return out;
+}
+
+} // namespace odesim

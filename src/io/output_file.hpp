@@ -1,0 +1,44 @@
+// Output destinations: stdout, or a file written atomically (temporary file in the same folder, renamed on commit).
+#pragma once
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace odesim {
+
+/// A failure to write output; main maps it to exit code 1.
+struct IoError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// "-" is stdout. Any other path is written to a temporary file beside it, which commit() flushes and
+/// renames over the path; destroyed without commit() (an error, an exception) it removes the temporary,
+/// so a failed run never leaves a partial file and never touches an existing one.
+class OutputFile {
+public:
+    explicit OutputFile(std::string path);
+    ~OutputFile();
+    OutputFile(const OutputFile&) = delete;
+    OutputFile& operator=(const OutputFile&) = delete;
+
+    std::FILE* stream() const { return file_; }
+    const std::string& path() const { return path_; }
+
+    /// Write `size` bytes or throw IoError.
+    void write(const char* data, std::size_t size);
+
+    /// Flush and, for a file, rename the temporary over the final path; throws IoError on failure.
+    void commit();
+
+private:
+    std::string path_;
+    std::string temp_path_;
+    std::FILE* file_ = nullptr;
+    bool committed_ = false;
+};
+
+/// Write `text` to `path` atomically (see OutputFile).
+void write_file_atomically(const std::string& path, const std::string& text);
+
+} // namespace odesim

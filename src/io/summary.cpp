@@ -1,0 +1,126 @@
+// Run summaries as text, JSON and CSV.
+#include "io/summary.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <iterator>
+
+namespace odesim {
+
+void Summary::add(std::string key, double value) {
+    add(std::move(key), std::isfinite(value) ? SummaryValue(value) : SummaryValue());
+}
+
+const SummaryValue* Summary::find(std::string_view key) const {
+    for (const auto& [k, v] : fields_) {
+        if (k == key) {
+            return &v;
+        }
+    }
+    return nullptr;
+}
+
+namespace {
+
+struct Formatted {
+    std::string text;
+    bool is_string;
+    bool missing;
+};
+
+Formatted format_value(const SummaryValue& v) {
+    if (std::holds_alternative<std::monostate>(v)) {
+        return {"", false, true};
+    }
+    if (const auto* s = std::get_if<std::string>(&v)) {
+        return {*s, true, false};
+    }
+    if (const auto* d = std::get_if<double>(&v)) {
+        assert(std::isfinite(*d));
+        return {fmt::format("{}", *d), false, false};
+    }
+    return {fmt::format("{}", std::get<std::int64_t>(v)), false, false};
+}
+
+std::string json_string(std::string_view s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            out += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string csv_cell(std::string_view s) {
+    if (s.find_first_of(",\"\n") == std::string_view::npos) {
+        return std::string(s);
+    }
+    std::string out = "\"";
+    for (char c : s) {
+        out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    }
+    return out + "\"";
+}
+
+} // namespace
+
+std::string to_json(const Summary& s) {
+    std::string out = "{\n";
+    bool first = true;
+    for (const auto& [key, value] : s.fields()) {
+        const Formatted f = format_value(value);
+        out += first ? "  " : ",\n  ";
+        out += json_string(key) + ": " + (f.missing ? "null" : f.is_string ? json_string(f.text) : f.text);
+        first = false;
+    }
+    return out + "\n}\n";
+}
+
+std::string to_csv(const Summary& s) {
+    std::string header;
+    std::string row;
+    const char* separator = "";
+    for (const auto& [key, value] : s.fields()) {
+        header.append(separator).append(csv_cell(key));
+        row.append(separator).append(csv_cell(format_value(value).text));
+        separator = ",";
+    }
+    return header + "\n" + row + "\n";
+}
+
+std::string to_text(const Summary& s) {
+    std::size_t width = 0;
+    for (const auto& field : s.fields()) {
+        width = std::max(width, field.first.size());
+    }
+    std::string out;
+    for (const auto& [key, value] : s.fields()) {
+        const Formatted f = format_value(value);
+        out += fmt::format("  {:<{}}  {}\n", key, width, f.missing ? "-" : f.text);
+    }
+    return out;
+}
+
+namespace {
+bool ends_with(std::string_view s, std::string_view suffix) {
+    return s.size() > suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+}
+} // namespace
+
+bool is_summary_path(std::string_view path) { return ends_with(path, ".json") || ends_with(path, ".csv"); }
+
+std::string format_for_path(const Summary& s, std::string_view path) {
+    assert(is_summary_path(path));
+    return ends_with(path, ".json") ? to_json(s) : to_csv(s);
+}
+
+} // namespace odesim

@@ -1,0 +1,45 @@
+// Run summaries: flat, ordered key/value records written as text, JSON or one-row CSV.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace odesim {
+
+/// A summary value; std::monostate is a value that does not exist for this run (JSON null, empty CSV cell).
+using SummaryValue = std::variant<std::monostate, std::string, double, std::int64_t>;
+
+/// Keys in the order they were added; keys carry SI units in their names.
+class Summary {
+public:
+    void add(std::string key, SummaryValue value) { fields_.emplace_back(std::move(key), std::move(value)); }
+    /// A double that is not finite is stored as missing: no summary ever shows NaN or Inf.
+    void add(std::string key, double value);
+    void add(std::string key, std::int64_t value) { add(std::move(key), SummaryValue(value)); }
+    void add(std::string key, const char* value) { add(std::move(key), SummaryValue(std::string(value))); }
+
+    const std::vector<std::pair<std::string, SummaryValue>>& fields() const { return fields_; }
+    const SummaryValue* find(std::string_view key) const;
+
+private:
+    std::vector<std::pair<std::string, SummaryValue>> fields_;
+};
+
+/// One JSON object, one key per line.
+std::string to_json(const Summary& s);
+/// A header row and one value row.
+std::string to_csv(const Summary& s);
+/// Aligned "key  value" lines for people.
+std::string to_text(const Summary& s);
+
+/// The summary in the format the path's extension names (.json or .csv).
+std::string format_for_path(const Summary& s, std::string_view path);
+
+/// True when the path ends in .json or .csv.
+bool is_summary_path(std::string_view path);
+
+} // namespace odesim

@@ -1,0 +1,93 @@
+// Trajectory CSV: an observer that writes one row per kept step, buffered, shortest round-trip numbers.
+#pragma once
+
+#include "analysis/comparison.hpp"
+#include "io/output_file.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <iterator>
+
+namespace odesim {
+
+/// Columns: t_s, the scene's position and velocity names, and with a Comparison the closed form's
+/// positions (<name>_exact) and the error err_m. Every `every`-th step is kept, the first and the
+/// last rows always. Values use fmt's shortest representation that round-trips.
+template <Scene S>
+class TrajectoryCsv {
+public:
+    using St = typename S::StateType;
+
+    TrajectoryCsv(OutputFile& out, std::int64_t every, const Comparison<S>* exact)
+        : out_(out), every_(every), exact_(exact) {
+        auto it = std::back_inserter(buffer_);
+        fmt::format_to(it, "t_s");
+        for (auto name : S::position_names) {
+            fmt::format_to(it, ",{}", name);
+        }
+        for (auto name : S::velocity_names) {
+            fmt::format_to(it, ",{}", name);
+        }
+        if (exact_ != nullptr) {
+            for (auto name : S::position_names) {
+                // "x_m" -> "x_exact_m"
+                fmt::format_to(it, ",{}_exact_m", name.substr(0, name.size() - 2));
+            }
+            fmt::format_to(it, ",err_m");
+        }
+        buffer_.push_back('\n');
+    }
+
+    void operator()(std::int64_t n, double t_s, const St& s) {
+        if (n % every_ == 0) {
+            row(t_s, s);
+            last_written_ = n;
+        }
+    }
+
+    /// The last row is kept whatever `every` says; then everything buffered is written.
+    void finish(std::int64_t n, double t_s, const St& s) {
+        if (last_written_ != n) {
+            row(t_s, s);
+        }
+        flush();
+    }
+
+    void flush() {
+        out_.write(buffer_.data(), buffer_.size());
+        buffer_.clear();
+    }
+
+private:
+    static constexpr std::size_t flush_bytes = std::size_t{1} << 16;
+
+    void row(double t_s, const St& s) {
+        auto it = std::back_inserter(buffer_);
+        fmt::format_to(it, "{}", t_s);
+        for (int i = 0; i < S::dim; ++i) {
+            fmt::format_to(it, ",{}", s.x(i));
+        }
+        for (int i = 0; i < S::dim; ++i) {
+            fmt::format_to(it, ",{}", s.v(i));
+        }
+        if (exact_ != nullptr) {
+            for (int i = 0; i < S::dim; ++i) {
+                fmt::format_to(it, ",{}", exact_->exact().x(i));
+            }
+            fmt::format_to(it, ",{}", exact_->error_m());
+        }
+        buffer_.push_back('\n');
+        if (buffer_.size() >= flush_bytes) {
+            flush();
+        }
+    }
+
+    OutputFile& out_;
+    std::int64_t every_;
+    const Comparison<S>* exact_;
+    std::int64_t last_written_ = -1;
+    fmt::memory_buffer buffer_;
+};
+
+} // namespace odesim

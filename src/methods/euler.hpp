@@ -1,0 +1,28 @@
+// Explicit (forward) Euler: first order, one evaluation per step.
+#pragma once
+
+#include "methods/method.hpp"
+
+namespace odesim {
+
+struct Euler {
+    static constexpr std::string_view name = "euler";
+    static constexpr std::string_view summary = "explicit (forward) Euler";
+    static constexpr int order = 1;
+    static constexpr int stages = 1;
+    static constexpr bool implicit = false;
+    static constexpr bool symplectic = false;
+
+    /// R(z) = 1 + z.
+    static std::complex<double> stability(std::complex<double> z) { return 1.0 + z; }
+
+    /// x_{n+1} = x_n + h·v_n,  v_{n+1} = v_n + h·a(x_n, v_n).
+    template <Scene S>
+    static void step(const S& scene, typename S::StateType& s, double h) {
+        const Vec<S::dim> a = scene.acceleration(s.x, s.v);
+        s.x += h * s.v;
+        s.v += h * a;
+    }
+};
+
+} // namespace odesim

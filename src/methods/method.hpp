@@ -1,0 +1,34 @@
+// The Method concept: a stateless one-step integrator with its name, order, cost and stability.
+#pragma once
+
+#include "core/scene.hpp"
+
+#include <complex>
+#include <concepts>
+#include <string_view>
+
+namespace odesim {
+
+/// Every method declares
+///   name, order, stages (acceleration evaluations per step), implicit, symplectic, summary;
+///   step(scene, state, dt): advances the state by dt in place, allocating nothing.
+/// Runge–Kutta methods also give their stability function R(z), z = λ·dt, for y' = λ·y;
+/// the partitioned methods (symplectic Euler, Verlet) have no scalar R(z) and give instead the
+/// 2×2 amplification matrix of the test oscillator x'' = -ω²·x - γ·x'.
+template <class M>
+concept Method = requires {
+    { M::name } -> std::convertible_to<std::string_view>;
+    { M::summary } -> std::convertible_to<std::string_view>;
+    { M::order } -> std::convertible_to<int>;
+    { M::stages } -> std::convertible_to<int>;
+    { M::implicit } -> std::convertible_to<bool>;
+    { M::symplectic } -> std::convertible_to<bool>;
+};
+
+/// Methods whose stability on y' = λ·y is a scalar function R(z).
+template <class M>
+concept HasStabilityFunction = Method<M> && requires(std::complex<double> z) {
+    { M::stability(z) } -> std::same_as<std::complex<double>>;
+};
+
+} // namespace odesim

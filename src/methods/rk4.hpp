@@ -1,0 +1,42 @@
+// Classical fourth-order Runge–Kutta: four evaluations per step.
+#pragma once
+
+#include "methods/method.hpp"
+
+namespace odesim {
+
+struct Rk4 {
+    static constexpr std::string_view name = "rk4";
+    static constexpr std::string_view summary = "classical Runge-Kutta";
+    static constexpr int order = 4;
+    static constexpr int stages = 4;
+    static constexpr bool implicit = false;
+    static constexpr bool symplectic = false;
+
+    /// R(z) = 1 + z + z²/2 + z³/6 + z⁴/24.
+    static std::complex<double> stability(std::complex<double> z) {
+        return 1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0)));
+    }
+
+    /// On y = (x, v), y' = (v, a(x, v)):
+    ///   k1 = f(y), k2 = f(y + h/2·k1), k3 = f(y + h/2·k2), k4 = f(y + h·k3),
+    ///   y_{n+1} = y + h/6·(k1 + 2·k2 + 2·k3 + k4).
+    /// The position slopes are velocities: k_i,x = v of the stage, k_i,v = a of the stage.
+    template <Scene S>
+    static void step(const S& scene, typename S::StateType& s, double h) {
+        using V = Vec<S::dim>;
+        const double h2 = 0.5 * h;
+        const V a1 = scene.acceleration(s.x, s.v);
+        const V v2 = s.v + h2 * a1;
+        const V a2 = scene.acceleration(s.x + h2 * s.v, v2);
+        const V v3 = s.v + h2 * a2;
+        const V a3 = scene.acceleration(s.x + h2 * v2, v3);
+        const V v4 = s.v + h * a3;
+        const V a4 = scene.acceleration(s.x + h * v3, v4);
+        const double h6 = h / 6.0;
+        s.x += h6 * (s.v + 2.0 * (v2 + v3) + v4);
+        s.v += h6 * (a1 + 2.0 * (a2 + a3) + a4);
+    }
+};
+
+} // namespace odesim

@@ -1,0 +1,40 @@
+// Implicit trapezoidal rule (Crank–Nicolson): second order, A-stable; two evaluations and one solve per step.
+#pragma once
+
+#include "methods/method.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+namespace odesim {
+
+struct Trapezoid {
+    static constexpr std::string_view name = "trapezoid";
+    static constexpr std::string_view summary = "implicit trapezoidal rule, A-stable";
+    static constexpr int order = 2;
+    static constexpr int stages = 2;
+    static constexpr bool implicit = true;
+    static constexpr bool symplectic = false;
+
+    /// R(z) = (1 + z/2)/(1 - z/2).
+    static std::complex<double> stability(std::complex<double> z) { return (1.0 + 0.5 * z) / (1.0 - 0.5 * z); }
+
+    /// x_{n+1} = x_n + h/2·(v_n + v_{n+1}),  v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_{n+1}, v_{n+1})).
+    /// With a(x, v) = Ax·x + Av·v + a0, substituting x_{n+1} leaves one D×D system
+    ///   (I - h/2·Av - h²/4·Ax)·v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_n + h/2·v_n, 0)),
+    /// solved directly: no iteration.
+    template <Scene S>
+    static void step(const S& scene, typename S::StateType& s, double h) {
+        constexpr int d = S::dim;
+        const Linearisation<d> lin = scene.linearisation();
+        const Mat<d> lhs = Mat<d>::Identity() - (0.5 * h) * lin.dadv - (0.25 * h * h) * lin.dadx;
+        const Vec<d> x_half = s.x + (0.5 * h) * s.v;
+        const Vec<d> rhs =
+            s.v + (0.5 * h) * (scene.acceleration(s.x, s.v) + scene.acceleration(x_half, Vec<d>::Zero()));
+        const Vec<d> v_new = lhs.partialPivLu().solve(rhs);
+        s.x += (0.5 * h) * (s.v + v_new);
+        s.v = v_new;
+    }
+};
+
+} // namespace odesim

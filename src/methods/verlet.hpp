@@ -1,0 +1,49 @@
+// Velocity Verlet: second order, time-reversible and symplectic without drag; two evaluations per step.
+#pragma once
+
+#include "methods/method.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+namespace odesim {
+
+struct Verlet {
+    static constexpr std::string_view name = "verlet";
+    static constexpr std::string_view summary = "velocity Verlet, velocity update solved exactly for linear drag";
+    static constexpr int order = 2;
+    static constexpr int stages = 2;
+    static constexpr bool implicit = false;
+    static constexpr bool symplectic = true;
+
+    /// Amplification matrix on x'' = -ω²·x - γ·x', acting on (x, v):
+    ///   x' = (1 - h²ω²/2)·x + h·(1 - hγ/2)·v,
+    ///   (1 + hγ/2)·v' = -(h/2)·ω²·(x + x') + (1 - hγ/2)·v.
+    /// Undamped, its determinant is 1 and it is stable for ω·h ≤ 2.
+    static Eigen::Matrix2d stability_matrix(double h, double omega2, double gamma) {
+        const double a = 1.0 - 0.5 * h * h * omega2;
+        const double b = h * (1.0 - 0.5 * h * gamma);
+        const double d = 1.0 + 0.5 * h * gamma;
+        Eigen::Matrix2d m;
+        m << a, b, -0.5 * h * omega2 * (1.0 + a) / d, (1.0 - 0.5 * h * gamma - 0.5 * h * omega2 * b) / d;
+        return m;
+    }
+
+    /// x_{n+1} = x_n + h·v_n + h²/2·a(x_n, v_n),
+    /// v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_{n+1}, v_{n+1})).
+    /// The second line is implicit in v_{n+1} because drag makes a depend on v. The scene's
+    /// acceleration is affine in v, a(x, v) = a(x, 0) + Av·v, so the update is solved exactly,
+    ///   (I - h/2·Av)·v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_{n+1}, 0)),
+    /// which keeps second order; the usual explicit fallback (a evaluated at v_n) would drop to first.
+    template <Scene S>
+    static void step(const S& scene, typename S::StateType& s, double h) {
+        constexpr int d = S::dim;
+        const Vec<d> a = scene.acceleration(s.x, s.v);
+        s.x += h * s.v + (0.5 * h * h) * a;
+        const Vec<d> rhs = s.v + (0.5 * h) * (a + scene.acceleration(s.x, Vec<d>::Zero()));
+        const Mat<d> lhs = Mat<d>::Identity() - (0.5 * h) * scene.linearisation().dadv;
+        s.v = lhs.partialPivLu().solve(rhs);
+    }
+};
+
+} // namespace odesim
