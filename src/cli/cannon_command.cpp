@@ -21,7 +21,7 @@ CLI::App* setup_cannon(CLI::App& parent, CannonOptions& opt) {
         ->check(number_in(positive))
         ->capture_default_str();
     app->add_option("--azimuth", p.azimuth_deg, "from +X toward +Z (deg)")
-        ->check(number_in({-360.0, 360.0}))
+        ->check(number_in({}))
         ->capture_default_str();
     app->add_option("--elevation", p.elevation_deg, "above the ground plane (deg)")
         ->check(number_in({0.0, 90.0, true, false}))

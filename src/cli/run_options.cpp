@@ -7,7 +7,7 @@
 namespace odesim::cli {
 
 void add_run_options(CLI::App& app, RunOptions& opt) {
-    app.add_option("--method", opt.method, "integration method: " + method_names())
+    app.add_option("--method", opt.method, "integration method (odesim methods lists them)")
         ->check(method_name())
         ->capture_default_str();
     app.add_option("--dt", opt.dt_s, "time step (s)")->check(number_in(positive))->capture_default_str();
@@ -22,8 +22,6 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
     app.add_option("--max-steps", opt.max_steps, "refuse runs longer than this many steps")
         ->check(integer_at_least(1))
         ->capture_default_str();
-    app.set_config("--config", "", "read flags from a scenario file (TOML); flags given here override it");
-    app.allow_config_extras(false);
 }
 
 } // namespace odesim::cli
