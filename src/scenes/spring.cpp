@@ -25,22 +25,35 @@ Spring::StateType Spring::exact(double t_s) const {
     // eC = e^(-α·t)·C(t), eS = e^(-α·t)·S(t); then C' = -D·S and S' = C for every sign of D.
     double e_c;
     double e_s;
-    if (d > 0.0) {
+    const double q = -d * t_s * t_s;
+    if (std::abs(q) < 0.1) {
+        // Near critical damping, cos/sin and cosh/sinh lose digits to cancellation; both are
+        //   C = Σ q^n/(2n)!,  S = t·Σ q^n/(2n+1)!,  q = -D·t²  (12 terms: < 1e-30 for |q| < 0.1).
+        double c_term = 1.0; // q^n/(2n)!
+        double s_term = 1.0; // q^n/(2n+1)!
+        double c_sum = 1.0;
+        double s_sum = 1.0;
+        for (int n = 1; n < 12; ++n) {
+            c_term *= q / ((2.0 * n - 1.0) * (2.0 * n));
+            s_term *= q / ((2.0 * n) * (2.0 * n + 1.0));
+            c_sum += c_term;
+            s_sum += s_term;
+        }
+        const double e = std::exp(-alpha * t_s);
+        e_c = e * c_sum;
+        e_s = e * t_s * s_sum;
+    } else if (d > 0.0) {
         const double wd = std::sqrt(d);
         const double e = std::exp(-alpha * t_s);
         e_c = e * std::cos(wd * t_s);
         e_s = e * std::sin(wd * t_s) / wd;
-    } else if (d < 0.0) {
+    } else {
         // e^(-α·t)·cosh(β·t) = (e^(r1·t) + e^(r2·t))/2 with r1,2 = -α ± β: no overflow for large t.
         const double beta = std::sqrt(-d);
         const double e1 = std::exp((beta - alpha) * t_s);
         const double e2 = std::exp((-beta - alpha) * t_s);
         e_c = 0.5 * (e1 + e2);
         e_s = 0.5 * (e1 - e2) / beta;
-    } else {
-        const double e = std::exp(-alpha * t_s);
-        e_c = e;
-        e_s = e * t_s;
     }
     StateType s;
     s.x(0) = y_eq + u0 * e_c + w * e_s;

@@ -40,7 +40,8 @@ public:
     /// Closed form about the equilibrium y_eq = -m·g/k, with u = y - y_eq, α = c/(2m), D = k/m - α²:
     ///   u(t) = e^(-α·t)·(u0·C(t) + (v0 + α·u0)·S(t)),
     /// C = cos(√D·t), S = sin(√D·t)/√D under-damped (D > 0); C = 1, S = t critically damped (D = 0);
-    /// C = cosh(√-D·t), S = sinh(√-D·t)/√-D over-damped (D < 0), evaluated as exponentials.
+    /// C = cosh(√-D·t), S = sinh(√-D·t)/√-D over-damped (D < 0), evaluated as exponentials;
+    /// near critical damping (|D|·t² < 0.1) by the power series both cases share.
     StateType exact(double t_s) const;
 
     /// Mechanical energy E = ½·m·v² + ½·k·y² + m·g·y (J); the zero of the potential is y = 0.

@@ -1,0 +1,106 @@
+// Ground impact: the Hermite-located impact row, and the drag-free flight landing where the closed form says.
+#include "support.hpp"
+
+#include <vector>
+
+namespace odesim::test {
+namespace {
+
+/// Keeps the last two states the loop reports, and their times.
+struct LastTwo {
+    State<3> before;
+    State<3> last;
+    double t_before = 0;
+    double t_last = 0;
+    void operator()(std::int64_t /*n*/, double t_s, const State<3>& s) {
+        before = last;
+        t_before = t_last;
+        last = s;
+        t_last = t_s;
+    }
+    void finish(std::int64_t, double, const State<3>&) {}
+};
+
+TEST(Hermite, IsExactForCubics) {
+    // p(t) = 2 - t + 3t² - t³ on [0.5, 0.9], p' = -1 + 6t - 3t²
+    auto p = [](double t) { return 2 - t + 3 * t * t - t * t * t; };
+    auto dp = [](double t) { return -1 + 6 * t - 3 * t * t; };
+    const double t0 = 0.5;
+    const double h = 0.4;
+    for (double s : {0.0, 0.25, 0.6, 1.0}) {
+        EXPECT_NEAR(detail::hermite(p(t0), dp(t0), p(t0 + h), dp(t0 + h), h, s), p(t0 + s * h), 1e-14);
+    }
+}
+
+TEST(GroundImpact, ImpactRowIsOnTheGroundInsideTheLastStep) {
+    for (double drag : {0.0, 0.3, 50.0}) {
+        CannonParams p;
+        p.drag_kg_per_s = drag;
+        p.azimuth_deg = 25.0;
+        const Cannon cannon(p);
+        LastTwo rec;
+        const double dt = 0.05;
+        const Outcome out = integrate<Midpoint>(cannon, dt, Horizon{}, GroundImpact{}, rec);
+        ASSERT_EQ(out.status, Status::landed);
+        EXPECT_EQ(rec.last.x.y(), 0.0);
+        EXPECT_GT(rec.t_last, rec.t_before);
+        EXPECT_LE(rec.t_last, rec.t_before + dt);
+        EXPECT_GT(rec.before.x.y(), 0.0);
+        // x and z only grow along this flight (azimuth 25°): the impact is beyond the last step above ground
+        // and within one step's travel of it
+        for (int axis : {0, 2}) {
+            EXPECT_GE(rec.last.x(axis), rec.before.x(axis));
+            EXPECT_LE(rec.last.x(axis) - rec.before.x(axis), dt * cannon.muzzle_speed_mps());
+        }
+        EXPECT_LT(rec.last.v.y(), 0.0);
+        EXPECT_EQ(out.t_end_s, rec.t_last);
+        EXPECT_EQ(out.rhs_evals, out.steps * Midpoint::stages + GroundImpact::evaluations);
+    }
+}
+
+TEST(GroundImpact, DragFreeRk4LandsWhereTheClosedFormSays) {
+    // Without drag the trajectory is a parabola: RK4 (and the cubic Hermite) reproduce it exactly,
+    // so what remains is round-off.
+    CannonParams p;
+    p.drag_kg_per_s = 0.0;
+    p.azimuth_deg = 40.0;
+    const Cannon cannon(p);
+    for (double dt : {0.01, 0.05, 0.1, 0.37}) {
+        LastTwo rec;
+        integrate<Rk4>(cannon, dt, Horizon{}, GroundImpact{}, rec);
+        const double t_exact = cannon.exact_impact_time_s();
+        const State<3> exact = cannon.exact(t_exact);
+        EXPECT_NEAR(rec.t_last, t_exact, 1e-13 * t_exact) << dt;
+        EXPECT_LT((rec.last.x - exact.x).norm(), 1e-12 * exact.x.norm()) << dt;
+        EXPECT_LT((rec.last.v - exact.v).norm(), 1e-12 * exact.v.norm()) << dt;
+    }
+}
+
+TEST(GroundImpact, FirstStepBelowGroundIsLocatedAfterTheMuzzle) {
+    // A step longer than the whole flight: y_1 < 0 from y_0 = 0; the impact is the root after t = 0.
+    CannonParams p;
+    p.drag_kg_per_s = 0.0;
+    const Cannon cannon(p);
+    LastTwo rec;
+    const Outcome out = integrate<Rk4>(cannon, 10.0, Horizon{}, GroundImpact{}, rec);
+    ASSERT_EQ(out.status, Status::landed);
+    EXPECT_EQ(out.steps, 1);
+    EXPECT_NEAR(rec.t_last, cannon.exact_impact_time_s(), 1e-12);
+}
+
+TEST(GroundImpact, ImpactLocationConvergesAtTheMethodsOrder) {
+    CannonParams p;
+    p.drag_kg_per_s = 2.0; // at 50 kg/s the range saturates at vx0·m/b and the impact error vanishes
+    const Cannon cannon(p);
+    const State<3> exact = cannon.exact(cannon.exact_impact_time_s());
+    auto impact_error = [&](double dt) {
+        LastTwo rec;
+        integrate<Rk4>(cannon, dt, Horizon{}, GroundImpact{}, rec);
+        return (rec.last.x - exact.x).norm();
+    };
+    EXPECT_NEAR(loglog_slope({0.04, 0.02, 0.01}, {impact_error(0.04), impact_error(0.02), impact_error(0.01)}),
+                4.0, 0.3);
+}
+
+} // namespace
+} // namespace odesim::test

@@ -1,0 +1,56 @@
+// Test helpers: run a method on a scene and measure its error against the closed form.
+#pragma once
+
+#include "analysis/comparison.hpp"
+#include "core/ground_impact.hpp"
+#include "core/integrate.hpp"
+#include "methods/registry.hpp"
+#include "scenes/cannon.hpp"
+#include "scenes/spring.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace odesim::test {
+
+/// Every method, for typed tests.
+using AllMethods = ::testing::Types<Euler, SymplecticEuler, Midpoint, Heun, Rk4, Verlet, BackwardEuler, Trapezoid>;
+
+/// Largest position error over a cannon flight to ground impact.
+template <Method M>
+double cannon_max_error(const Cannon& cannon, double dt_s) {
+    Comparison<Cannon> cmp(cannon);
+    const Outcome out = integrate<M>(cannon, dt_s, Horizon{}, GroundImpact{}, cmp);
+    EXPECT_EQ(out.status, Status::landed);
+    return cmp.max_error_m();
+}
+
+/// Largest position error of a spring run over [0, t_end_s].
+template <Method M>
+double spring_max_error(const Spring& spring, double dt_s, double t_end_s) {
+    Comparison<Spring> cmp(spring);
+    Horizon h;
+    h.t_end_s = t_end_s;
+    const Outcome out = integrate<M>(spring, dt_s, h, NoEvent{}, cmp);
+    EXPECT_EQ(out.status, Status::completed);
+    return cmp.max_error_m();
+}
+
+/// Least-squares slope of log(error) against log(dt).
+inline double loglog_slope(const std::vector<double>& dt, const std::vector<double>& err) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    const double n = static_cast<double>(dt.size());
+    for (std::size_t i = 0; i < dt.size(); ++i) {
+        const double x = std::log(dt[i]);
+        const double y = std::log(err[i]);
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+    }
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+} // namespace odesim::test
