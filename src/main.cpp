@@ -11,8 +11,10 @@
 namespace {
 
 constexpr const char* footer_help =
-    "--config FILE (before or after the subcommand) reads a scenario: a TOML file with a [cannon] or [spring]\n"
-    "section of flag = value lines, e.g. scenarios/cannon-drag-free.toml; flags on the command line override it.\n"
+    "--config FILE (before or after the subcommand) reads a scenario: a TOML file with a [cannon] or "
+    "[spring]\n"
+    "section of flag = value lines, e.g. scenarios/cannon-drag-free.toml; flags on the command line override "
+    "it.\n"
     "Exit codes: 0 success, 1 I/O failure, 2 usage or invalid input, 3 diverged, 4 unreachable target.";
 
 /// One line on stderr: "odesim: error: <what>".
@@ -40,9 +42,10 @@ std::string config_error(const CLI::ConfigError& e, const CLI::App& app) {
     }
     const std::string key = what.substr(prefix.size());
     if (key.empty()) {
-        return fmt::format("--config: '{}' is not a scenario file; allowed: TOML with one [cannon] or [spring] "
-                           "section of flag = value lines",
-                           config_path(app));
+        return fmt::format(
+            "--config: '{}' is not a scenario file; allowed: TOML with one [cannon] or [spring] "
+            "section of flag = value lines",
+            config_path(app));
     }
     return fmt::format("--config: unknown key '{}' in '{}'; allowed: the long flags of the scene's section, "
                        "e.g. [cannon] drag = 0 (see odesim cannon --help)",
@@ -67,8 +70,9 @@ int main(int argc, char** argv) {
     app.footer(footer_help);
     add_version_flag(app);
     app.require_subcommand(1);
-    app.set_config("--config", "", "read flags from a scenario file (TOML, one [cannon] or [spring] section); "
-                                   "flags on the command line override it");
+    app.set_config("--config", "",
+                   "read flags from a scenario file (TOML, one [cannon] or [spring] section); "
+                   "flags on the command line override it");
     app.allow_config_extras(false);
 
     CannonOptions cannon;
@@ -83,9 +87,10 @@ int main(int argc, char** argv) {
 
     const std::string first = argc > 1 ? argv[1] : "";
     if (!first.empty() && first[0] != '-' && first != "cannon" && first != "spring" && first != "methods") {
-        return fail(exit_usage, fmt::format("'{}' is not a subcommand; allowed: cannon, spring, methods (see odesim "
-                                            "--help)",
-                                            argv[1]));
+        return fail(exit_usage,
+                    fmt::format("'{}' is not a subcommand; allowed: cannon, spring, methods (see odesim "
+                                "--help)",
+                                argv[1]));
     }
     try {
         app.parse(argc, argv);

@@ -16,7 +16,8 @@
 namespace odesim::test {
 
 /// Every method, for typed tests.
-using AllMethods = ::testing::Types<Euler, SymplecticEuler, Midpoint, Heun, Rk4, Verlet, BackwardEuler, Trapezoid>;
+using AllMethods =
+    ::testing::Types<Euler, SymplecticEuler, Midpoint, Heun, Rk4, Verlet, BackwardEuler, Trapezoid>;
 
 /// Largest position error over a cannon flight to ground impact.
 template <Method M>

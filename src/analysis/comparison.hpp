@@ -26,7 +26,8 @@ public:
         max_exact_norm_m_ = std::max(max_exact_norm_m_, exact_norm);
         max_x_m_ = n == 0 ? s.x : max_x_m_.cwiseMax(s.x);
         if constexpr (requires { scene_.energy_j(s); }) {
-            max_energy_error_j_ = std::max(max_energy_error_j_, std::abs(scene_.energy_j(s) - scene_.energy_j(exact_)));
+            max_energy_error_j_ =
+                std::max(max_energy_error_j_, std::abs(scene_.energy_j(s) - scene_.energy_j(exact_)));
         }
         final_ = s;
         if (n == 0) {
@@ -53,7 +54,9 @@ public:
     std::int64_t count() const { return count_; }
     double max_error_m() const { return max_error_m_; }
     double mean_error_m() const { return count_ ? sum_error_m_ / static_cast<double>(count_) : 0.0; }
-    double rms_error_m() const { return count_ ? std::sqrt(sum_error2_m2_ / static_cast<double>(count_)) : 0.0; }
+    double rms_error_m() const {
+        return count_ ? std::sqrt(sum_error2_m2_ / static_cast<double>(count_)) : 0.0;
+    }
     /// Mean of e_n/|p(t_n)| over the states where p(t_n) ≠ 0 (a fraction, not a percentage).
     double mean_relative_error() const {
         return count_relative_ ? sum_relative_ / static_cast<double>(count_relative_) : 0.0;

@@ -9,11 +9,16 @@
 namespace odesim::cli {
 
 CLI::App* setup_cannon(CLI::App& parent, CannonOptions& opt) {
-    CLI::App* app = parent.add_subcommand("cannon", "fire a projectile from the origin (Y up) until it lands");
+    CLI::App* app =
+        parent.add_subcommand("cannon", "fire a projectile from the origin (Y up) until it lands");
     add_version_flag(*app);
     CannonParams& p = opt.params;
-    app->add_option("--mass", p.mass_kg, "projectile mass (kg)")->check(number_in(positive))->capture_default_str();
-    app->add_option("--powder", p.powder_kg, "powder mass (kg)")->check(number_in(positive))->capture_default_str();
+    app->add_option("--mass", p.mass_kg, "projectile mass (kg)")
+        ->check(number_in(positive))
+        ->capture_default_str();
+    app->add_option("--powder", p.powder_kg, "powder mass (kg)")
+        ->check(number_in(positive))
+        ->capture_default_str();
     app->add_option("--force-per-kg", p.force_per_kg_n, "force one kilogram of powder produces (N/kg)")
         ->check(number_in(positive))
         ->capture_default_str();
@@ -29,7 +34,9 @@ CLI::App* setup_cannon(CLI::App& parent, CannonOptions& opt) {
     app->add_option("--drag", p.drag_kg_per_s, "linear air friction, F = -drag*v (kg/s)")
         ->check(number_in(non_negative))
         ->capture_default_str();
-    app->add_option("--gravity", p.gravity_mps2, "(m/s^2)")->check(number_in(positive))->capture_default_str();
+    app->add_option("--gravity", p.gravity_mps2, "(m/s^2)")
+        ->check(number_in(positive))
+        ->capture_default_str();
     app->add_option("--target", opt.target_xz, "X,Z on the ground (m): the summary reports the miss distance")
         ->check(point_xz());
     add_run_options(*app, opt.run);
@@ -41,9 +48,10 @@ int run_cannon(const CannonOptions& opt) {
     const double flight_s = cannon.exact_impact_time_s();
     const double expected_steps = std::ceil(flight_s / opt.run.dt_s);
     if (expected_steps > static_cast<double>(opt.run.max_steps)) {
-        throw UsageError(fmt::format("--max-steps: {} is too few; allowed: at least the {} steps of dt {} s the "
-                                     "{} s flight takes",
-                                     opt.run.max_steps, expected_steps, opt.run.dt_s, flight_s));
+        throw UsageError(
+            fmt::format("--max-steps: {} is too few; allowed: at least the {} steps of dt {} s the "
+                        "{} s flight takes",
+                        opt.run.max_steps, expected_steps, opt.run.dt_s, flight_s));
     }
     Horizon horizon;
     horizon.max_steps = opt.run.max_steps;
@@ -70,7 +78,8 @@ int run_cannon(const CannonOptions& opt) {
         s.add("exact_impact_t_s", flight_s);
         s.add("exact_impact_x_m", exact_impact.x(0));
         s.add("exact_impact_z_m", exact_impact.x(2));
-        when_landed("impact_error_m", std::hypot(impact.x(0) - exact_impact.x(0), impact.x(2) - exact_impact.x(2)));
+        when_landed("impact_error_m",
+                    std::hypot(impact.x(0) - exact_impact.x(0), impact.x(2) - exact_impact.x(2)));
         if (target) {
             when_landed("miss_m", std::hypot(impact.x(0) - (*target)[0], impact.x(2) - (*target)[1]));
         }

@@ -71,7 +71,8 @@ int run_scene(std::string_view scene_name, const S& scene, const Horizon& horizo
                                                    : summary.add("ns_per_step", ns_per_step);
                 scene_fields(summary, result);
                 if (!opt.quiet) {
-                    fmt::print(stderr, "{} · {} · dt {} s\n{}", scene_name, M::name, opt.dt_s, to_text(summary));
+                    fmt::print(stderr, "{} · {} · dt {} s\n{}", scene_name, M::name, opt.dt_s,
+                               to_text(summary));
                 }
                 if (!opt.summary_path.empty()) {
                     write_file_atomically(opt.summary_path, format_for_path(summary, opt.summary_path));
@@ -79,7 +80,8 @@ int run_scene(std::string_view scene_name, const S& scene, const Horizon& horizo
             }
             if (outcome.status == Status::diverged) {
                 if (outcome.out_of_steps) {
-                    fmt::print(stderr, "odesim: diverged: no ground impact within --max-steps {} steps (t = {} s)\n",
+                    fmt::print(stderr,
+                               "odesim: diverged: no ground impact within --max-steps {} steps (t = {} s)\n",
                                opt.max_steps, outcome.t_end_s);
                 } else {
                     fmt::print(stderr, "odesim: diverged at step {} (t = {} s): the state left every bound\n",

@@ -8,31 +8,40 @@
 namespace odesim::cli {
 
 CLI::App* setup_spring(CLI::App& parent, SpringOptions& opt) {
-    CLI::App* app = parent.add_subcommand("spring", "release a mass on a vertical spring (y up from the unstretched length)");
+    CLI::App* app = parent.add_subcommand(
+        "spring", "release a mass on a vertical spring (y up from the unstretched length)");
     add_version_flag(*app);
     SpringParams& p = opt.params;
     app->add_option("--mass", p.mass_kg, "(kg)")->check(number_in(positive))->capture_default_str();
-    app->add_option("--k", p.k_n_per_m, "spring constant (kg/s^2 = N/m)")->check(number_in(positive))->capture_default_str();
+    app->add_option("--k", p.k_n_per_m, "spring constant (kg/s^2 = N/m)")
+        ->check(number_in(positive))
+        ->capture_default_str();
     app->add_option("--damping", p.damping_kg_per_s, "linear damping (kg/s)")
         ->check(number_in(non_negative))
         ->capture_default_str();
-    app->add_option("--gravity", p.gravity_mps2, "(m/s^2)")->check(number_in(non_negative))->capture_default_str();
+    app->add_option("--gravity", p.gravity_mps2, "(m/s^2)")
+        ->check(number_in(non_negative))
+        ->capture_default_str();
     app->add_option("--y0", p.y0_m, "initial displacement (m)")->check(number_in({}))->capture_default_str();
     app->add_option("--v0", p.v0_mps, "initial velocity (m/s)")->check(number_in({}))->capture_default_str();
-    app->add_option("--duration", opt.duration_s, "simulated time (s)")->check(number_in(positive))->capture_default_str();
+    app->add_option("--duration", opt.duration_s, "simulated time (s)")
+        ->check(number_in(positive))
+        ->capture_default_str();
     add_run_options(*app, opt.run);
     return app;
 }
 
 int run_spring(const SpringOptions& opt) {
     if (opt.run.dt_s > opt.duration_s) {
-        throw UsageError(fmt::format("--dt: {} is larger than --duration {}; allowed: a step no longer than the run",
-                                     opt.run.dt_s, opt.duration_s));
+        throw UsageError(
+            fmt::format("--dt: {} is larger than --duration {}; allowed: a step no longer than the run",
+                        opt.run.dt_s, opt.duration_s));
     }
     const double steps = std::ceil(opt.duration_s / opt.run.dt_s);
     if (steps > static_cast<double>(opt.run.max_steps)) {
-        throw UsageError(fmt::format("--max-steps: {} is too few; allowed: at least the {} steps of dt {} s over {} s",
-                                     opt.run.max_steps, steps, opt.run.dt_s, opt.duration_s));
+        throw UsageError(
+            fmt::format("--max-steps: {} is too few; allowed: at least the {} steps of dt {} s over {} s",
+                        opt.run.max_steps, steps, opt.run.dt_s, opt.duration_s));
     }
     Horizon horizon;
     horizon.t_end_s = opt.duration_s;

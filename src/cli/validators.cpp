@@ -24,8 +24,8 @@ std::string shown(std::string_view text) {
 
 std::string describe(const Interval& allowed) {
     if (allowed.lo && allowed.hi) {
-        return fmt::format("a finite number in {}{}, {}{}", allowed.lo_open ? '(' : '[', *allowed.lo, *allowed.hi,
-                           allowed.hi_open ? ')' : ']');
+        return fmt::format("a finite number in {}{}, {}{}", allowed.lo_open ? '(' : '[', *allowed.lo,
+                           *allowed.hi, allowed.hi_open ? ')' : ']');
     }
     if (allowed.lo) {
         return fmt::format("a finite number {} {}", allowed.lo_open ? ">" : ">=", *allowed.lo);
@@ -54,13 +54,14 @@ CLI::Validator number_in(Interval allowed) {
     return CLI::Validator(
         [allowed](std::string& text) -> std::string {
             const std::optional<double> v = parse_finite(text);
-            const bool inside = v && (!allowed.lo || (allowed.lo_open ? *v > *allowed.lo : *v >= *allowed.lo)) &&
+            const bool inside = v &&
+                                (!allowed.lo || (allowed.lo_open ? *v > *allowed.lo : *v >= *allowed.lo)) &&
                                 (!allowed.hi || (allowed.hi_open ? *v < *allowed.hi : *v <= *allowed.hi));
             if (inside) {
                 return {};
             }
-            return fmt::format("{} is {}; allowed: {}", shown(text), v ? "out of range" : "not a finite number",
-                               describe(allowed));
+            return fmt::format("{} is {}; allowed: {}", shown(text),
+                               v ? "out of range" : "not a finite number", describe(allowed));
         },
         describe(allowed));
 }
@@ -110,8 +111,8 @@ CLI::Validator point_xz() {
             if (parse_point_xz(text)) {
                 return {};
             }
-            return fmt::format("{} is not a point; allowed: X,Z as two finite numbers in metres, e.g. 120,-35",
-                               shown(text));
+            return fmt::format(
+                "{} is not a point; allowed: X,Z as two finite numbers in metres, e.g. 120,-35", shown(text));
         },
         "X,Z (m)");
 }
@@ -122,7 +123,8 @@ CLI::Validator summary_path() {
             if (is_summary_path(text)) {
                 return {};
             }
-            return fmt::format("{} has no known format; allowed: a path ending in .json or .csv", shown(text));
+            return fmt::format("{} has no known format; allowed: a path ending in .json or .csv",
+                               shown(text));
         },
         "PATH.json|PATH.csv");
 }

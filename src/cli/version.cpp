@@ -3,8 +3,12 @@
 
 namespace odesim::cli {
 
-std::string version_text() { return "odesim " ODESIM_VERSION; }
+std::string version_text() {
+    return "odesim " ODESIM_VERSION;
+}
 
-void add_version_flag(CLI::App& app) { app.set_version_flag("--version", version_text()); }
+void add_version_flag(CLI::App& app) {
+    app.set_version_flag("--version", version_text());
+}
 
 } // namespace odesim::cli

@@ -73,8 +73,8 @@ struct NoEvent {
         return false;
     }
     template <class S, class St>
-    static St locate(const S& /*scene*/, const St& /*before*/, const St& after, double /*t0_s*/, double /*h_s*/,
-                     double& /*t_event_s*/) {
+    static St locate(const S& /*scene*/, const St& /*before*/, const St& after, double /*t0_s*/,
+                     double /*h_s*/, double& /*t_event_s*/) {
         return after;
     }
 };
@@ -83,7 +83,8 @@ struct NoEvent {
 /// The observer sees (n, t_n, state) for n = 0, 1, ... with t_n = n·dt_s from the integer step count
 /// (the shortened final step and an event report their own time), then finish() once with the last state.
 template <Method M, Scene S, class Event, class Observer>
-Outcome integrate(const S& scene, double dt_s, const Horizon& horizon, const Event& event, Observer& observer) {
+Outcome integrate(const S& scene, double dt_s, const Horizon& horizon, const Event& event,
+                  Observer& observer) {
     using St = typename S::StateType;
     St s = scene.initial_state();
     observer(std::int64_t{0}, 0.0, s);
@@ -129,7 +130,8 @@ Outcome integrate(const S& scene, double dt_s, const Horizon& horizon, const Eve
         out.status = Status::diverged;
         out.out_of_steps = true;
     }
-    const std::int64_t n_observed = out.status == Status::diverged && !out.out_of_steps ? out.steps - 1 : out.steps;
+    const std::int64_t n_observed =
+        out.status == Status::diverged && !out.out_of_steps ? out.steps - 1 : out.steps;
     observer.finish(n_observed, t_observed, s);
     return out;
 }

@@ -1,4 +1,5 @@
-// Output destinations: stdout, or a file written atomically (temporary file in the same folder, renamed on commit).
+// Output destinations: stdout, or a file written atomically (temporary file in the same folder, renamed on
+// commit).
 #pragma once
 
 #include <cstdio>

@@ -116,7 +116,9 @@ bool ends_with(std::string_view s, std::string_view suffix) {
 }
 } // namespace
 
-bool is_summary_path(std::string_view path) { return ends_with(path, ".json") || ends_with(path, ".csv"); }
+bool is_summary_path(std::string_view path) {
+    return ends_with(path, ".json") || ends_with(path, ".csv");
+}
 
 std::string format_for_path(const Summary& s, std::string_view path) {
     assert(is_summary_path(path));

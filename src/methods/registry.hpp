@@ -53,13 +53,14 @@ template <std::size_t... I>
 std::optional<AnyMethod> method_by_name(std::string_view name, std::index_sequence<I...>) {
     std::optional<AnyMethod> found;
     ((std::variant_alternative_t<I, AnyMethod>::name == name ? (void)found.emplace(std::in_place_index<I>)
-                                                              : (void)0),
+                                                             : (void)0),
      ...);
     return found;
 }
 } // namespace detail
 
-inline constexpr auto method_infos = detail::method_infos(std::make_index_sequence<std::variant_size_v<AnyMethod>>{});
+inline constexpr auto method_infos =
+    detail::method_infos(std::make_index_sequence<std::variant_size_v<AnyMethod>>{});
 
 /// The method of that name, or nothing.
 inline std::optional<AnyMethod> method_by_name(std::string_view name) {

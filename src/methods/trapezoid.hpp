@@ -17,7 +17,9 @@ struct Trapezoid {
     static constexpr bool symplectic = false;
 
     /// R(z) = (1 + z/2)/(1 - z/2).
-    static std::complex<double> stability(std::complex<double> z) { return (1.0 + 0.5 * z) / (1.0 - 0.5 * z); }
+    static std::complex<double> stability(std::complex<double> z) {
+        return (1.0 + 0.5 * z) / (1.0 - 0.5 * z);
+    }
 
     /// x_{n+1} = x_n + h/2·(v_n + v_{n+1}),  v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_{n+1}, v_{n+1})).
     /// With a(x, v) = Ax·x + Av·v + a0, substituting x_{n+1} leaves one D×D system

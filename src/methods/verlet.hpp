@@ -10,7 +10,8 @@ namespace odesim {
 
 struct Verlet {
     static constexpr std::string_view name = "verlet";
-    static constexpr std::string_view summary = "velocity Verlet, velocity update solved exactly for linear drag";
+    static constexpr std::string_view summary =
+        "velocity Verlet, velocity update solved exactly for linear drag";
     static constexpr int order = 2;
     static constexpr int stages = 2;
     static constexpr bool implicit = false;

@@ -10,14 +10,14 @@ namespace odesim {
 
 /// Parameters of a shot; units in the names, defaults from the seed report.
 struct CannonParams {
-    double mass_kg = 2.0;             ///< projectile mass, > 0
-    double powder_kg = 2.0;           ///< powder mass, > 0
-    double force_per_kg_n = 10000.0;  ///< force one kilogram of powder produces, > 0
-    double contact_time_s = 0.002;    ///< how long the powder's force acts, > 0
-    double azimuth_deg = 0.0;         ///< from +X toward +Z
-    double elevation_deg = 45.0;      ///< above the ground plane, in (0, 90]
-    double drag_kg_per_s = 50.0;      ///< linear air friction F = -drag·v, >= 0
-    double gravity_mps2 = 9.81;       ///< > 0
+    double mass_kg = 2.0;            ///< projectile mass, > 0
+    double powder_kg = 2.0;          ///< powder mass, > 0
+    double force_per_kg_n = 10000.0; ///< force one kilogram of powder produces, > 0
+    double contact_time_s = 0.002;   ///< how long the powder's force acts, > 0
+    double azimuth_deg = 0.0;        ///< from +X toward +Z
+    double elevation_deg = 45.0;     ///< above the ground plane, in (0, 90]
+    double drag_kg_per_s = 50.0;     ///< linear air friction F = -drag·v, >= 0
+    double gravity_mps2 = 9.81;      ///< > 0
 };
 
 /// The scene built from its parameters: m·x'' = -b·x' + m·g, with g = (0, -g, 0).
@@ -36,9 +36,7 @@ public:
     double muzzle_speed_mps() const { return muzzle_speed_mps_; }
 
     /// a = -(b/m)·v + g (m/s²); independent of the position.
-    Vec<3> acceleration(const Vec<3>& /*x*/, const Vec<3>& v) const {
-        return -drag_rate_ * v + gravity_;
-    }
+    Vec<3> acceleration(const Vec<3>& /*x*/, const Vec<3>& v) const { return -drag_rate_ * v + gravity_; }
 
     /// At the muzzle: x = 0, v = |v0|·(cos el·cos az, sin el, cos el·sin az).
     StateType initial_state() const { return {Vec<3>::Zero(), v0_}; }

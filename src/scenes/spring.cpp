@@ -77,7 +77,9 @@ double Spring::energy_scale_j() const {
     return e0 > 0.0 ? e0 : 1.0;
 }
 
-double Spring::period_s() const { return 2.0 * std::numbers::pi / std::sqrt(omega2_); }
+double Spring::period_s() const {
+    return 2.0 * std::numbers::pi / std::sqrt(omega2_);
+}
 
 Linearisation<1> Spring::linearisation() const {
     Linearisation<1> lin;

@@ -10,12 +10,12 @@ namespace odesim {
 
 /// Parameters of the hanging mass; y is measured upward from the spring's unstretched length.
 struct SpringParams {
-    double mass_kg = 5.0;         ///< > 0
-    double k_n_per_m = 15.0;      ///< spring constant (kg/s²), > 0
-    double damping_kg_per_s = 0;  ///< linear damping c, >= 0
-    double gravity_mps2 = 9.81;   ///< >= 0
-    double y0_m = 0.0;            ///< initial displacement
-    double v0_mps = 0.0;          ///< initial velocity
+    double mass_kg = 5.0;        ///< > 0
+    double k_n_per_m = 15.0;     ///< spring constant (kg/s²), > 0
+    double damping_kg_per_s = 0; ///< linear damping c, >= 0
+    double gravity_mps2 = 9.81;  ///< >= 0
+    double y0_m = 0.0;           ///< initial displacement
+    double v0_mps = 0.0;         ///< initial velocity
 };
 
 /// m·y'' = -k·y - c·y' - m·g.

@@ -98,8 +98,9 @@ TEST(GroundImpact, ImpactLocationConvergesAtTheMethodsOrder) {
         integrate<Rk4>(cannon, dt, Horizon{}, GroundImpact{}, rec);
         return (rec.last.x - exact.x).norm();
     };
-    EXPECT_NEAR(loglog_slope({0.04, 0.02, 0.01}, {impact_error(0.04), impact_error(0.02), impact_error(0.01)}),
-                4.0, 0.3);
+    EXPECT_NEAR(
+        loglog_slope({0.04, 0.02, 0.01}, {impact_error(0.04), impact_error(0.02), impact_error(0.01)}), 4.0,
+        0.3);
 }
 
 } // namespace

@@ -38,7 +38,8 @@ TYPED_TEST(Convergence, SpringMatchesDeclaredOrder) {
             dts.push_back(dt);
             errs.push_back(spring_max_error<TypeParam>(spring, dt, 10.0));
         }
-        EXPECT_NEAR(loglog_slope(dts, errs), TypeParam::order, 0.15) << TypeParam::name << " damping " << damping;
+        EXPECT_NEAR(loglog_slope(dts, errs), TypeParam::order, 0.15)
+            << TypeParam::name << " damping " << damping;
     }
 }
 

@@ -1,0 +1,69 @@
+// Atomic output files: nothing under the final name until commit, an existing file untouched on failure.
+#include "io/output_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace odesim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct OutputFileTest : ::testing::Test {
+    fs::path dir =
+        fs::temp_directory_path() / fs::path("odesim-output-" + std::to_string(::getpid()) + "-" +
+                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    void SetUp() override { fs::create_directories(dir); }
+    void TearDown() override { fs::remove_all(dir); }
+    static std::string read(const fs::path& p) {
+        std::ifstream in(p);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    }
+    std::size_t entries() const {
+        return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {}));
+    }
+};
+
+TEST_F(OutputFileTest, NothingUnderTheFinalNameBeforeCommit) {
+    const fs::path target = dir / "out.csv";
+    {
+        OutputFile out(target.string());
+        out.write("a,b\n", 4);
+        EXPECT_FALSE(fs::exists(target));
+        out.commit();
+    }
+    EXPECT_EQ(read(target), "a,b\n");
+    EXPECT_EQ(entries(), 1u); // no temporary left behind
+}
+
+TEST_F(OutputFileTest, AbandonedFileLeavesAnExistingOneUntouched) {
+    const fs::path target = dir / "out.csv";
+    std::ofstream(target) << "old\n";
+    {
+        OutputFile out(target.string());
+        out.write("new\n", 4);
+    } // destroyed without commit, as when a run throws
+    EXPECT_EQ(read(target), "old\n");
+    EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(OutputFileTest, UnwritableFolderIsAnIoError) {
+    EXPECT_THROW(OutputFile((dir / "missing" / "out.csv").string()), IoError);
+}
+
+TEST_F(OutputFileTest, AtomicWriteReplacesTheFile) {
+    const fs::path target = dir / "s.json";
+    std::ofstream(target) << "old";
+    write_file_atomically(target.string(), "{}\n");
+    EXPECT_EQ(read(target), "{}\n");
+}
+
+} // namespace
+} // namespace odesim
