@@ -3,7 +3,7 @@
 
 odesim_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 odesim_build="$odesim_root/build"
-odesim_packages=(g++ cmake make libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev)
+odesim_packages=(g++ cmake make libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev python3)
 
 odesim_install_missing() {
     local missing=()

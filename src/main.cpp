@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
@@ -17,11 +18,12 @@ constexpr const char* footer_help =
     "it.\n"
     "Exit codes: 0 success, 1 I/O failure, 2 usage or invalid input, 3 diverged, 4 unreachable target.";
 
-/// One line on stderr: "odesim: error: <what>".
+/// One line on stderr: "odesim: error: <what>", control characters (from a file or an argument) shown as '?'.
 int fail(int code, const std::string& what) {
     std::string line = what;
     for (char& c : line) {
-        c = c == '\n' ? ' ' : c;
+        const auto u = static_cast<unsigned char>(c);
+        c = u < 0x20 || u == 0x7f ? '?' : c;
     }
     fmt::print(stderr, "odesim: error: {}\n", line);
     return code;
@@ -41,7 +43,11 @@ std::string config_error(const CLI::ConfigError& e, const CLI::App& app) {
         return "--config: " + what;
     }
     const std::string key = what.substr(prefix.size());
-    if (key.empty()) {
+    const bool text = std::all_of(key.begin(), key.end(), [](char c) {
+        const auto u = static_cast<unsigned char>(c);
+        return u >= 0x20 && u != 0x7f;
+    });
+    if (key.empty() || !text) {
         return fmt::format(
             "--config: '{}' is not a scenario file; allowed: TOML with one [cannon] or [spring] "
             "section of flag = value lines",
@@ -102,6 +108,10 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ConfigError& e) {
         return fail(exit_usage, config_error(e, app));
+    } catch (const CLI::FileError&) {
+        return fail(exit_usage,
+                    fmt::format("--config: '{}' cannot be read; allowed: the path of a scenario file",
+                                config_path(app)));
     } catch (const CLI::ParseError& e) {
         return fail(exit_usage, std::string(e.what()) + " (see odesim --help)");
     }

@@ -2,7 +2,18 @@
 include(GoogleTest)
 
 add_executable(odesim_tests
+  analysis/comparison_test.cpp
+  cli/validators_test.cpp
+  core/ground_impact_test.cpp
+  core/integrate_test.cpp
+  io/output_file_test.cpp
+  io/summary_test.cpp
+  methods/convergence_test.cpp
+  methods/stability_test.cpp
   scenes/cannon_test.cpp
+  scenes/spring_test.cpp
 )
+target_include_directories(odesim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(odesim_tests PRIVATE odesim_core odesim_warnings GTest::gtest_main)
 gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(cli)

@@ -46,13 +46,7 @@ CLI::App* setup_cannon(CLI::App& parent, CannonOptions& opt) {
 int run_cannon(const CannonOptions& opt) {
     const Cannon cannon(opt.params);
     const double flight_s = cannon.exact_impact_time_s();
-    const double expected_steps = std::ceil(flight_s / opt.run.dt_s);
-    if (expected_steps > static_cast<double>(opt.run.max_steps)) {
-        throw UsageError(
-            fmt::format("--max-steps: {} is too few; allowed: at least the {} steps of dt {} s the "
-                        "{} s flight takes",
-                        opt.run.max_steps, expected_steps, opt.run.dt_s, flight_s));
-    }
+    check_step_count(flight_s, fmt::format("the {} s flight", flight_s), opt.run);
     Horizon horizon;
     horizon.max_steps = opt.run.max_steps;
     const auto target = parse_point_xz(opt.target_xz);

@@ -4,7 +4,21 @@
 #include "cli/validators.hpp"
 #include "methods/registry.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
+
 namespace odesim::cli {
+
+void check_step_count(double span_s, const std::string& what, const RunOptions& opt) {
+    const double steps = std::ceil(span_s / opt.dt_s);
+    if (steps > static_cast<double>(opt.max_steps)) {
+        throw UsageError(
+            fmt::format("--dt: {} s needs {} steps for {}; allowed: at most --max-steps {} steps "
+                        "(a longer step, or a larger --max-steps)",
+                        opt.dt_s, steps, what, opt.max_steps));
+    }
+}
 
 void add_run_options(CLI::App& app, RunOptions& opt) {
     app.add_option("--method", opt.method, "integration method (odesim methods lists them)")

@@ -39,8 +39,8 @@ int run_scene(std::string_view scene_name, const S& scene, const Horizon& horizo
             TrajectoryCsv<S> csv(out, opt.every, opt.exact ? &comparison : nullptr);
             Tee<Comparison<S>, TrajectoryCsv<S>> observers{comparison, csv};
             const Outcome outcome = integrate<M>(scene, opt.dt_s, horizon, event, observers);
-            out.commit();
 
+            std::optional<OutputFile> summary_file;
             const bool wanted = !opt.quiet || !opt.summary_path.empty();
             if (wanted) {
                 double ns_per_step = 0.0;
@@ -75,8 +75,15 @@ int run_scene(std::string_view scene_name, const S& scene, const Horizon& horizo
                                to_text(summary));
                 }
                 if (!opt.summary_path.empty()) {
-                    write_file_atomically(opt.summary_path, format_for_path(summary, opt.summary_path));
+                    summary_file.emplace(opt.summary_path);
+                    const std::string text = format_for_path(summary, opt.summary_path);
+                    summary_file->write(text.data(), text.size());
                 }
+            }
+            // Both files appear only once everything has been written.
+            out.commit();
+            if (summary_file) {
+                summary_file->commit();
             }
             if (outcome.status == Status::diverged) {
                 if (outcome.out_of_steps) {

@@ -37,12 +37,7 @@ int run_spring(const SpringOptions& opt) {
             fmt::format("--dt: {} is larger than --duration {}; allowed: a step no longer than the run",
                         opt.run.dt_s, opt.duration_s));
     }
-    const double steps = std::ceil(opt.duration_s / opt.run.dt_s);
-    if (steps > static_cast<double>(opt.run.max_steps)) {
-        throw UsageError(
-            fmt::format("--max-steps: {} is too few; allowed: at least the {} steps of dt {} s over {} s",
-                        opt.run.max_steps, steps, opt.run.dt_s, opt.duration_s));
-    }
+    check_step_count(opt.duration_s, fmt::format("--duration {} s", opt.duration_s), opt.run);
     Horizon horizon;
     horizon.t_end_s = opt.duration_s;
     horizon.max_steps = opt.run.max_steps;

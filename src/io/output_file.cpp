@@ -71,10 +71,4 @@ void OutputFile::commit() {
     committed_ = true;
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-    OutputFile out(path);
-    out.write(text.data(), text.size());
-    out.commit();
-}
-
 } // namespace odesim

@@ -39,7 +39,4 @@ private:
     bool committed_ = false;
 };
 
-/// Write `text` to `path` atomically (see OutputFile).
-void write_file_atomically(const std::string& path, const std::string& text);
-
 } // namespace odesim

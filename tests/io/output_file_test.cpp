@@ -58,11 +58,14 @@ TEST_F(OutputFileTest, UnwritableFolderIsAnIoError) {
     EXPECT_THROW(OutputFile((dir / "missing" / "out.csv").string()), IoError);
 }
 
-TEST_F(OutputFileTest, AtomicWriteReplacesTheFile) {
+TEST_F(OutputFileTest, CommitReplacesAnExistingFile) {
     const fs::path target = dir / "s.json";
     std::ofstream(target) << "old";
-    write_file_atomically(target.string(), "{}\n");
+    OutputFile out(target.string());
+    out.write("{}\n", 3);
+    out.commit();
     EXPECT_EQ(read(target), "{}\n");
+    EXPECT_EQ(entries(), 1u);
 }
 
 } // namespace

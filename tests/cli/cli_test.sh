@@ -1,0 +1,727 @@
+#!/usr/bin/env bash
+# Command-line tests of odesim: each case_<name> function below is one CTest test, cli.<name>.
+#
+#   cli_test.sh --list                     the case names, one a line (CMake reads them at configure time)
+#   cli_test.sh ODESIM SCENARIOS CASE      run one case against the binary ODESIM
+#
+# Every case runs in its own fresh temporary folder: the binary's working directory is $RUN (which the
+# error cases require to stay empty), inputs the case writes go to $IN, captured output to $OUT.
+# Environment: PYTHON (default python3), ODESIM_VERSION_EXPECTED (default: only the version's shape is checked).
+set -u
+shopt -s nullglob dotglob
+export LC_ALL=C
+
+# ---------------------------------------------------------------------------------------------------------
+# Harness
+
+LAST_CMD=""
+RC=""
+
+fail() {
+    {
+        echo "FAIL [$CASE]: $*"
+        if [[ -n "$LAST_CMD" ]]; then
+            echo "  last command: $LAST_CMD"
+            echo "  exit code:    $RC"
+            echo "  --- stdout (first 20 lines) ---"
+            head -n 20 "$OUT/stdout" 2>/dev/null | cat -v
+            echo "  --- stderr (first 20 lines) ---"
+            head -n 20 "$OUT/stderr" 2>/dev/null | cat -v
+        fi
+    } >&2
+    exit 1
+}
+
+# run ARGS...: the binary in $RUN with ARGS; stdout/stderr to $OUT/stdout, $OUT/stderr, exit code in RC.
+# (The helpers use shell builtins where they can: a case then costs little more than its odesim runs.)
+run() {
+    printf -v LAST_CMD '%q ' odesim "$@"
+    cd "$RUN" || fail "cannot enter $RUN"
+    "$ODESIM" "$@" >"$OUT/stdout" 2>"$OUT/stderr"
+    RC=$?
+    cd "$TMP" || fail "cannot enter $TMP"
+}
+
+# slurp FILE: the whole of FILE (up to a NUL byte) in SLURPED.
+slurp() {
+    SLURPED=""
+    IFS= read -r -d '' SLURPED <"$1"
+}
+
+# run_to NAME ARGS...: like run, then keep stdout as $OUT/NAME.
+run_to() {
+    local name=$1
+    shift
+    run "$@"
+    cp "$OUT/stdout" "$OUT/$name"
+}
+
+assert_rc() { [[ "$RC" == "$1" ]] || fail "exit code $RC, expected $1"; }
+assert_empty() { [[ ! -s "$1" ]] || fail "$(basename "$1") is not empty"; }
+assert_nonempty() { [[ -s "$1" ]] || fail "$(basename "$1") is empty"; }
+assert_contains() {
+    slurp "$1"
+    [[ "$SLURPED" == *"$2"* ]] || fail "$(basename "$1") does not contain '$2'"
+}
+assert_not_contains_ci() {
+    slurp "$1"
+    local lower=${SLURPED,,} needle=${2,,}
+    [[ "$lower" != *"$needle"* ]] || fail "$(basename "$1") contains '$2' (any case)"
+}
+assert_file() { [[ -f "$1" ]] || fail "no file $1"; }
+assert_run_dir_empty() {
+    local left=("$RUN"/*)
+    [[ ${#left[@]} -eq 0 ]] || fail "the working directory is not empty after the run: ${left[*]#"$RUN"/}"
+}
+# assert_run_dir_holds NAME...: the working directory holds exactly these files.
+assert_run_dir_holds() {
+    local want got
+    want=$(printf '%s\n' "$@" | sort)
+    got=$(ls -A "$RUN" | sort)
+    [[ "$want" == "$got" ]] || fail "the working directory holds [$(echo $got)], expected [$(echo $want)]"
+}
+
+# assert_one_line FILE: exactly one line, newline-terminated, with no control characters in it
+# (no CR, no escape sequences: what the user sees is one line).
+assert_one_line() {
+    slurp "$1"
+    local what newlines
+    what="$(basename "$1") is not exactly one clean line"
+    [[ "$SLURPED" == *$'\n' ]] || fail "$what: does not end with a newline"
+    newlines=${SLURPED//[!$'\n']/}
+    [[ ${#newlines} -eq 1 ]] || fail "$what: ${#newlines} lines"
+    [[ "${SLURPED%$'\n'}" != *[[:cntrl:]]* ]] || fail "$what: control characters in it"
+    [[ $(wc -c <"$1") -eq ${#SLURPED} ]] || fail "$what: NUL bytes in it"
+}
+
+# expect_error CODE NEEDLE... -- ARGS...: the run exits CODE, writes nothing on stdout, exactly one
+# "odesim: error: ..." line on stderr that contains every NEEDLE, and leaves the working directory empty
+# (no -o/--summary file, no temporary).
+expect_error() {
+    local code=$1
+    shift
+    local needles=()
+    while [[ $# -gt 0 && "$1" != "--" ]]; do
+        needles+=("$1")
+        shift
+    done
+    [[ $# -gt 0 ]] || fail "expect_error without --"
+    shift
+    run "$@"
+    assert_rc "$code"
+    assert_empty "$OUT/stdout"
+    assert_one_line "$OUT/stderr"
+    assert_contains "$OUT/stderr" "odesim: error: "
+    local n
+    for n in "${needles[@]}"; do
+        assert_contains "$OUT/stderr" "$n"
+    done
+    assert_run_dir_empty
+}
+expect_usage_error() { expect_error 2 "$@"; }
+
+# py ARGS...: a Python snippet from stdin, with sys.argv = ["-c", ARGS...] and the helpers of PYLIB.
+# (-I -S: no site import, no user environment; only the standard library is needed, and it starts twice as fast.)
+PYLIB='
+import csv, json, math, sys
+
+def check(cond, what):
+    if not cond:
+        print("python check failed:", what, file=sys.stderr)
+        sys.exit(1)
+
+def read_csv(path):
+    """(header, rows) with rows as lists of strings."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    check(rows, f"{path} is empty")
+    return rows[0], rows[1:]
+
+def _no_constant(name):
+    raise ValueError(f"non-finite JSON constant {name}")
+
+def load_json(path):
+    with open(path) as f:
+        data = json.load(f, parse_constant=_no_constant)
+    check(isinstance(data, dict), "the summary is not a JSON object")
+    return data
+
+COMMON_KEYS = ["scene", "method", "dt_s", "steps", "rhs_evals", "status", "t_end_s", "mean_rel_error_pct",
+               "max_abs_error_m", "rms_error_m", "final_error_m", "ns_per_step"]
+CANNON_KEYS = ["muzzle_speed_mps", "impact_t_s", "impact_x_m", "impact_z_m", "impact_speed_mps", "range_m",
+               "apex_m", "exact_impact_t_s", "exact_impact_x_m", "exact_impact_z_m", "impact_error_m"]
+SPRING_KEYS = ["energy_error_rel", "period_s"]
+
+def check_keys(data, required, forbidden=()):
+    missing = [k for k in required if k not in data]
+    check(not missing, f"missing summary keys {missing}")
+    present = [k for k in forbidden if k in data]
+    check(not present, f"unexpected summary keys {present}")
+
+def close(a, b, rel=1e-9):
+    return abs(a - b) <= rel * max(abs(a), abs(b), 1e-300)
+'
+py() {
+    "$PY" -I -S -c "$PYLIB
+$(cat)" "$@"
+}
+
+CANNON_HEADER="t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps"
+SPRING_HEADER="t_s,y_m,v_mps"
+
+# ---------------------------------------------------------------------------------------------------------
+# Help and version
+
+case_help_top() {
+    run --help
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    local s
+    for s in cannon spring methods --config --version --help "Exit codes"; do
+        assert_contains "$OUT/stdout" "$s"
+    done
+}
+
+case_help_cannon() {
+    run cannon --help
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    local s
+    for s in --mass --powder --force-per-kg --contact-time --azimuth --elevation --drag --gravity --target \
+        --method --dt --output --exact --every --summary --quiet --max-steps --version; do
+        assert_contains "$OUT/stdout" "$s"
+    done
+}
+
+case_help_spring() {
+    run spring --help
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    local s
+    for s in --mass --k --damping --gravity --y0 --v0 --duration \
+        --method --dt --output --exact --every --summary --quiet --max-steps --version; do
+        assert_contains "$OUT/stdout" "$s"
+    done
+    ! grep -qF -- "--elevation" "$OUT/stdout" || fail "spring --help lists the cannon's --elevation"
+}
+
+case_help_methods() {
+    run methods --help
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    assert_contains "$OUT/stdout" "methods"
+    assert_contains "$OUT/stdout" "--help"
+    assert_contains "$OUT/stdout" "--version"
+}
+
+check_version() {
+    run "$@" --version
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    assert_one_line "$OUT/stdout"
+    local line
+    line=$(cat "$OUT/stdout")
+    [[ "$line" =~ ^odesim\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "version line '$line' is not 'odesim X.Y.Z'"
+    if [[ -n "${ODESIM_VERSION_EXPECTED:-}" ]]; then
+        [[ "$line" == "odesim $ODESIM_VERSION_EXPECTED" ]] || fail "version '$line', expected 'odesim $ODESIM_VERSION_EXPECTED'"
+    fi
+}
+case_version_top() { check_version; }
+case_version_cannon() { check_version cannon; }
+case_version_spring() { check_version spring; }
+case_version_methods() { check_version methods; }
+
+# ---------------------------------------------------------------------------------------------------------
+# methods
+
+case_methods_csv() {
+    run methods
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    py "$OUT/stdout" <<'EOF' || fail "odesim methods CSV"
+header, rows = read_csv(sys.argv[1])
+check(header == ["name", "order", "stages", "implicit", "symplectic", "description"], f"header {header}")
+names = [r[0] for r in rows]
+check(names == ["euler", "symplectic-euler", "midpoint", "heun", "rk4", "verlet", "backward-euler", "trapezoid"],
+      f"method rows {names}")
+for r in rows:
+    check(len(r) == 6, f"row {r} has {len(r)} cells")
+    check(int(r[1]) >= 1 and int(r[2]) >= 1, f"order/stages of {r}")
+    check(r[3] in ("true", "false") and r[4] in ("true", "false"), f"implicit/symplectic of {r}")
+    check(r[5] != "", f"no description in {r}")
+by = {r[0]: r for r in rows}
+check(by["rk4"][1] == "4" and by["euler"][1] == "1", "orders of rk4 / euler")
+check(by["backward-euler"][3] == "true" and by["rk4"][3] == "false", "implicit flags")
+check(by["verlet"][4] == "true" and by["euler"][4] == "false", "symplectic flags")
+EOF
+    # The first line is exactly the header (no BOM, no spaces).
+    [[ "$(head -n 1 "$OUT/stdout")" == "name,order,stages,implicit,symplectic,description" ]] ||
+        fail "first line is not the exact header"
+}
+
+# ---------------------------------------------------------------------------------------------------------
+# Trajectories
+
+case_cannon_csv() {
+    run cannon -q --summary s.json
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    [[ "$(head -n 1 "$OUT/stdout")" == "$CANNON_HEADER" ]] || fail "cannon header"
+    py "$OUT/stdout" "$RUN/s.json" <<'EOF' || fail "cannon trajectory"
+header, rows = read_csv(sys.argv[1])
+s = load_json(sys.argv[2])
+check(len(rows) == s["steps"] + 1, f"{len(rows)} data rows for {s['steps']} steps")
+check(all(len(r) == 7 for r in rows), "a row without 7 cells")
+first, last = rows[0], rows[-1]
+check(float(first[0]) == 0.0 and all(float(v) == 0.0 for v in first[1:4]), f"first row {first}")
+check(float(last[2]) == 0.0, f"last row y_m {last[2]} is not 0")
+check(all(float(r[2]) > 0.0 for r in rows[1:-1]), "the ball is below ground before its last row")
+check(float(last[0]) == s["impact_t_s"] == s["t_end_s"], "last t_s is not the impact time")
+check(float(last[1]) == s["impact_x_m"], "last x_m is not impact_x_m")
+ts = [float(r[0]) for r in rows]
+check(all(a < b for a, b in zip(ts, ts[1:])), "t_s does not increase")
+EOF
+}
+
+case_cannon_csv_exact() {
+    run_to plain.csv cannon -q
+    run_to exact.csv cannon -q --exact
+    assert_rc 0
+    [[ "$(head -n 1 "$OUT/exact.csv")" == "$CANNON_HEADER,x_exact_m,y_exact_m,z_exact_m,err_m" ]] ||
+        fail "cannon --exact header"
+    py "$OUT/plain.csv" "$OUT/exact.csv" <<'EOF' || fail "cannon --exact rows"
+_, plain = read_csv(sys.argv[1])
+_, exact = read_csv(sys.argv[2])
+check(len(plain) == len(exact), "--exact changes the number of rows")
+for p, e in zip(plain, exact):
+    check(len(e) == 11, f"row {e} has {len(e)} cells")
+    check(e[:7] == p, "--exact changes the trajectory columns")
+    err = float(e[10])
+    check(err >= 0.0 and err < 1e-3, f"err_m {err} out of range for rk4")
+    d = math.dist([float(v) for v in e[1:4]], [float(v) for v in e[7:10]])
+    check(close(err, d, 1e-6) or d < 1e-12, f"err_m {err} is not |x - x_exact| = {d}")
+EOF
+}
+
+case_spring_csv() {
+    run spring -q --summary s.json
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    [[ "$(head -n 1 "$OUT/stdout")" == "$SPRING_HEADER" ]] || fail "spring header"
+    py "$OUT/stdout" "$RUN/s.json" <<'EOF' || fail "spring trajectory"
+header, rows = read_csv(sys.argv[1])
+s = load_json(sys.argv[2])
+check(len(rows) == 2001, f"{len(rows)} data rows, expected 2001")
+check(s["steps"] == 2000 and len(rows) == s["steps"] + 1, "rows vs steps")
+check(all(len(r) == 3 for r in rows), "a row without 3 cells")
+check(rows[0][0] == "0" and rows[-1][0] == "20", f"first/last t_s {rows[0][0]} {rows[-1][0]}")
+check(rows[1000][0] == "10", f"t_s of row 1000 is {rows[1000][0]}")
+check(float(rows[0][1]) == 0.0 and float(rows[0][2]) == 0.0, "released at rest at y = 0")
+EOF
+}
+
+case_spring_csv_exact() {
+    run_to plain.csv spring -q
+    run_to exact.csv spring -q --exact
+    assert_rc 0
+    [[ "$(head -n 1 "$OUT/exact.csv")" == "$SPRING_HEADER,y_exact_m,err_m" ]] || fail "spring --exact header"
+    py "$OUT/plain.csv" "$OUT/exact.csv" <<'EOF' || fail "spring --exact rows"
+_, plain = read_csv(sys.argv[1])
+_, exact = read_csv(sys.argv[2])
+check(len(plain) == len(exact) == 2001, "row counts")
+for p, e in zip(plain, exact):
+    check(len(e) == 5 and e[:3] == p, f"row {e}")
+    check(close(float(e[4]), abs(float(e[1]) - float(e[3])), 1e-6) or float(e[4]) < 1e-12, f"err_m of {e}")
+EOF
+}
+
+case_spring_dt_not_dividing() {
+    run spring -q --dt 0.03 --summary s.json
+    assert_rc 0
+    py "$OUT/stdout" "$RUN/s.json" <<'EOF' || fail "spring --dt 0.03"
+_, rows = read_csv(sys.argv[1])
+s = load_json(sys.argv[2])
+check(rows[-1][0] == "20", f"last t_s is {rows[-1][0]!r}, expected exactly 20")
+check(float(rows[-2][0]) < 20.0, "two rows at t = 20")
+check(s["steps"] == 667 and len(rows) == s["steps"] + 1, f"{len(rows)} rows for {s['steps']} steps")
+check(s["t_end_s"] == 20, f"t_end_s {s['t_end_s']}")
+EOF
+}
+
+case_spring_every() {
+    run_to full.csv spring -q
+    run_to every.csv spring -q --every 100
+    assert_rc 0
+    py "$OUT/full.csv" "$OUT/every.csv" <<'EOF' || fail "spring --every 100"
+hf, full = read_csv(sys.argv[1])
+he, every = read_csv(sys.argv[2])
+check(hf == he, "--every changes the header")
+check(len(every) == 21, f"{len(every)} data rows, expected 21")
+check(every == full[::100], "--every 100 rows are not every 100th row of the full run")
+check(every[0][0] == "0" and every[-1][0] == "20", "first/last rows")
+EOF
+}
+
+case_spring_every_dt_not_dividing() {
+    run_to full.csv spring -q --dt 0.03
+    run_to every.csv spring -q --dt 0.03 --every 100
+    assert_rc 0
+    py "$OUT/full.csv" "$OUT/every.csv" <<'EOF' || fail "spring --dt 0.03 --every 100"
+_, full = read_csv(sys.argv[1])
+_, every = read_csv(sys.argv[2])
+# 667 steps: rows 0, 100, ..., 600 and the last one (step 667, t = 20).
+check(len(full) == 668, f"{len(full)} rows without --every")
+check(every == full[0:601:100] + [full[-1]], f"rows {[r[0] for r in every]}")
+check(every[-1][0] == "20", "last row t = 20 is missing")
+EOF
+}
+
+case_cannon_every() {
+    run_to full.csv cannon -q
+    run_to every.csv cannon -q --every 7
+    assert_rc 0
+    py "$OUT/full.csv" "$OUT/every.csv" <<'EOF' || fail "cannon --every 7"
+_, full = read_csv(sys.argv[1])
+_, every = read_csv(sys.argv[2])
+want = full[::7] if (len(full) - 1) % 7 == 0 else full[::7] + [full[-1]]
+check(every == want, f"{len(every)} rows, expected {len(want)}")
+check(float(every[-1][2]) == 0.0, "the impact row is missing")
+EOF
+}
+
+# ---------------------------------------------------------------------------------------------------------
+# Summaries
+
+case_summary_json_cannon() {
+    run cannon -q --summary s.json
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    assert_file "$RUN/s.json"
+    py "$RUN/s.json" <<'EOF' || fail "cannon summary JSON"
+s = load_json(sys.argv[1])
+check_keys(s, COMMON_KEYS + CANNON_KEYS, ["miss_m"] + SPRING_KEYS)
+check(s["scene"] == "cannon" and s["method"] == "rk4" and s["status"] == "landed", "scene/method/status")
+check(s["dt_s"] == 0.01 and isinstance(s["steps"], int) and s["steps"] > 0, "dt_s/steps")
+check(s["rhs_evals"] == 4 * s["steps"] + 2, f"rhs_evals {s['rhs_evals']} for {s['steps']} rk4 steps and the impact")
+check(s["muzzle_speed_mps"] == 20, f"muzzle_speed_mps {s['muzzle_speed_mps']}, expected 20")
+check(s["t_end_s"] == s["impact_t_s"], "t_end_s != impact_t_s")
+check(close(s["impact_t_s"], s["exact_impact_t_s"], 1e-6), "impact time far from the exact one")
+check(close(s["range_m"], math.hypot(s["impact_x_m"], s["impact_z_m"])), "range_m")
+check(s["apex_m"] > 0 and s["ns_per_step"] > 0, "apex_m / ns_per_step")
+EOF
+}
+
+case_summary_json_cannon_target() {
+    run cannon -q --target 3,4 --summary s.json
+    assert_rc 0
+    py "$RUN/s.json" <<'EOF' || fail "cannon summary with --target"
+s = load_json(sys.argv[1])
+check_keys(s, COMMON_KEYS + CANNON_KEYS + ["miss_m"])
+want = math.hypot(s["impact_x_m"] - 3, s["impact_z_m"] - 4)
+check(close(s["miss_m"], want), f"miss_m {s['miss_m']}, expected {want}")
+EOF
+}
+
+case_summary_json_spring() {
+    run spring -q --summary s.json
+    assert_rc 0
+    py "$RUN/s.json" <<'EOF' || fail "spring summary JSON"
+s = load_json(sys.argv[1])
+check_keys(s, COMMON_KEYS + SPRING_KEYS, CANNON_KEYS + ["miss_m"])
+check(s["scene"] == "spring" and s["status"] == "completed" and s["steps"] == 2000, "scene/status/steps")
+check(s["t_end_s"] == 20, "t_end_s")
+check(close(s["period_s"], 2 * math.pi * math.sqrt(5 / 15)), f"period_s {s['period_s']}")
+check(0 <= s["energy_error_rel"] < 1e-6, f"energy_error_rel {s['energy_error_rel']}")
+EOF
+}
+
+check_summary_csv() {
+    run "$@" -q --summary s.json
+    assert_rc 0
+    run "$@" -q --summary s.csv
+    assert_rc 0
+    py "$RUN/s.json" "$RUN/s.csv" <<'EOF' || fail "summary CSV of $*"
+s = load_json(sys.argv[1])
+text = open(sys.argv[2]).read()
+check(text.endswith("\n") and text.count("\n") == 2, f"{text.count(chr(10))} lines, expected 2")
+header, rows = read_csv(sys.argv[2])
+check(header == list(s.keys()), f"CSV header {header} != JSON keys {list(s.keys())}")
+check(len(rows) == 1 and len(rows[0]) == len(header), "value row")
+row = dict(zip(header, rows[0]))
+for k, v in s.items():
+    if k == "ns_per_step":
+        continue  # a timing, differs between runs
+    if v is None:
+        check(row[k] == "", f"{k}: {row[k]!r} for a missing value")
+    elif isinstance(v, str):
+        check(row[k] == v, f"{k}: {row[k]!r} != {v!r}")
+    else:
+        check(float(row[k]) == v, f"{k}: {row[k]} != {v}")
+EOF
+}
+case_summary_csv_cannon() { check_summary_csv cannon --target 1,2; }
+case_summary_csv_spring() { check_summary_csv spring; }
+
+# ---------------------------------------------------------------------------------------------------------
+# Output file, quiet
+
+check_output_file() {
+    run_to stdout.csv "$@" -q
+    assert_rc 0
+    run "$@" -q -o out.csv
+    assert_rc 0
+    assert_empty "$OUT/stdout"
+    assert_empty "$OUT/stderr"
+    assert_run_dir_holds out.csv
+    cmp -s "$OUT/stdout.csv" "$RUN/out.csv" || fail "-o out.csv differs from the stdout run"
+    # --output is the same flag, and an existing file is replaced.
+    echo "stale" >"$RUN/out.csv"
+    run "$@" -q --output out.csv
+    assert_rc 0
+    assert_run_dir_holds out.csv
+    cmp -s "$OUT/stdout.csv" "$RUN/out.csv" || fail "--output out.csv over an existing file differs"
+}
+case_output_file_cannon() { check_output_file cannon --exact; }
+case_output_file_spring() { check_output_file spring; }
+
+case_output_file_with_summary() {
+    run spring -q -o out.csv --summary s.json
+    assert_rc 0
+    assert_empty "$OUT/stdout"
+    assert_run_dir_holds out.csv s.json
+}
+
+case_quiet_and_not_quiet() {
+    local sub
+    for sub in cannon spring; do
+        run "$sub" --quiet -o out.csv
+        assert_rc 0
+        assert_empty "$OUT/stderr"
+        run "$sub" -q
+        assert_rc 0
+        assert_empty "$OUT/stderr"
+        # Without --quiet the summary goes to stderr (so the check above means something).
+        run "$sub"
+        assert_rc 0
+        assert_contains "$OUT/stderr" "steps"
+        assert_contains "$OUT/stderr" "rms_error_m"
+        assert_nonempty "$OUT/stdout"
+    done
+}
+
+case_io_error_output() {
+    expect_error 1 "$IN/missing-dir/out.csv" -- cannon -q -o "$IN/missing-dir/out.csv"
+}
+
+# A summary that cannot be written fails the run: the trajectory file must not appear either.
+case_io_error_summary_keeps_no_trajectory() {
+    expect_error 1 "$IN/missing-dir/s.json" -- cannon -q -o out.csv --summary "$IN/missing-dir/s.json"
+}
+
+# ---------------------------------------------------------------------------------------------------------
+# Invalid input: exit 2, one line on stderr naming the flag and the value, no stdout, no files.
+
+OUTS=(-o out.csv --summary s.json)
+
+case_bad_dt_not_number() { expect_usage_error --dt abc -- cannon --dt abc "${OUTS[@]}"; }
+case_bad_dt_nan() { expect_usage_error --dt nan -- spring --dt nan "${OUTS[@]}"; }
+case_bad_dt_nan_upper() { expect_usage_error --dt NaN -- cannon --dt NaN "${OUTS[@]}"; }
+case_bad_dt_inf() { expect_usage_error --dt inf -- cannon --dt inf "${OUTS[@]}"; }
+case_bad_dt_overflow() { expect_usage_error --dt 1e999 -- spring --dt 1e999 "${OUTS[@]}"; }
+case_bad_dt_zero() { expect_usage_error --dt "'0'" -- spring --dt 0 "${OUTS[@]}"; }
+case_bad_dt_empty() { expect_usage_error --dt "''" -- cannon --dt "" "${OUTS[@]}"; }
+case_bad_mass_negative_cannon() { expect_usage_error --mass -1 -- cannon --mass -1 "${OUTS[@]}"; }
+case_bad_mass_negative_spring() { expect_usage_error --mass -1 -- spring --mass -1 "${OUTS[@]}"; }
+case_bad_mass_inf() { expect_usage_error --mass inf -- cannon --mass inf "${OUTS[@]}"; }
+case_bad_mass_missing_value() { expect_usage_error --mass -- cannon "${OUTS[@]}" --mass; }
+case_bad_k_zero() { expect_usage_error --k "'0'" -- spring --k 0 "${OUTS[@]}"; }
+case_bad_duration_negative() { expect_usage_error --duration -5 -- spring --duration -5 "${OUTS[@]}"; }
+case_bad_drag_negative() { expect_usage_error --drag -0.5 -- cannon --drag -0.5 "${OUTS[@]}"; }
+case_bad_elevation_zero() { expect_usage_error --elevation "'0'" -- cannon --elevation 0 "${OUTS[@]}"; }
+case_bad_elevation_91() { expect_usage_error --elevation 91 -- cannon --elevation 91 "${OUTS[@]}"; }
+case_bad_every_zero() { expect_usage_error --every "'0'" -- spring --every 0 "${OUTS[@]}"; }
+case_bad_every_fraction() { expect_usage_error --every 1.5 -- cannon --every 1.5 "${OUTS[@]}"; }
+case_bad_method_unknown() { expect_usage_error --method foo -- cannon --method foo "${OUTS[@]}"; }
+case_bad_flag_unknown() { expect_usage_error --bogus -- cannon --bogus "${OUTS[@]}"; }
+case_bad_flag_of_other_scene() { expect_usage_error --k -- cannon --k 3 "${OUTS[@]}"; }
+case_bad_subcommand_unknown() { expect_usage_error bogus subcommand -- bogus "${OUTS[@]}"; }
+case_bad_subcommand_missing() { expect_usage_error subcommand -- ; }
+case_bad_target_one_number() { expect_usage_error --target "'1'" -- cannon --target 1 "${OUTS[@]}"; }
+case_bad_target_not_numbers() { expect_usage_error --target a,b -- cannon --target a,b "${OUTS[@]}"; }
+case_bad_summary_extension() { expect_usage_error --summary x.txt -- cannon -o out.csv --summary x.txt; }
+case_bad_spring_dt_longer_than_duration() { expect_usage_error --dt 30 -- spring --dt 30 "${OUTS[@]}"; }
+case_bad_max_steps_cannon() { expect_usage_error --max-steps 10 -- cannon --max-steps 10 "${OUTS[@]}"; }
+case_bad_max_steps_spring() { expect_usage_error --max-steps 10 -- spring --max-steps 10 "${OUTS[@]}"; }
+case_bad_max_steps_zero() { expect_usage_error --max-steps "'0'" -- spring --max-steps 0 "${OUTS[@]}"; }
+
+# Config errors.
+case_bad_config_missing_file() {
+    expect_usage_error --config nofile.toml -- cannon --config "$IN/nofile.toml" "${OUTS[@]}"
+}
+
+case_bad_config_unknown_key() {
+    printf '[cannon]\nmass = 2\nfoo = 3\n' >"$IN/unknown.toml"
+    expect_usage_error --config foo unknown.toml -- cannon --config "$IN/unknown.toml" "${OUTS[@]}"
+}
+
+case_bad_config_unknown_key_spring() {
+    printf '[spring]\nmass = 5\nstiffness = 3\n' >"$IN/unknown.toml"
+    expect_usage_error --config stiffness unknown.toml -- spring --config "$IN/unknown.toml" "${OUTS[@]}"
+}
+
+case_bad_config_bad_value() {
+    printf '[cannon]\nmass = -1\n' >"$IN/negative.toml"
+    expect_usage_error --mass -1 -- cannon --config "$IN/negative.toml" "${OUTS[@]}"
+}
+
+case_bad_config_binary() {
+    # NUL bytes and 0xff: not text at all.
+    printf '\x00\x00\x00\x00\xff\xfe\x00\x01' >"$IN/garbage.bin"
+    expect_usage_error --config garbage.bin -- cannon --config "$IN/garbage.bin" "${OUTS[@]}"
+}
+
+case_bad_config_garbage_control_chars() {
+    # Text-like garbage carrying a carriage return and an ANSI escape: the error must stay one clean line.
+    printf 'ab\rcd\x01\x1b[31mRED\n\x7fELF\x02\x01\x01\n' >"$IN/garbage.dat"
+    expect_usage_error --config garbage.dat -- cannon --config "$IN/garbage.dat" "${OUTS[@]}"
+}
+
+case_bad_config_wrong_scene() {
+    expect_usage_error --config cannon-default.toml -- spring --config "$SCENARIOS/cannon-default.toml" "${OUTS[@]}"
+}
+
+case_bad_config_wrong_scene_before_subcommand() {
+    expect_usage_error --config spring-5kg.toml -- --config "$SCENARIOS/spring-5kg.toml" cannon "${OUTS[@]}"
+}
+
+# ---------------------------------------------------------------------------------------------------------
+# Scenarios
+
+case_scenarios_all_run() {
+    local f name sub count=0
+    for f in "$SCENARIOS"/*.toml; do
+        [[ -e "$f" ]] || continue
+        name=$(basename "$f")
+        case "$name" in
+        cannon-*) sub=cannon ;;
+        spring-*) sub=spring ;;
+        *) fail "scenario $name is neither cannon-*.toml nor spring-*.toml" ;;
+        esac
+        rm -f "$RUN/s.json"
+        run "$sub" --config "$f" -q --summary s.json
+        assert_rc 0
+        assert_empty "$OUT/stderr"
+        py "$OUT/stdout" "$RUN/s.json" "$sub" <<'EOF' || fail "scenario $name"
+_, rows = read_csv(sys.argv[1])
+s = load_json(sys.argv[2])
+check(s["scene"] == sys.argv[3], "scene")
+check(s["status"] == ("landed" if sys.argv[3] == "cannon" else "completed"), f"status {s['status']}")
+check(len(rows) == s["steps"] + 1, "rows vs steps")
+EOF
+        count=$((count + 1))
+    done
+    [[ $count -ge 6 ]] || fail "only $count scenarios found in $SCENARIOS"
+}
+
+case_scenario_values_applied() {
+    run cannon --config "$SCENARIOS/cannon-light-drag.toml" -q --summary s.json
+    assert_rc 0
+    py "$RUN/s.json" <<'EOF' || fail "cannon-light-drag values"
+s = load_json(sys.argv[1])
+# powder 4 kg * 10000 N/kg * 0.002 s / 2 kg; azimuth 30 deg: z/x = tan 30.
+check(s["muzzle_speed_mps"] == 40, f"muzzle_speed_mps {s['muzzle_speed_mps']}")
+check(close(s["exact_impact_z_m"] / s["exact_impact_x_m"], math.tan(math.radians(30)), 1e-9), "azimuth")
+EOF
+    run spring --config "$SCENARIOS/spring-10kg.toml" -q --summary s.json
+    assert_rc 0
+    py "$RUN/s.json" <<'EOF' || fail "spring-10kg values"
+s = load_json(sys.argv[1])
+check(close(s["period_s"], 2 * math.pi * math.sqrt(10 / 20)), f"period_s {s['period_s']}")
+EOF
+}
+
+check_override() {
+    run "$@" -q --summary s.json
+    assert_rc 0
+    py "$RUN/s.json" <<'EOF' || fail "config override: $*"
+s = load_json(sys.argv[1])
+check(s["muzzle_speed_mps"] == 10, f"muzzle_speed_mps {s['muzzle_speed_mps']}, expected 10 (--mass 4 wins)")
+# The rest of the scenario still applies: drag 0, 45 degrees, v0 = 10: range v0^2/g.
+check(close(s["exact_impact_x_m"], 100 / 9.81, 1e-9), f"exact_impact_x_m {s['exact_impact_x_m']}")
+EOF
+}
+case_config_override_after() { check_override cannon --config "$SCENARIOS/cannon-drag-free.toml" --mass 4; }
+case_config_override_before_flag() { check_override cannon --mass 4 --config "$SCENARIOS/cannon-drag-free.toml"; }
+case_config_override_before_subcommand() { check_override --config "$SCENARIOS/cannon-drag-free.toml" cannon --mass 4; }
+
+# ---------------------------------------------------------------------------------------------------------
+# Divergence
+
+case_diverged_spring_euler() {
+    run spring --method euler --dt 1.9 --duration 2000 --k 15 --mass 5 -q --summary s.json
+    assert_rc 3
+    assert_one_line "$OUT/stderr"
+    assert_contains "$OUT/stderr" "diverged"
+    assert_not_contains_ci "$OUT/stdout" nan
+    assert_not_contains_ci "$OUT/stdout" inf
+    assert_file "$RUN/s.json"
+    assert_not_contains_ci "$RUN/s.json" nan
+    assert_not_contains_ci "$RUN/s.json" inf
+    py "$OUT/stdout" "$RUN/s.json" <<'EOF' || fail "diverged run"
+_, rows = read_csv(sys.argv[1])
+s = load_json(sys.argv[2])
+check(s["status"] == "diverged", f"status {s['status']}")
+check_keys(s, COMMON_KEYS + SPRING_KEYS)
+vals = [abs(float(v)) for r in rows for v in r]
+check(all(math.isfinite(v) for v in vals), "non-finite value in the trajectory")
+check(max(vals) < 1e100, "a row past the divergence limit")
+check(max(vals) > 1e90, f"largest |value| {max(vals)}: the run did not really blow up")
+check(len(rows) >= 2, "no trajectory before the divergence")
+check(float(rows[-1][0]) < 2000, "the run reached its end")
+EOF
+}
+
+# ---------------------------------------------------------------------------------------------------------
+# Determinism
+
+case_deterministic() {
+    local spec
+    for spec in "cannon cannon-light-drag.toml" "spring spring-damped.toml"; do
+        set -- $spec
+        run_to a.csv "$1" --config "$SCENARIOS/$2" -q --exact
+        assert_rc 0
+        run_to b.csv "$1" --config "$SCENARIOS/$2" -q --exact
+        assert_rc 0
+        assert_nonempty "$OUT/a.csv"
+        cmp -s "$OUT/a.csv" "$OUT/b.csv" || fail "two runs of $2 differ"
+    done
+}
+
+# ---------------------------------------------------------------------------------------------------------
+# Main
+
+if [[ "${1:-}" == "--list" ]]; then
+    declare -F | sed -n 's/^declare -f case_//p'
+    exit 0
+fi
+[[ $# -eq 3 ]] || {
+    echo "usage: $0 --list | $0 ODESIM SCENARIOS_DIR CASE" >&2
+    exit 2
+}
+ODESIM=$1
+SCENARIOS=$2
+CASE=$3
+PY=${PYTHON:-python3}
+[[ -x "$ODESIM" ]] || { echo "FAIL: no executable $ODESIM" >&2; exit 1; }
+[[ -d "$SCENARIOS" ]] || { echo "FAIL: no folder $SCENARIOS" >&2; exit 1; }
+declare -F "case_$CASE" >/dev/null || { echo "FAIL: no case '$CASE'" >&2; exit 1; }
+
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/odesim-cli.XXXXXX") || exit 1
+trap 'rm -rf "$TMP"' EXIT
+RUN=$TMP/run
+IN=$TMP/in
+OUT=$TMP/out
+mkdir "$RUN" "$IN" "$OUT"
+
+"case_$CASE"
+echo "PASS [$CASE]"
