@@ -25,13 +25,21 @@ target_compile_options(odesim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 add_library(odesim_core STATIC
   src/scenes/cannon.cpp
   src/scenes/spring.cpp
+  src/analysis/convergence.cpp
   src/io/output_file.cpp
   src/io/summary.cpp
   src/cli/validators.cpp
   src/cli/run_options.cpp
+  src/cli/scene_setup.cpp
   src/cli/cannon_command.cpp
   src/cli/spring_command.cpp
   src/cli/methods_command.cpp
+  src/cli/config_file.cpp
+  src/cli/study_options.cpp
+  src/cli/sweep_command.cpp
+  src/cli/order_command.cpp
+  src/cli/timing_command.cpp
+  src/cli/stability_command.cpp
   src/cli/version.cpp
 )
 target_include_directories(odesim_core PUBLIC src)

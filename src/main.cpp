@@ -1,5 +1,6 @@
-// odesim: wires the subcommands, parses once, maps every error to its exit code.
+// odesim: wires the subcommands, parses once, applies a scenario file, maps every error to its exit code.
 #include "cli/commands.hpp"
+#include "cli/config_file.hpp"
 #include "io/output_file.hpp"
 
 #include <CLI/CLI.hpp>
@@ -12,8 +13,7 @@
 namespace {
 
 constexpr const char* footer_help =
-    "--config FILE (before or after the subcommand) reads a scenario: a TOML file with a [cannon] or "
-    "[spring]\n"
+    "--config FILE (anywhere on the line) reads a scenario: a TOML file with a [cannon] or [spring]\n"
     "section of flag = value lines, e.g. scenarios/cannon-drag-free.toml; flags on the command line override "
     "it.\n"
     "Exit codes: 0 success, 1 I/O failure, 2 usage or invalid input, 3 diverged, 4 unreachable target.";
@@ -29,43 +29,12 @@ int fail(int code, const std::string& what) {
     return code;
 }
 
-/// The --config file named on the command line, or "".
-std::string config_path(const CLI::App& app) {
-    const CLI::Option* opt = app.get_config_ptr();
-    return opt != nullptr && opt->count() > 0 ? opt->as<std::string>() : std::string();
-}
-
-/// CLI11 reports a key it could not place as "INI was not able to parse KEY"; say what is allowed.
-std::string config_error(const CLI::ConfigError& e, const CLI::App& app) {
-    const std::string prefix = "INI was not able to parse ";
-    const std::string what = e.what();
-    if (what.rfind(prefix, 0) != 0) {
-        return "--config: " + what;
+/// The deepest parsed subcommand: the command being run.
+CLI::App* leaf(CLI::App* app) {
+    for (CLI::App* sub : app->get_subcommands()) {
+        return leaf(sub);
     }
-    const std::string key = what.substr(prefix.size());
-    const bool text = std::all_of(key.begin(), key.end(), [](char c) {
-        const auto u = static_cast<unsigned char>(c);
-        return u >= 0x20 && u != 0x7f;
-    });
-    if (key.empty() || !text) {
-        return fmt::format(
-            "--config: '{}' is not a scenario file; allowed: TOML with one [cannon] or [spring] "
-            "section of flag = value lines",
-            config_path(app));
-    }
-    return fmt::format("--config: unknown key '{}' in '{}'; allowed: the long flags of the scene's section, "
-                       "e.g. [cannon] drag = 0 (see odesim cannon --help)",
-                       key, config_path(app));
-}
-
-/// True when a config file set any option of `sub`.
-bool has_values(const CLI::App& sub) {
-    for (const CLI::Option* opt : sub.get_options()) {
-        if (opt->count() > 0) {
-            return true;
-        }
-    }
-    return false;
+    return app;
 }
 
 } // namespace
@@ -73,30 +42,48 @@ bool has_values(const CLI::App& sub) {
 int main(int argc, char** argv) {
     using namespace odesim::cli;
     CLI::App app("odesim: fixed-step ODE integrators compared on a cannon and a spring", "odesim");
-    app.footer(footer_help);
     add_version_flag(app);
     app.require_subcommand(1);
-    app.set_config("--config", "",
-                   "read flags from a scenario file (TOML, one [cannon] or [spring] section); "
-                   "flags on the command line override it");
-    app.allow_config_extras(false);
+    std::string config_path;
+    app.add_option("--config", config_path, "read flags from a scenario file (TOML)");
 
     CannonOptions cannon;
     SpringOptions spring;
+    StudyOptions sweep;
+    StudyOptions order;
+    StudyOptions timing;
+    TimingOptions timing_flags;
+    StudyOptions stability;
+    RegionOptions region;
     CLI::App* cannon_app = setup_cannon(app, cannon);
     CLI::App* spring_app = setup_spring(app, spring);
+    CLI::App* sweep_app = setup_sweep(app, sweep);
+    CLI::App* order_app = setup_order(app, order);
+    CLI::App* timing_app = setup_timing(app, timing, timing_flags);
+    CLI::App* stability_app = setup_stability(app, stability, region);
     CLI::App* methods_app = setup_methods(app);
-    for (CLI::App* sub : {cannon_app, spring_app, methods_app}) {
-        sub->footer(footer_help);
-        sub->fallthrough(); // --config after the subcommand
+    // Every level: the footer, and --config passed up to the top from wherever it is written.
+    std::vector<CLI::App*> all{&app};
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        all[i]->footer(footer_help);
+        all[i]->fallthrough();
+        for (CLI::App* sub : all[i]->get_subcommands({})) {
+            all.push_back(sub);
+        }
+    }
+    for (CLI::App* study : {sweep_app, order_app, timing_app, stability_app}) {
+        study->require_subcommand(0, 1); // which scene: checked by the study, with a message naming it
     }
 
     const std::string first = argc > 1 ? argv[1] : "";
-    if (!first.empty() && first[0] != '-' && first != "cannon" && first != "spring" && first != "methods") {
+    const auto top = app.get_subcommands({});
+    const bool known =
+        std::any_of(top.begin(), top.end(), [&](const CLI::App* sub) { return sub->get_name() == first; });
+    if (!first.empty() && first[0] != '-' && !known) {
         return fail(exit_usage,
-                    fmt::format("'{}' is not a subcommand; allowed: cannon, spring, methods (see odesim "
-                                "--help)",
-                                argv[1]));
+                    fmt::format("'{}' is not a subcommand; allowed: cannon, spring, sweep, order, timing, "
+                                "stability, methods (see odesim --help)",
+                                first));
     }
     try {
         app.parse(argc, argv);
@@ -106,37 +93,47 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
-    } catch (const CLI::ConfigError& e) {
-        return fail(exit_usage, config_error(e, app));
-    } catch (const CLI::FileError&) {
-        return fail(exit_usage,
-                    fmt::format("--config: '{}' cannot be read; allowed: the path of a scenario file",
-                                config_path(app)));
     } catch (const CLI::ParseError& e) {
         return fail(exit_usage, std::string(e.what()) + " (see odesim --help)");
     }
 
-    for (const CLI::App* sub : {cannon_app, spring_app, methods_app}) {
-        if (!sub->parsed() && has_values(*sub)) {
-            return fail(exit_usage, fmt::format("--config: '{}' sets [{}] flags; allowed: a scenario of the "
-                                                "subcommand being run",
-                                                config_path(app), sub->get_name()));
-        }
-    }
-
     try {
+        CLI::App* command = leaf(&app);
+        if (!config_path.empty()) {
+            const std::string scene = command->get_name();
+            if (scene != "cannon" && scene != "spring") {
+                throw UsageError(
+                    fmt::format("--config: '{}' is a scene's scenario; allowed: with a cannon or "
+                                "spring command only",
+                                config_path));
+            }
+            apply_config(*command, scene, config_path);
+        }
         if (cannon_app->parsed()) {
             return run_cannon(cannon);
         }
         if (spring_app->parsed()) {
             return run_spring(spring);
         }
+        if (sweep_app->parsed()) {
+            return run_sweep(sweep);
+        }
+        if (order_app->parsed()) {
+            return run_order(order);
+        }
+        if (timing_app->parsed()) {
+            return run_timing(timing, timing_flags);
+        }
+        if (stability_app->parsed()) {
+            return run_stability(stability, region);
+        }
+        (void)methods_app;
         return run_methods();
     } catch (const UsageError& e) {
         return fail(exit_usage, e.what());
     } catch (const odesim::IoError& e) {
         return fail(exit_io, e.what());
     } catch (const std::exception& e) {
-        return fail(exit_io, e.what());
+        return fail(exit_io, std::string("internal error: ") + e.what());
     }
 }

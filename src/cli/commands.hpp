@@ -2,8 +2,8 @@
 #pragma once
 
 #include "cli/run_options.hpp"
-#include "scenes/cannon.hpp"
-#include "scenes/spring.hpp"
+#include "cli/scene_setup.hpp"
+#include "cli/study_options.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -18,20 +18,40 @@ std::string version_text();
 void add_version_flag(CLI::App& app);
 
 struct CannonOptions {
-    CannonParams params;
-    std::string target_xz; ///< "X,Z" in metres, empty: none
+    CannonFlags scene;
     RunOptions run;
 };
 CLI::App* setup_cannon(CLI::App& parent, CannonOptions& opt);
 int run_cannon(const CannonOptions& opt);
 
 struct SpringOptions {
-    SpringParams params;
-    double duration_s = 20.0;
+    SpringFlags scene;
     RunOptions run;
 };
 CLI::App* setup_spring(CLI::App& parent, SpringOptions& opt);
 int run_spring(const SpringOptions& opt);
+
+CLI::App* setup_sweep(CLI::App& parent, StudyOptions& opt);
+int run_sweep(const StudyOptions& opt);
+
+CLI::App* setup_order(CLI::App& parent, StudyOptions& opt);
+int run_order(const StudyOptions& opt);
+
+struct TimingOptions {
+    std::int64_t steps = 500;  ///< the seed's protocol: time for 500 steps
+    double min_time_ms = 20.0; ///< per (method, dt)
+};
+CLI::App* setup_timing(CLI::App& parent, StudyOptions& opt, TimingOptions& timing);
+int run_timing(const StudyOptions& opt, const TimingOptions& timing);
+
+struct RegionOptions {
+    std::string method; ///< empty: no region
+    std::string re = "-5:1:121";
+    std::string im = "-4:4:161";
+    std::string output_path = "-";
+};
+CLI::App* setup_stability(CLI::App& parent, StudyOptions& opt, RegionOptions& region);
+int run_stability(const StudyOptions& opt, const RegionOptions& region);
 
 CLI::App* setup_methods(CLI::App& parent);
 int run_methods();

@@ -10,13 +10,13 @@
 
 namespace odesim::cli {
 
-void check_step_count(double span_s, const std::string& what, const RunOptions& opt) {
-    const double steps = std::ceil(span_s / opt.dt_s);
-    if (steps > static_cast<double>(opt.max_steps)) {
+void check_step_count(double span_s, const std::string& what, double dt_s, std::int64_t max_steps) {
+    const double steps = std::ceil(span_s / dt_s);
+    if (steps > static_cast<double>(max_steps)) {
         throw UsageError(
             fmt::format("--dt: {} s needs {} steps for {}; allowed: at most --max-steps {} steps "
                         "(a longer step, or a larger --max-steps)",
-                        opt.dt_s, steps, what, opt.max_steps));
+                        dt_s, steps, what, max_steps));
     }
 }
 

@@ -28,8 +28,8 @@ struct RunOptions {
     std::int64_t max_steps = 1'000'000'000;
 };
 
-/// Throws UsageError when covering span_s (described as `what`) at --dt takes more than --max-steps steps.
-void check_step_count(double span_s, const std::string& what, const RunOptions& opt);
+/// Throws UsageError when covering span_s (described as `what`) at step dt_s takes more than max_steps steps.
+void check_step_count(double span_s, const std::string& what, double dt_s, std::int64_t max_steps);
 
 /// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --max-steps and --config to a scene
 /// subcommand, with their validators, and --version.

@@ -6,8 +6,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <string>
 
 namespace odesim::cli {
 
@@ -115,6 +117,191 @@ CLI::Validator point_xz() {
                 "{} is not a point; allowed: X,Z as two finite numbers in metres, e.g. 120,-35", shown(text));
         },
         "X,Z (m)");
+}
+
+namespace {
+/// Splits on `sep`, keeping empty fields (so "a,,b" and "a," are visibly malformed).
+std::vector<std::string_view> split(std::string_view text, char sep) {
+    std::vector<std::string_view> out;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t end = text.find(sep, start);
+        out.push_back(
+            text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+        if (end == std::string_view::npos) {
+            return out;
+        }
+        start = end + 1;
+    }
+}
+
+/// The list's problem, or "" when it is a list of distinct method names.
+std::string method_list_problem(std::string_view text) {
+    if (text == "all") {
+        return {};
+    }
+    const std::vector<std::string_view> names = split(text, ',');
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (!method_by_name(names[i])) {
+            return fmt::format("{} is not a method", shown(names[i]));
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            if (names[j] == names[i]) {
+                return fmt::format("{} is listed twice", shown(names[i]));
+            }
+        }
+    }
+    return {};
+}
+
+std::string dt_list_problem(std::string_view text) {
+    const std::vector<std::string_view> items = split(text, ',');
+    std::vector<double> seen;
+    for (std::string_view item : items) {
+        const std::optional<double> v = parse_finite(item);
+        if (!v || *v <= 0.0) {
+            return fmt::format("{} is not a finite step > 0", shown(item));
+        }
+        if (std::find(seen.begin(), seen.end(), *v) != seen.end()) {
+            return fmt::format("{} is listed twice", shown(item));
+        }
+        seen.push_back(*v);
+    }
+    return {};
+}
+
+/// LO:HI:N with finite LO < HI and a whole N; the problem, or "".
+struct Grid {
+    double lo = 0;
+    double hi = 0;
+    long long n = 0;
+};
+std::string grid_problem(std::string_view text, long long max_n, Grid* grid = nullptr) {
+    const std::vector<std::string_view> parts = split(text, ':');
+    if (parts.size() != 3) {
+        return "is not LO:HI:N";
+    }
+    const std::optional<double> lo = parse_finite(parts[0]);
+    const std::optional<double> hi = parse_finite(parts[1]);
+    long long n = 0;
+    const auto [end, ec] = std::from_chars(parts[2].data(), parts[2].data() + parts[2].size(), n);
+    if (!lo || !hi || ec != std::errc() || end != parts[2].data() + parts[2].size() || parts[2].empty()) {
+        return "is not LO:HI:N with two finite numbers and a whole number";
+    }
+    if (!(*lo < *hi)) {
+        return "needs LO < HI";
+    }
+    if (n < 2 || n > max_n) {
+        return fmt::format("needs N in [2, {}]", max_n);
+    }
+    if (grid != nullptr) {
+        *grid = {*lo, *hi, n};
+    }
+    return {};
+}
+
+std::string dt_range_problem(std::string_view text) {
+    Grid g;
+    const std::string problem = grid_problem(text, 10000, &g);
+    if (!problem.empty()) {
+        return problem;
+    }
+    return g.lo > 0.0 ? std::string() : std::string("needs 0 < LO");
+}
+} // namespace
+
+CLI::Validator method_list() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const std::string problem = method_list_problem(text);
+            return problem.empty() ? problem
+                                   : fmt::format("{}: {}; allowed: all, or distinct names from: {}",
+                                                 shown(text), problem, method_names());
+        },
+        "all|NAME,NAME,...");
+}
+
+std::vector<std::string> parse_method_list(std::string_view text) {
+    std::vector<std::string> out;
+    if (text == "all") {
+        for (const MethodInfo& m : method_infos) {
+            out.emplace_back(m.name);
+        }
+        return out;
+    }
+    for (std::string_view name : split(text, ',')) {
+        out.emplace_back(name);
+    }
+    return out;
+}
+
+CLI::Validator dt_list() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const std::string problem = dt_list_problem(text);
+            return problem.empty()
+                       ? problem
+                       : fmt::format("{}: {}; allowed: distinct finite steps > 0 (s), e.g. 0.01,0.05,0.1",
+                                     shown(text), problem);
+        },
+        "DT,DT,...");
+}
+
+std::vector<double> parse_dt_list(std::string_view text) {
+    std::vector<double> out;
+    for (std::string_view item : split(text, ',')) {
+        out.push_back(*parse_finite(item));
+    }
+    return out;
+}
+
+CLI::Validator dt_range() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const std::string problem = dt_range_problem(text);
+            return problem.empty()
+                       ? problem
+                       : fmt::format(
+                             "{} {}; allowed: LO:HI:N, N in [2, 10000] steps log-spaced from LO to HI, "
+                             "0 < LO < HI, e.g. 1e-4:0.1:13",
+                             shown(text), problem);
+        },
+        "LO:HI:N");
+}
+
+std::vector<double> parse_dt_range(std::string_view text) {
+    Grid g;
+    grid_problem(text, 10000, &g);
+    std::vector<double> out;
+    for (long long i = 0; i < g.n; ++i) {
+        // dt_i = LO·(HI/LO)^(i/(N-1)), ends exact
+        const double f = static_cast<double>(i) / static_cast<double>(g.n - 1);
+        out.push_back(i == 0 ? g.lo : i == g.n - 1 ? g.hi : g.lo * std::pow(g.hi / g.lo, f));
+    }
+    return out;
+}
+
+CLI::Validator linear_grid() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const std::string problem = grid_problem(text, 2000);
+            return problem.empty()
+                       ? problem
+                       : fmt::format("{} {}; allowed: LO:HI:N, N in [2, 2000] values from LO to HI, "
+                                     "e.g. -5:1:121",
+                                     shown(text), problem);
+        },
+        "LO:HI:N");
+}
+
+std::vector<double> parse_linear_grid(std::string_view text) {
+    Grid g;
+    grid_problem(text, 2000, &g);
+    std::vector<double> out;
+    for (long long i = 0; i < g.n; ++i) {
+        out.push_back(g.lo + (g.hi - g.lo) * static_cast<double>(i) / static_cast<double>(g.n - 1));
+    }
+    return out;
 }
 
 CLI::Validator summary_path() {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace odesim::cli {
 
@@ -40,6 +41,22 @@ CLI::Validator method_name();
 /// "X,Z": two finite numbers separated by a comma.
 CLI::Validator point_xz();
 std::optional<std::array<double, 2>> parse_point_xz(std::string_view text);
+
+/// "all", or a comma-separated list of distinct method names, in registry order when "all".
+CLI::Validator method_list();
+std::vector<std::string> parse_method_list(std::string_view text);
+
+/// A comma-separated list of distinct finite steps > 0 (s).
+CLI::Validator dt_list();
+std::vector<double> parse_dt_list(std::string_view text);
+
+/// "LO:HI:N": N >= 2 steps log-spaced from LO to HI, 0 < LO < HI, both finite.
+CLI::Validator dt_range();
+std::vector<double> parse_dt_range(std::string_view text);
+
+/// "LO:HI:N": N in [2, 2000] evenly spaced values from LO to HI, LO < HI, both finite (either sign).
+CLI::Validator linear_grid();
+std::vector<double> parse_linear_grid(std::string_view text);
 
 /// A path ending in .json or .csv.
 CLI::Validator summary_path();

@@ -13,6 +13,14 @@ struct NullObserver {
     void finish(std::int64_t /*n*/, double /*t_s*/, const St& /*s*/) {}
 };
 
+/// Keeps the final state only: timing runs read it so that the work cannot be optimised away.
+template <class St>
+struct FinalState {
+    St state;
+    void operator()(std::int64_t /*n*/, double /*t_s*/, const St& /*s*/) {}
+    void finish(std::int64_t /*n*/, double /*t_s*/, const St& s) { state = s; }
+};
+
 /// Calls both observers, the first first (a Comparison before the CSV that reads it).
 template <class A, class B>
 struct Tee {

@@ -97,6 +97,19 @@ std::string to_csv(const Summary& s) {
     return header + "\n" + row + "\n";
 }
 
+std::string to_csv_table(const std::vector<Summary>& rows) {
+    if (rows.empty()) {
+        return {};
+    }
+    std::string out = to_csv(rows.front());
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        const std::string one = to_csv(rows[i]);
+        assert(one.substr(0, one.find('\n')) == out.substr(0, out.find('\n')));
+        out += one.substr(one.find('\n') + 1);
+    }
+    return out;
+}
+
 std::string to_text(const Summary& s) {
     std::size_t width = 0;
     for (const auto& field : s.fields()) {

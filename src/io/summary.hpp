@@ -36,6 +36,9 @@ std::string to_csv(const Summary& s);
 /// Aligned "key  value" lines for people.
 std::string to_text(const Summary& s);
 
+/// Rows of the same keys as one tidy CSV table: the first row's keys are the header.
+std::string to_csv_table(const std::vector<Summary>& rows);
+
 /// The summary in the format the path's extension names (.json or .csv).
 std::string format_for_path(const Summary& s, std::string_view path);
 

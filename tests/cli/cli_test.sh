@@ -698,6 +698,152 @@ case_deterministic() {
 }
 
 # ---------------------------------------------------------------------------------------------------------
+# Studies: sweep, order, timing, stability
+
+SWEEP_COMMON="scene,method,dt_s,steps,rhs_evals,status,mean_rel_error_pct,max_abs_error_m,rms_error_m,final_error_m,ns_per_step,ns_per_sim_s"
+
+# check_table FILE HEADER ROWS: the exact header and the number of data rows; no NaN or Inf anywhere.
+check_table() {
+    py "$1" "$2" "$3" <<'PY'
+path, header, n = sys.argv[1], sys.argv[2], int(sys.argv[3])
+h, rows = read_csv(path)
+check(",".join(h) == header, f"header {','.join(h)!r}, expected {header!r}")
+check(len(rows) == n, f"{len(rows)} rows, expected {n}")
+for r in rows:
+    check(len(r) == len(h), f"row {r} has {len(r)} cells")
+    for cell in r:
+        check(cell.lower() not in ("nan", "-nan", "inf", "-inf"), f"non-finite cell in {r}")
+PY
+}
+
+case_sweep_cannon_columns() {
+    run sweep cannon --config "$SCENARIOS/cannon-drag-free.toml" --methods euler,midpoint,rk4 --dt 0.01,0.05,0.1
+    assert_rc 0
+    check_table "$OUT/stdout" "$SWEEP_COMMON,impact_error_m,mass_kg,powder_kg,force_per_kg_n,contact_time_s,azimuth_deg,elevation_deg,drag_kg_per_s,gravity_mps2" 9
+    # the seed's case: drag 0 in the parameter columns, every run landed, ns_per_sim_s = ns_per_step·steps/t_end
+    py "$OUT/stdout" <<'PY'
+h, rows = read_csv(sys.argv[1])
+col = {k: i for i, k in enumerate(h)}
+for r in rows:
+    check(r[col["drag_kg_per_s"]] == "0", "drag column")
+    check(r[col["status"]] == "landed", "status")
+    check(float(r[col["ns_per_step"]]) > 0, "ns_per_step")
+    check(float(r[col["ns_per_sim_s"]]) > float(r[col["ns_per_step"]]), "ns per simulated second exceeds ns per step for dt < 1 s")
+PY
+}
+
+case_sweep_spring_range() {
+    run sweep spring --methods all --dt-range 0.001:0.1:5
+    assert_rc 0
+    check_table "$OUT/stdout" "$SWEEP_COMMON,energy_error_rel,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s" 40
+    py "$OUT/stdout" <<'PY'
+h, rows = read_csv(sys.argv[1])
+col = {k: i for i, k in enumerate(h)}
+dts = sorted({float(r[col["dt_s"]]) for r in rows})
+check(len(dts) == 5 and close(dts[0], 0.001) and close(dts[-1], 0.1), f"dt values {dts}")
+ratios = [dts[i + 1] / dts[i] for i in range(4)]
+check(all(close(q, ratios[0], 1e-9) for q in ratios), f"not log-spaced: {ratios}")
+check(len({r[col["method"]] for r in rows}) == 8, "all eight methods")
+PY
+}
+
+# The order study recovers every method's declared order (max_abs norm) on both default scenes.
+check_order() {
+    run order "$1"
+    assert_rc 0
+    py "$OUT/stdout" "$1" <<'PY'
+h, rows = read_csv(sys.argv[1])
+check(",".join(h) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,note", f"header {h}")
+col = {k: i for i, k in enumerate(h)}
+traj = [r for r in rows if r[col["norm"]] == "max_abs"]
+check(len(traj) == 8, f"{len(traj)} max_abs rows")
+for r in traj:
+    est, dec = float(r[col["estimated_order"]]), int(r[col["declared_order"]])
+    check(abs(est - dec) <= 0.15, f"{r[col['method']]}: estimated {est}, declared {dec}")
+    check(float(r[col["dt_lo_s"]]) < float(r[col["dt_hi_s"]]), "range")
+    check(float(r[col["r2"]]) > 0.99, "r2")
+for r in rows:
+    # a refusal has no estimate and says why
+    check((r[col["estimated_order"]] == "") == (r[col["note"]] != ""), f"estimate and note: {r}")
+PY
+}
+case_order_cannon() { check_order cannon; }
+case_order_spring() { check_order spring; }
+
+case_order_refuses_exact_methods() {
+    # drag-free, RK4 is exact: only round-off is left, and the study says so instead of fitting it
+    run order cannon --drag 0 --methods rk4
+    assert_rc 0
+    assert_contains "$OUT/stdout" "rk4,max_abs,4,,,,,0,no asymptotic range"
+}
+
+case_timing_columns() {
+    run timing spring --methods euler,rk4 --steps 500 --dt 0.02,0.05,0.5 --min-time-ms 1
+    assert_rc 0
+    check_table "$OUT/stdout" "scene,method,dt_s,steps,rhs_evals_per_step,repeats,min_us,median_us,max_us,ns_per_step,status" 6
+    py "$OUT/stdout" <<'PY'
+h, rows = read_csv(sys.argv[1])
+col = {k: i for i, k in enumerate(h)}
+for r in rows:
+    check(r[col["steps"]] == "500", "500 steps")
+    lo, mid, hi = (float(r[col[k]]) for k in ("min_us", "median_us", "max_us"))
+    check(0 < lo <= mid <= hi, f"min <= median <= max: {r}")
+    check(int(r[col["repeats"]]) >= 10, "repeats")
+check({r[col["rhs_evals_per_step"]] for r in rows if r[col["method"]] == "rk4"} == {"4"}, "rk4 stages")
+PY
+}
+
+case_stability_spring() {
+    run stability spring --config "$SCENARIOS/spring-5kg.toml"
+    assert_rc 0
+    check_table "$OUT/stdout" "scene,method,theory,theory_dt_max_s,measured_dt_max_s,criterion,horizon_s,note" 8
+    py "$OUT/stdout" <<'PY'
+h, rows = read_csv(sys.argv[1])
+col = {k: i for i, k in enumerate(h)}
+by = {r[col["method"]]: r for r in rows}
+want = {"euler": "none", "midpoint": "none", "heun": "none", "rk4": "finite", "symplectic-euler": "finite",
+        "verlet": "finite", "backward-euler": "unconditional", "trapezoid": "unconditional"}
+for m, kind in want.items():
+    check(by[m][col["theory"]] == kind, f"{m}: theory {by[m][col['theory']]}, expected {kind}")
+    check((by[m][col["theory_dt_max_s"]] != "") == (kind == "finite"), f"{m}: theory_dt_max_s only when finite")
+    check(by[m][col["criterion"]] != "" and float(by[m][col["horizon_s"]]) > 0, f"{m}: criterion and horizon")
+w = math.sqrt(15 / 5)
+check(close(float(by["rk4"][col["theory_dt_max_s"]]), 2 * math.sqrt(2) / w, 1e-9), "rk4: 2*sqrt(2)/omega")
+for m in ("rk4", "symplectic-euler", "verlet"):
+    t, s = float(by[m][col["theory_dt_max_s"]]), float(by[m][col["measured_dt_max_s"]])
+    check(t * (1 - 1e-3) <= s <= t * 1.02, f"{m}: measured {s} vs theory {t}")
+PY
+}
+
+case_stability_region() {
+    run stability --region rk4 --re -3:1:5 --im -3:3:7
+    assert_rc 0
+    check_table "$OUT/stdout" "method,re,im,abs_r" 35
+    py "$OUT/stdout" <<'PY'
+h, rows = read_csv(sys.argv[1])
+at = {(float(r[1]), float(r[2])): float(r[3]) for r in rows}
+check(at[(0.0, 0.0)] == 1.0, "|R(0)| = 1")
+check(close(at[(-1.0, 0.0)], 0.375, 1e-12), "|R(-1)| = 1 - 1 + 1/2 - 1/6 + 1/24")
+PY
+}
+
+case_bad_methods_duplicated() { expect_usage_error --methods rk4,rk4 -- sweep cannon --methods rk4,rk4 -o out.csv; }
+case_bad_methods_unknown() { expect_usage_error --methods rk5 -- order spring --methods euler,rk5 -o out.csv; }
+case_bad_methods_empty() { expect_usage_error --methods "''" -- sweep spring --methods "" -o out.csv; }
+case_bad_dt_list_empty_item() { expect_usage_error --dt 0.1,,0.2 -- sweep cannon --dt 0.1,,0.2 -o out.csv; }
+case_bad_dt_list_duplicated() { expect_usage_error --dt "twice" -- timing spring --dt 0.1,0.1 -o out.csv; }
+case_bad_dt_list_negative() { expect_usage_error --dt -0.1 -- sweep spring --dt 0.1,-0.1 -o out.csv; }
+case_bad_dt_range_reversed() { expect_usage_error --dt-range 0.1:0.01:5 "LO < HI" -- sweep cannon --dt-range 0.1:0.01:5 -o out.csv; }
+case_bad_dt_range_malformed() { expect_usage_error --dt-range 0.01:0.1 -- order cannon --dt-range 0.01:0.1 -o out.csv; }
+case_bad_dt_range_zero_lo() { expect_usage_error --dt-range 0:0.1:4 -- sweep spring --dt-range 0:0.1:4 -o out.csv; }
+case_bad_dt_and_dt_range() { expect_usage_error --dt -- sweep spring --dt 0.1 --dt-range 0.01:0.1:3 -o out.csv; }
+case_bad_region_partitioned() { expect_usage_error --region verlet -- stability --region verlet -o out.csv; }
+case_bad_region_grid() { expect_usage_error --re 1:-1:5 -- stability --region rk4 --re 1:-1:5 -o out.csv; }
+case_bad_stability_nothing() { expect_usage_error stability -- stability; }
+case_bad_study_without_scene() { expect_usage_error -- sweep --methods all; }
+case_bad_study_dt_longer_than_duration() { expect_usage_error --dt 30 -- sweep spring --dt 0.1,30 -o out.csv; }
+
+# ---------------------------------------------------------------------------------------------------------
 # Main
 
 if [[ "${1:-}" == "--list" ]]; then

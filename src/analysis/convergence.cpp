@@ -1,0 +1,80 @@
+// Convergence order over the asymptotic range.
+#include "analysis/convergence.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+namespace odesim {
+
+OrderEstimate estimate_order(std::span<const double> dt_s, std::span<const double> error, double floor,
+                             double ceiling) {
+    assert(dt_s.size() == error.size());
+    std::vector<std::size_t> idx(dt_s.size());
+    std::iota(idx.begin(), idx.end(), std::size_t{0});
+    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return dt_s[a] < dt_s[b]; });
+    auto usable = [&](std::size_t i) {
+        return std::isfinite(error[i]) && error[i] > floor && error[i] < ceiling;
+    };
+    auto local_slope = [&](std::size_t a, std::size_t b) {
+        return std::log(error[b] / error[a]) / std::log(dt_s[b] / dt_s[a]);
+    };
+
+    // Longest window [first, last] of sorted positions: all usable, local slopes within 0.3 of each other.
+    std::size_t best_first = 0;
+    std::size_t best_len = 0;
+    for (std::size_t first = 0; first < idx.size(); ++first) {
+        if (!usable(idx[first])) {
+            continue;
+        }
+        double lo = INFINITY;
+        double hi = -INFINITY;
+        std::size_t last = first;
+        while (last + 1 < idx.size() && usable(idx[last + 1])) {
+            const double s = local_slope(idx[last], idx[last + 1]);
+            if (std::max(hi, s) - std::min(lo, s) > 0.3) {
+                break;
+            }
+            lo = std::min(lo, s);
+            hi = std::max(hi, s);
+            ++last;
+        }
+        const std::size_t len = last - first + 1;
+        if (len > best_len) { // strict: the earliest (smallest-step) window wins ties
+            best_len = len;
+            best_first = first;
+        }
+    }
+
+    OrderEstimate est;
+    if (best_len < 3) {
+        const auto n_usable = std::count_if(idx.begin(), idx.end(), usable);
+        est.note = n_usable < 3 ? "no asymptotic range: fewer than 3 errors between round-off and saturation"
+                                : "no asymptotic range: the local slopes never agree over 3 steps";
+        return est;
+    }
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+    for (std::size_t k = best_first; k < best_first + best_len; ++k) {
+        const double x = std::log(dt_s[idx[k]]);
+        const double y = std::log(error[idx[k]]);
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+        syy += y * y;
+    }
+    const double n = static_cast<double>(best_len);
+    const double cov = n * sxy - sx * sy;
+    const double var_x = n * sxx - sx * sx;
+    const double var_y = n * syy - sy * sy;
+    est.order = cov / var_x;
+    est.r2 = var_y > 0 ? cov * cov / (var_x * var_y) : 1.0;
+    est.dt_lo_s = dt_s[idx[best_first]];
+    est.dt_hi_s = dt_s[idx[best_first + best_len - 1]];
+    est.points = static_cast<int>(best_len);
+    return est;
+}
+
+} // namespace odesim

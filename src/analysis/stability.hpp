@@ -1,0 +1,167 @@
+// Linear stability: the largest stable step from theory (the method's stability function on the scene's
+// eigenvalues) and from measurement (the largest step whose simulated run stays bounded).
+#pragma once
+
+#include "analysis/comparison.hpp"
+#include "core/integrate.hpp"
+#include "methods/method.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <vector>
+
+namespace odesim {
+
+enum class StabilityKind { finite, unconditional, none };
+
+constexpr const char* to_string(StabilityKind k) {
+    return k == StabilityKind::finite          ? "finite"
+           : k == StabilityKind::unconditional ? "unconditional"
+                                               : "none";
+}
+
+/// Eigenvalues λ (1/s) of the scene's first-order system y' = J·y + c, y = (x, v), J = [[0, I], [Ax, Av]].
+template <int D>
+std::vector<std::complex<double>> eigenvalues(const Linearisation<D>& lin) {
+    Eigen::Matrix<double, 2 * D, 2 * D> j = Eigen::Matrix<double, 2 * D, 2 * D>::Zero();
+    j.template topRightCorner<D, D>() = Mat<D>::Identity();
+    j.template bottomLeftCorner<D, D>() = lin.dadx;
+    j.template bottomRightCorner<D, D>() = lin.dadv;
+    const auto values = j.eigenvalues();
+    return {values.data(), values.data() + values.size()};
+}
+
+/// The characteristic time of a scene (s): 1/max|λ|, or `fallback_s` when every λ is 0.
+template <int D>
+double characteristic_time_s(const Linearisation<D>& lin, double fallback_s) {
+    double largest = 0.0;
+    for (std::complex<double> l : eigenvalues(lin)) {
+        largest = std::max(largest, std::abs(l));
+    }
+    return largest > 0.0 ? 1.0 / largest : fallback_s;
+}
+
+/// Spectral radius of method M's step map on the scene's homogeneous linear part at step h:
+/// max |R(h·λ)| for Runge–Kutta methods; for the partitioned methods the radius of their amplification
+/// matrix on x'' = -ω²·x - γ·x' (both scenes are isotropic: Ax = -ω²·I, Av = -γ·I).
+template <Method M, int D>
+double amplification_radius(const Linearisation<D>& lin, double h) {
+    if constexpr (HasStabilityFunction<M>) {
+        double r = 0.0;
+        for (std::complex<double> l : eigenvalues(lin)) {
+            r = std::max(r, std::abs(M::stability(h * l)));
+        }
+        return r;
+    } else {
+        const double omega2 = -lin.dadx(0, 0);
+        const double gamma = -lin.dadv(0, 0);
+        return M::stability_matrix(h, omega2, gamma).eigenvalues().cwiseAbs().maxCoeff();
+    }
+}
+
+struct StabilityTheory {
+    StabilityKind kind = StabilityKind::finite;
+    double dt_max_s = 0.0; ///< when finite
+};
+
+/// The largest dt with spectral radius ≤ 1 (+1e-10 for round-off on marginal eigenvalues: λ = 0, or
+/// a symplectic method's unit circle). `none` when a nonzero eigenvalue on the imaginary axis grows at
+/// every small step (|R(iy)|² - 1 > 0 as y → 0, judged where its leading term dominates, y = 0.05);
+/// `unconditional` when no step up to 10⁸·τ is unstable. τ is the characteristic time.
+template <Method M, int D>
+StabilityTheory theory_limit(const Linearisation<D>& lin, double tau_s) {
+    constexpr double tol = 1e-10;
+    if constexpr (HasStabilityFunction<M>) {
+        for (std::complex<double> l : eigenvalues(lin)) {
+            if (std::abs(l) > 0.0 && std::abs(l.real()) <= 1e-12 * std::abs(l)) {
+                const double g = std::norm(M::stability({0.0, 0.05})) - 1.0;
+                if (g > 1e-12) {
+                    return {StabilityKind::none, 0.0};
+                }
+            }
+        }
+    }
+    auto stable = [&](double h) { return amplification_radius<M>(lin, h) <= 1.0 + tol; };
+    double lo = 1e-6 * tau_s;
+    if (!stable(lo)) {
+        return {StabilityKind::none, 0.0};
+    }
+    double hi = lo;
+    while (stable(hi)) {
+        lo = hi;
+        hi *= 1.1;
+        if (hi > 1e8 * tau_s) {
+            return {StabilityKind::unconditional, 0.0};
+        }
+    }
+    while (hi - lo > 1e-13 * hi) {
+        const double mid = 0.5 * (lo + hi);
+        (stable(mid) ? lo : hi) = mid;
+    }
+    return {StabilityKind::finite, lo};
+}
+
+/// Is a run bounded: the largest error against the closed form stays within `factor` times the largest
+/// |p(t_n)| of the exact solution over the run (at least 1 m).
+template <Scene S>
+struct BoundedRun {
+    const S& scene;
+    double factor;
+    double max_error_m = 0.0;
+    double max_exact_m = 0.0;
+    void operator()(std::int64_t /*n*/, double t_s, const typename S::StateType& s) {
+        const typename S::StateType e = scene.exact(t_s);
+        max_error_m = std::max(max_error_m, (s.x - e.x).norm());
+        max_exact_m = std::max(max_exact_m, e.x.norm());
+    }
+    void finish(std::int64_t, double, const typename S::StateType&) {}
+    bool bounded() const { return max_error_m <= factor * std::max(max_exact_m, 1.0); }
+};
+
+/// How a measurement judges a run.
+struct StabilityCriterion {
+    std::int64_t horizon_steps = 20000; ///< every run takes this many steps (past the ground for a flight)
+    double error_factor = 100.0;        ///< bounded: error ≤ factor·max|p(t_n)|
+};
+
+struct StabilityMeasurement {
+    double dt_max_s = 0.0;
+    bool capped = false; ///< bounded at every step tried, up to dt_max_s
+};
+
+/// The largest dt whose run of `horizon_steps` steps stays bounded: steps double from 10⁻³·τ until a run
+/// is not bounded (or 10⁴·τ is reached: capped), then bisection to 0.1 %; the result is the largest
+/// bounded step found, so it lies at most 0.1 % below the boundary.
+template <Method M, Scene S>
+StabilityMeasurement measured_limit(const S& scene, double tau_s, const StabilityCriterion& c) {
+    auto bounded = [&](double h) {
+        Horizon horizon;
+        horizon.t_end_s = static_cast<double>(c.horizon_steps) * h;
+        horizon.max_steps = c.horizon_steps;
+        BoundedRun<S> check{scene, c.error_factor};
+        const Outcome out = integrate<M>(scene, h, horizon, NoEvent{}, check);
+        return out.status != Status::diverged && check.bounded();
+    };
+    double lo = 1e-3 * tau_s;
+    if (!bounded(lo)) {
+        return {lo, false};
+    }
+    double hi = lo;
+    while (bounded(hi)) {
+        lo = hi;
+        hi *= 2.0;
+        if (hi > 1e4 * tau_s) {
+            return {lo, true};
+        }
+    }
+    while (hi - lo > 1e-3 * lo) {
+        const double mid = 0.5 * (lo + hi);
+        (bounded(mid) ? lo : hi) = mid;
+    }
+    return {lo, false};
+}
+
+} // namespace odesim

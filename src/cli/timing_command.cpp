@@ -1,0 +1,99 @@
+// `odesim timing cannon|spring`: the seed report's efficiency protocol — the time N steps take, for every
+// method and step — with the spread over repeats.
+#include "cli/commands.hpp"
+#include "cli/measure.hpp"
+#include "cli/study_options.hpp"
+#include "cli/validators.hpp"
+#include "methods/registry.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+namespace odesim::cli {
+
+namespace {
+
+/// The seed report's efficiency steps.
+const std::vector<double> seed_steps{0.02, 0.05, 0.5};
+
+template <class Setup>
+int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps, double min_time_s) {
+    using S = typename Setup::SceneType;
+    const std::vector<double> steps = opt.steps(seed_steps);
+    std::vector<Summary> rows;
+    for (const std::string& name : opt.method_names()) {
+        std::visit(
+            [&]<Method M>(M) {
+                for (double dt : steps) {
+                    // Exactly n_steps steps, through the ground for a flight; only a non-finite state stops
+                    // it.
+                    Horizon horizon;
+                    horizon.t_end_s = static_cast<double>(n_steps) * dt;
+                    horizon.max_steps = n_steps;
+                    horizon.divergence_limit = std::numeric_limits<double>::infinity();
+                    auto once = [&] {
+                        FinalState<typename S::StateType> last;
+                        const Outcome out = integrate<M>(setup.scene, dt, horizon, NoEvent{}, last);
+                        timing_sink = last.state.x(0);
+                        return out;
+                    };
+                    for (int i = 0; i < 3; ++i) {
+                        once(); // warm-up
+                    }
+                    using clock = std::chrono::steady_clock;
+                    std::vector<double> us;
+                    double total_s = 0.0;
+                    Outcome out;
+                    while (total_s < min_time_s || us.size() < 10) {
+                        const auto start = clock::now();
+                        out = once();
+                        const double s = std::chrono::duration<double>(clock::now() - start).count();
+                        total_s += s;
+                        us.push_back(s * 1e6);
+                    }
+                    std::sort(us.begin(), us.end());
+                    const double median_us = us[us.size() / 2];
+                    Summary row;
+                    row.add("scene", std::string(Setup::name));
+                    row.add("method", std::string(M::name));
+                    row.add("dt_s", dt);
+                    row.add("steps", out.steps);
+                    row.add("rhs_evals_per_step", std::int64_t{M::stages});
+                    row.add("repeats", static_cast<std::int64_t>(us.size()));
+                    row.add("min_us", us.front());
+                    row.add("median_us", median_us);
+                    row.add("max_us", us.back());
+                    row.add("ns_per_step",
+                            out.steps > 0 ? median_us * 1e3 / static_cast<double>(out.steps) : 0.0);
+                    row.add("status", out.status == Status::diverged ? "diverged" : "completed");
+                    rows.push_back(std::move(row));
+                }
+            },
+            *method_by_name(name));
+    }
+    write_table(rows, opt.output_path);
+    return exit_ok;
+}
+
+} // namespace
+
+CLI::App* setup_timing(CLI::App& parent, StudyOptions& opt, TimingOptions& timing) {
+    return add_study(parent, "timing", "time for N steps of each method", opt, {}, [&](CLI::App& app) {
+        app.add_option("--steps", timing.steps, "steps per timed run")
+            ->check(integer_at_least(1))
+            ->capture_default_str();
+        app.add_option("--min-time-ms", timing.min_time_ms,
+                       "measure each (method, dt) for at least this long")
+            ->check(number_in(positive))
+            ->capture_default_str();
+    });
+}
+
+int run_timing(const StudyOptions& opt, const TimingOptions& timing) {
+    return with_scene(opt, "timing", [&](const auto& setup) {
+        return run_timing(setup, opt, timing.steps, timing.min_time_ms * 1e-3);
+    });
+}
+
+} // namespace odesim::cli

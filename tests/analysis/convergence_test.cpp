@@ -1,0 +1,79 @@
+// Convergence order estimation: the fit over the asymptotic range, and a refusal without one.
+#include "analysis/convergence.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace odesim {
+namespace {
+
+std::vector<double> halvings(double hi, int n) {
+    std::vector<double> dt;
+    for (int i = 0; i < n; ++i) {
+        dt.push_back(hi / std::pow(2.0, i));
+    }
+    return dt;
+}
+
+TEST(EstimateOrder, RecoversAPowerLaw) {
+    const std::vector<double> dt = halvings(0.1, 8);
+    std::vector<double> err;
+    for (double h : dt) {
+        err.push_back(3.0 * std::pow(h, 2.0));
+    }
+    const OrderEstimate e = estimate_order(dt, err, 1e-15, 1.0);
+    ASSERT_TRUE(e.order.has_value());
+    EXPECT_NEAR(*e.order, 2.0, 1e-12);
+    EXPECT_NEAR(e.r2, 1.0, 1e-12);
+    EXPECT_EQ(e.points, 8);
+    EXPECT_EQ(e.dt_lo_s, dt.back());
+    EXPECT_EQ(e.dt_hi_s, dt.front());
+}
+
+TEST(EstimateOrder, LeavesOutRoundOffAndSaturation) {
+    // saturated at large dt, a round-off plateau at small dt, fourth order between
+    const std::vector<double> dt = halvings(1.0, 14);
+    std::vector<double> err;
+    for (double h : dt) {
+        err.push_back(std::min(0.5, std::max(1e-13, 0.2 * std::pow(h, 4.0))));
+    }
+    const OrderEstimate e = estimate_order(dt, err, 1e-12, 0.1);
+    ASSERT_TRUE(e.order.has_value());
+    EXPECT_NEAR(*e.order, 4.0, 1e-9);
+    EXPECT_GT(e.dt_lo_s, 1e-3); // the plateau is not in the fit
+    EXPECT_LT(e.dt_hi_s, 1.0);  // nor the saturated step
+}
+
+TEST(EstimateOrder, LeavesOutDivergedRuns) {
+    std::vector<double> dt = halvings(0.1, 6);
+    std::vector<double> err;
+    for (double h : dt) {
+        err.push_back(h);
+    }
+    err[0] = std::numeric_limits<double>::quiet_NaN();
+    const OrderEstimate e = estimate_order(dt, err, 1e-15, 1.0);
+    ASSERT_TRUE(e.order.has_value());
+    EXPECT_NEAR(*e.order, 1.0, 1e-12);
+    EXPECT_EQ(e.points, 5);
+}
+
+TEST(EstimateOrder, RefusesWithoutAnAsymptoticRange) {
+    const std::vector<double> dt = halvings(0.1, 6);
+    const std::vector<double> roundoff(dt.size(), 1e-14); // an exact method: every error is round-off
+    const OrderEstimate flat = estimate_order(dt, roundoff, 1e-12, 1.0);
+    EXPECT_FALSE(flat.order.has_value());
+    EXPECT_NE(flat.note.find("no asymptotic range"), std::string::npos);
+
+    std::vector<double> zigzag; // errors that never settle on a slope
+    for (std::size_t i = 0; i < dt.size(); ++i) {
+        zigzag.push_back(i % 2 == 0 ? 1e-3 : 1e-6);
+    }
+    const OrderEstimate noisy = estimate_order(dt, zigzag, 1e-12, 1.0);
+    EXPECT_FALSE(noisy.order.has_value());
+}
+
+} // namespace
+} // namespace odesim
