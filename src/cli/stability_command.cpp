@@ -68,18 +68,7 @@ CLI::App* setup_stability(CLI::App& parent, StudyOptions& opt, RegionOptions& re
             ->capture_default_str();
     }
     app->add_option("--region", region.method, "print |R(z)| on a grid for this Runge-Kutta method")
-        ->check(CLI::Validator(
-            [](std::string& text) -> std::string {
-                const std::optional<AnyMethod> m = method_by_name(text);
-                const bool has_r = m && std::visit([]<Method M>(M) { return HasStabilityFunction<M>; }, *m);
-                return has_r ? std::string()
-                             : fmt::format(
-                                   "'{}' has no stability function R(z); allowed: euler, midpoint, heun, "
-                                   "rk4, backward-euler, trapezoid (symplectic-euler and verlet are "
-                                   "partitioned: their stability is a 2x2 matrix)",
-                                   text);
-            },
-            "METHOD"));
+        ->check(method_with_stability_function());
     app->add_option("--re", region.re, "real axis of the grid, LO:HI:N")
         ->check(linear_grid())
         ->capture_default_str();

@@ -1,4 +1,4 @@
-// Flag validators.
+// Flag validators: each finds the problem with a flag's text, and says what is allowed.
 #include "cli/validators.hpp"
 
 #include "io/summary.hpp"
@@ -9,11 +9,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <string>
 
 namespace odesim::cli {
 
 namespace {
+
 /// Keep messages on one line whatever the user typed.
 std::string shown(std::string_view text) {
     std::string out = "'";
@@ -22,6 +24,75 @@ std::string shown(std::string_view text) {
     }
     return out + "'";
 }
+
+/// A validator from a function that returns the text's problem ("" when there is none): the message is
+/// "'TEXT' <problem>; allowed: <allowed>", which CLI11 prefixes with the flag's name.
+CLI::Validator checked(std::function<std::string(std::string_view)> problem, std::string allowed,
+                       std::string description) {
+    return CLI::Validator(
+        [problem = std::move(problem), allowed = std::move(allowed)](std::string& text) -> std::string {
+            const std::string p = problem(text);
+            return p.empty() ? p : fmt::format("{} {}; allowed: {}", shown(text), p, allowed);
+        },
+        std::move(description));
+}
+
+/// Splits on `sep`, keeping empty fields (so "a,,b" and "a," are visibly malformed).
+std::vector<std::string_view> split(std::string_view text, char sep) {
+    std::vector<std::string_view> out;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t end = text.find(sep, start);
+        out.push_back(
+            text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+        if (end == std::string_view::npos) {
+            return out;
+        }
+        start = end + 1;
+    }
+}
+
+std::optional<long long> parse_whole(std::string_view text) {
+    long long value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size()) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+/// LO:HI:N with finite LO < HI and a whole N in [2, max_n].
+struct Grid {
+    double lo = 0;
+    double hi = 0;
+    long long n = 0;
+};
+std::string grid_problem(std::string_view text, long long max_n, Grid* grid = nullptr) {
+    const std::vector<std::string_view> parts = split(text, ':');
+    if (parts.size() != 3) {
+        return "is not LO:HI:N";
+    }
+    const std::optional<double> lo = parse_finite(parts[0]);
+    const std::optional<double> hi = parse_finite(parts[1]);
+    const std::optional<long long> n = parse_whole(parts[2]);
+    if (!lo || !hi || !n) {
+        return "is not LO:HI:N with two finite numbers and a whole number";
+    }
+    if (!(*lo < *hi)) {
+        return "needs LO < HI";
+    }
+    if (*n < 2 || *n > max_n) {
+        return fmt::format("needs N in [2, {}]", max_n);
+    }
+    if (grid != nullptr) {
+        *grid = {*lo, *hi, *n};
+    }
+    return {};
+}
+
+constexpr long long max_dt_range = 10000;
+constexpr long long max_linear_grid = 2000;
+
 } // namespace
 
 std::string describe(const Interval& allowed) {
@@ -53,54 +124,56 @@ std::optional<double> parse_finite(std::string_view text) {
 }
 
 CLI::Validator number_in(Interval allowed) {
-    return CLI::Validator(
-        [allowed](std::string& text) -> std::string {
+    return checked(
+        [allowed](std::string_view text) -> std::string {
             const std::optional<double> v = parse_finite(text);
-            const bool inside = v &&
-                                (!allowed.lo || (allowed.lo_open ? *v > *allowed.lo : *v >= *allowed.lo)) &&
-                                (!allowed.hi || (allowed.hi_open ? *v < *allowed.hi : *v <= *allowed.hi));
-            if (inside) {
-                return {};
+            if (!v) {
+                return "is not a finite number";
             }
-            return fmt::format("{} is {}; allowed: {}", shown(text),
-                               v ? "out of range" : "not a finite number", describe(allowed));
+            const bool inside = (!allowed.lo || (allowed.lo_open ? *v > *allowed.lo : *v >= *allowed.lo)) &&
+                                (!allowed.hi || (allowed.hi_open ? *v < *allowed.hi : *v <= *allowed.hi));
+            return inside ? "" : "is out of range";
         },
-        describe(allowed));
+        describe(allowed), describe(allowed));
 }
 
 CLI::Validator integer_at_least(long long min) {
-    return CLI::Validator(
-        [min](std::string& text) -> std::string {
-            long long value = 0;
-            const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-            const bool whole = !text.empty() && ec == std::errc() && end == text.data() + text.size();
-            if (whole && value >= min) {
-                return {};
-            }
-            return fmt::format("{} is {}; allowed: a whole number >= {}", shown(text),
-                               whole ? "out of range" : "not a whole number", min);
+    return checked(
+        [min](std::string_view text) -> std::string {
+            const std::optional<long long> v = parse_whole(text);
+            return !v ? "is not a whole number" : *v < min ? "is out of range" : "";
         },
-        fmt::format("a whole number >= {}", min));
+        fmt::format("a whole number >= {}", min), fmt::format("a whole number >= {}", min));
 }
 
 CLI::Validator method_name() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            if (method_by_name(text)) {
-                return {};
+    return checked(
+        [](std::string_view text) -> std::string { return method_by_name(text) ? "" : "is not a method"; },
+        method_names(), "one of: " + method_names());
+}
+
+CLI::Validator method_with_stability_function() {
+    return checked(
+        [](std::string_view text) -> std::string {
+            const std::optional<AnyMethod> m = method_by_name(text);
+            if (!m) {
+                return "is not a method";
             }
-            return fmt::format("{} is not a method; allowed: {}", shown(text), method_names());
+            const bool has_r = std::visit([]<Method M>(M) { return HasStabilityFunction<M>; }, *m);
+            return has_r ? ""
+                         : "has no stability function R(z) (a partitioned method: its stability is a 2x2 "
+                           "matrix)";
         },
-        "one of: " + method_names());
+        "euler, midpoint, heun, rk4, backward-euler, trapezoid", "METHOD");
 }
 
 std::optional<std::array<double, 2>> parse_point_xz(std::string_view text) {
-    const std::size_t comma = text.find(',');
-    if (comma == std::string_view::npos) {
+    const std::vector<std::string_view> parts = split(text, ',');
+    if (parts.size() != 2) {
         return std::nullopt;
     }
-    const std::optional<double> x = parse_finite(text.substr(0, comma));
-    const std::optional<double> z = parse_finite(text.substr(comma + 1));
+    const std::optional<double> x = parse_finite(parts[0]);
+    const std::optional<double> z = parse_finite(parts[1]);
     if (!x || !z) {
         return std::nullopt;
     }
@@ -108,117 +181,30 @@ std::optional<std::array<double, 2>> parse_point_xz(std::string_view text) {
 }
 
 CLI::Validator point_xz() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            if (parse_point_xz(text)) {
-                return {};
-            }
-            return fmt::format(
-                "{} is not a point; allowed: X,Z as two finite numbers in metres, e.g. 120,-35", shown(text));
-        },
-        "X,Z (m)");
+    return checked(
+        [](std::string_view text) -> std::string { return parse_point_xz(text) ? "" : "is not a point"; },
+        "X,Z as two finite numbers in metres, e.g. 120,-35", "X,Z (m)");
 }
-
-namespace {
-/// Splits on `sep`, keeping empty fields (so "a,,b" and "a," are visibly malformed).
-std::vector<std::string_view> split(std::string_view text, char sep) {
-    std::vector<std::string_view> out;
-    std::size_t start = 0;
-    for (;;) {
-        const std::size_t end = text.find(sep, start);
-        out.push_back(
-            text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
-        if (end == std::string_view::npos) {
-            return out;
-        }
-        start = end + 1;
-    }
-}
-
-/// The list's problem, or "" when it is a list of distinct method names.
-std::string method_list_problem(std::string_view text) {
-    if (text == "all") {
-        return {};
-    }
-    const std::vector<std::string_view> names = split(text, ',');
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        if (!method_by_name(names[i])) {
-            return fmt::format("{} is not a method", shown(names[i]));
-        }
-        for (std::size_t j = 0; j < i; ++j) {
-            if (names[j] == names[i]) {
-                return fmt::format("{} is listed twice", shown(names[i]));
-            }
-        }
-    }
-    return {};
-}
-
-std::string dt_list_problem(std::string_view text) {
-    const std::vector<std::string_view> items = split(text, ',');
-    std::vector<double> seen;
-    for (std::string_view item : items) {
-        const std::optional<double> v = parse_finite(item);
-        if (!v || *v <= 0.0) {
-            return fmt::format("{} is not a finite step > 0", shown(item));
-        }
-        if (std::find(seen.begin(), seen.end(), *v) != seen.end()) {
-            return fmt::format("{} is listed twice", shown(item));
-        }
-        seen.push_back(*v);
-    }
-    return {};
-}
-
-/// LO:HI:N with finite LO < HI and a whole N; the problem, or "".
-struct Grid {
-    double lo = 0;
-    double hi = 0;
-    long long n = 0;
-};
-std::string grid_problem(std::string_view text, long long max_n, Grid* grid = nullptr) {
-    const std::vector<std::string_view> parts = split(text, ':');
-    if (parts.size() != 3) {
-        return "is not LO:HI:N";
-    }
-    const std::optional<double> lo = parse_finite(parts[0]);
-    const std::optional<double> hi = parse_finite(parts[1]);
-    long long n = 0;
-    const auto [end, ec] = std::from_chars(parts[2].data(), parts[2].data() + parts[2].size(), n);
-    if (!lo || !hi || ec != std::errc() || end != parts[2].data() + parts[2].size() || parts[2].empty()) {
-        return "is not LO:HI:N with two finite numbers and a whole number";
-    }
-    if (!(*lo < *hi)) {
-        return "needs LO < HI";
-    }
-    if (n < 2 || n > max_n) {
-        return fmt::format("needs N in [2, {}]", max_n);
-    }
-    if (grid != nullptr) {
-        *grid = {*lo, *hi, n};
-    }
-    return {};
-}
-
-std::string dt_range_problem(std::string_view text) {
-    Grid g;
-    const std::string problem = grid_problem(text, 10000, &g);
-    if (!problem.empty()) {
-        return problem;
-    }
-    return g.lo > 0.0 ? std::string() : std::string("needs 0 < LO");
-}
-} // namespace
 
 CLI::Validator method_list() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            const std::string problem = method_list_problem(text);
-            return problem.empty() ? problem
-                                   : fmt::format("{}: {}; allowed: all, or distinct names from: {}",
-                                                 shown(text), problem, method_names());
+    return checked(
+        [](std::string_view text) -> std::string {
+            if (text == "all") {
+                return {};
+            }
+            const std::vector<std::string_view> names = split(text, ',');
+            for (std::size_t i = 0; i < names.size(); ++i) {
+                if (!method_by_name(names[i])) {
+                    return fmt::format("names {}, which is not a method", shown(names[i]));
+                }
+                if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), names[i]) !=
+                    names.begin() + static_cast<std::ptrdiff_t>(i)) {
+                    return fmt::format("names {} twice", shown(names[i]));
+                }
+            }
+            return {};
         },
-        "all|NAME,NAME,...");
+        "all, or distinct names from: " + method_names(), "all|NAME,NAME,...");
 }
 
 std::vector<std::string> parse_method_list(std::string_view text) {
@@ -236,15 +222,22 @@ std::vector<std::string> parse_method_list(std::string_view text) {
 }
 
 CLI::Validator dt_list() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            const std::string problem = dt_list_problem(text);
-            return problem.empty()
-                       ? problem
-                       : fmt::format("{}: {}; allowed: distinct finite steps > 0 (s), e.g. 0.01,0.05,0.1",
-                                     shown(text), problem);
+    return checked(
+        [](std::string_view text) -> std::string {
+            std::vector<double> seen;
+            for (std::string_view item : split(text, ',')) {
+                const std::optional<double> v = parse_finite(item);
+                if (!v || *v <= 0.0) {
+                    return fmt::format("has {}, which is not a finite step > 0", shown(item));
+                }
+                if (std::find(seen.begin(), seen.end(), *v) != seen.end()) {
+                    return fmt::format("lists {} twice", shown(item));
+                }
+                seen.push_back(*v);
+            }
+            return {};
         },
-        "DT,DT,...");
+        "distinct finite steps > 0 (s), e.g. 0.01,0.05,0.1", "DT,DT,...");
 }
 
 std::vector<double> parse_dt_list(std::string_view text) {
@@ -256,22 +249,20 @@ std::vector<double> parse_dt_list(std::string_view text) {
 }
 
 CLI::Validator dt_range() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            const std::string problem = dt_range_problem(text);
-            return problem.empty()
-                       ? problem
-                       : fmt::format(
-                             "{} {}; allowed: LO:HI:N, N in [2, 10000] steps log-spaced from LO to HI, "
-                             "0 < LO < HI, e.g. 1e-4:0.1:13",
-                             shown(text), problem);
+    return checked(
+        [](std::string_view text) -> std::string {
+            Grid g;
+            const std::string problem = grid_problem(text, max_dt_range, &g);
+            return !problem.empty() ? problem : g.lo > 0.0 ? "" : "needs 0 < LO";
         },
+        fmt::format("LO:HI:N, N in [2, {}] steps log-spaced from LO to HI, 0 < LO < HI, e.g. 1e-4:0.1:13",
+                    max_dt_range),
         "LO:HI:N");
 }
 
 std::vector<double> parse_dt_range(std::string_view text) {
     Grid g;
-    grid_problem(text, 10000, &g);
+    grid_problem(text, max_dt_range, &g);
     std::vector<double> out;
     for (long long i = 0; i < g.n; ++i) {
         // dt_i = LO·(HI/LO)^(i/(N-1)), ends exact
@@ -282,21 +273,14 @@ std::vector<double> parse_dt_range(std::string_view text) {
 }
 
 CLI::Validator linear_grid() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            const std::string problem = grid_problem(text, 2000);
-            return problem.empty()
-                       ? problem
-                       : fmt::format("{} {}; allowed: LO:HI:N, N in [2, 2000] values from LO to HI, "
-                                     "e.g. -5:1:121",
-                                     shown(text), problem);
-        },
-        "LO:HI:N");
+    return checked([](std::string_view text) { return grid_problem(text, max_linear_grid); },
+                   fmt::format("LO:HI:N, N in [2, {}] values from LO to HI, e.g. -5:1:121", max_linear_grid),
+                   "LO:HI:N");
 }
 
 std::vector<double> parse_linear_grid(std::string_view text) {
     Grid g;
-    grid_problem(text, 2000, &g);
+    grid_problem(text, max_linear_grid, &g);
     std::vector<double> out;
     for (long long i = 0; i < g.n; ++i) {
         out.push_back(g.lo + (g.hi - g.lo) * static_cast<double>(i) / static_cast<double>(g.n - 1));
@@ -305,15 +289,11 @@ std::vector<double> parse_linear_grid(std::string_view text) {
 }
 
 CLI::Validator summary_path() {
-    return CLI::Validator(
-        [](std::string& text) -> std::string {
-            if (is_summary_path(text)) {
-                return {};
-            }
-            return fmt::format("{} has no known format; allowed: a path ending in .json or .csv",
-                               shown(text));
+    return checked(
+        [](std::string_view text) -> std::string {
+            return is_summary_path(text) ? "" : "has no known format";
         },
-        "PATH.json|PATH.csv");
+        "a path ending in .json or .csv", "PATH.json|PATH.csv");
 }
 
 } // namespace odesim::cli

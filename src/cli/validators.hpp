@@ -38,6 +38,9 @@ CLI::Validator integer_at_least(long long min);
 /// The name of a method of the registry.
 CLI::Validator method_name();
 
+/// The name of a method with a scalar stability function R(z) (not a partitioned one).
+CLI::Validator method_with_stability_function();
+
 /// "X,Z": two finite numbers separated by a comma.
 CLI::Validator point_xz();
 std::optional<std::array<double, 2>> parse_point_xz(std::string_view text);
