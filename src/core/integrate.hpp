@@ -82,51 +82,52 @@ struct NoEvent {
 /// Integrate `scene` from its initial state with method M at fixed step dt_s.
 /// The observer sees (n, t_n, state) for n = 0, 1, ... with t_n = n·dt_s from the integer step count
 /// (the shortened final step and an event report their own time), then finish() once with the last state.
+///
+/// The loop is kept out of line (one call per run) so that each instantiation is compiled on its own,
+/// with the method's step inlined into it, whatever the size of the function that runs it.
 template <Method M, Scene S, class Event, class Observer>
-Outcome integrate(const S& scene, double dt_s, const Horizon& horizon, const Event& event,
-                  Observer& observer) {
+[[gnu::noinline]] Outcome integrate(const S& scene, double dt_s, const Horizon& horizon, const Event& event,
+                                    Observer& observer) {
     using St = typename S::StateType;
     St s = scene.initial_state();
     observer(std::int64_t{0}, 0.0, s);
     Outcome out;
     double t_observed = 0.0; // time of the state the observer saw last
 
-    // One step of size h from t0 to t1; false when the run ends with it.
-    auto advance = [&](double h, double t0, double t1) {
+    const StepPlan plan = plan_steps(horizon, dt_s);
+    const bool closed = std::isfinite(horizon.t_end_s);
+    const std::int64_t total = plan.full_steps + (plan.last_step_s > 0.0 ? 1 : 0);
+    bool ended = false; // by divergence or the event
+    for (std::int64_t n = 0; n < total; ++n) {
+        // Full steps of dt, t_n = n·dt; a closed horizon's last step ends on t_end itself, shortened
+        // to t_end - n·dt when dt does not divide it.
+        const double h = n == plan.full_steps ? plan.last_step_s : dt_s;
+        const double t0 = static_cast<double>(n) * dt_s;
+        const double t1 = closed && n + 1 == total ? horizon.t_end_s : static_cast<double>(n + 1) * dt_s;
         const St before = s;
         M::step(scene, s, h);
         ++out.steps;
-        out.rhs_evals += M::stages;
         out.t_end_s = t1;
-        if (!is_bounded(s, horizon.divergence_limit)) {
+        if (!is_bounded(s, horizon.divergence_limit)) [[unlikely]] {
             out.status = Status::diverged;
             s = before;
-            return false;
+            ended = true;
+            break;
         }
-        const bool ends = event.crossed(before, s);
-        if (ends) {
+        if (event.crossed(before, s)) [[unlikely]] {
             s = event.locate(scene, before, s, t0, h, out.t_end_s);
             out.rhs_evals += Event::evaluations;
             out.status = Status::landed;
+            ended = true;
         }
         t_observed = out.t_end_s;
         observer(out.steps, t_observed, s);
-        return !ends;
-    };
-
-    const StepPlan plan = plan_steps(horizon, dt_s);
-    const bool closed = std::isfinite(horizon.t_end_s);
-    bool running = true;
-    for (std::int64_t n = 0; running && n < plan.full_steps; ++n) {
-        // The last full step lands on t_end itself when dt divides it.
-        const bool on_end = closed && plan.last_step_s == 0.0 && n + 1 == plan.full_steps;
-        const double t1 = on_end ? horizon.t_end_s : static_cast<double>(n + 1) * dt_s;
-        running = advance(dt_s, static_cast<double>(n) * dt_s, t1);
+        if (ended) {
+            break;
+        }
     }
-    if (running && plan.last_step_s > 0.0) {
-        running = advance(plan.last_step_s, static_cast<double>(plan.full_steps) * dt_s, horizon.t_end_s);
-    }
-    if (running && !closed) {
+    out.rhs_evals += out.steps * M::stages;
+    if (!ended && !closed) {
         out.status = Status::diverged;
         out.out_of_steps = true;
     }

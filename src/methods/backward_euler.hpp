@@ -24,7 +24,7 @@ struct BackwardEuler {
     ///   (I - h·Av - h²·Ax)·v_{n+1} = v_n + h·a(x_n, 0),
     /// solved directly: no iteration.
     template <Scene S>
-    static void step(const S& scene, typename S::StateType& s, double h) {
+    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
         constexpr int d = S::dim;
         const Linearisation<d> lin = scene.linearisation();
         const Mat<d> lhs = Mat<d>::Identity() - h * lin.dadv - (h * h) * lin.dadx;

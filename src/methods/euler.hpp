@@ -18,7 +18,7 @@ struct Euler {
 
     /// x_{n+1} = x_n + h·v_n,  v_{n+1} = v_n + h·a(x_n, v_n).
     template <Scene S>
-    static void step(const S& scene, typename S::StateType& s, double h) {
+    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
         const Vec<S::dim> a = scene.acceleration(s.x, s.v);
         s.x += h * s.v;
         s.v += h * a;

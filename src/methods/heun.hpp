@@ -19,7 +19,7 @@ struct Heun {
     /// Euler predictor (x_p, v_p), then the mean of the slopes at both ends:
     ///   x_{n+1} = x + h/2·(v + v_p),  v_{n+1} = v + h/2·(a(x, v) + a(x_p, v_p)).
     template <Scene S>
-    static void step(const S& scene, typename S::StateType& s, double h) {
+    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
         using V = Vec<S::dim>;
         const V a = scene.acceleration(s.x, s.v);
         const V xp = s.x + h * s.v;

@@ -9,6 +9,11 @@
 
 namespace odesim {
 
+/// A method's step() is the innermost kernel of the time loop: always inlined into it. In a translation
+/// unit that instantiates many loops GCC's stack-frame growth limit otherwise keeps RK4's step out of
+/// line, and the call costs more than the step.
+#define ODESIM_STEP [[gnu::always_inline]] static inline
+
 /// Every method declares
 ///   name, order, stages (acceleration evaluations per step), implicit, symplectic, summary;
 ///   step(scene, state, dt): advances the state by dt in place, allocating nothing.

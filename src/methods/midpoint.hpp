@@ -19,7 +19,7 @@ struct Midpoint {
     /// Half an Euler step to t + h/2, then the full step with the slope found there:
     ///   x_m = x + h/2·v,  v_m = v + h/2·a(x, v),  x_{n+1} = x + h·v_m,  v_{n+1} = v + h·a(x_m, v_m).
     template <Scene S>
-    static void step(const S& scene, typename S::StateType& s, double h) {
+    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
         using V = Vec<S::dim>;
         const V xm = s.x + (0.5 * h) * s.v;
         const V vm = s.v + (0.5 * h) * scene.acceleration(s.x, s.v);

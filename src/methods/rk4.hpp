@@ -23,7 +23,7 @@ struct Rk4 {
     ///   y_{n+1} = y + h/6·(k1 + 2·k2 + 2·k3 + k4).
     /// The position slopes are velocities: k_i,x = v of the stage, k_i,v = a of the stage.
     template <Scene S>
-    static void step(const S& scene, typename S::StateType& s, double h) {
+    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
         using V = Vec<S::dim>;
         const double h2 = 0.5 * h;
         const V a1 = scene.acceleration(s.x, s.v);

@@ -27,7 +27,7 @@ struct SymplecticEuler {
 
     /// v_{n+1} = v_n + h·a(x_n, v_n),  x_{n+1} = x_n + h·v_{n+1}.
     template <Scene S>
-    static void step(const S& scene, typename S::StateType& s, double h) {
+    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
         s.v += h * scene.acceleration(s.x, s.v);
         s.x += h * s.v;
     }

@@ -26,7 +26,7 @@ struct Trapezoid {
     ///   (I - h/2·Av - h²/4·Ax)·v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_n + h/2·v_n, 0)),
     /// solved directly: no iteration.
     template <Scene S>
-    static void step(const S& scene, typename S::StateType& s, double h) {
+    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
         constexpr int d = S::dim;
         const Linearisation<d> lin = scene.linearisation();
         const Mat<d> lhs = Mat<d>::Identity() - (0.5 * h) * lin.dadv - (0.25 * h * h) * lin.dadx;

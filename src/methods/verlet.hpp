@@ -37,7 +37,7 @@ struct Verlet {
     ///   (I - h/2·Av)·v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_{n+1}, 0)),
     /// which keeps second order; the usual explicit fallback (a evaluated at v_n) would drop to first.
     template <Scene S>
-    static void step(const S& scene, typename S::StateType& s, double h) {
+    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
         constexpr int d = S::dim;
         const Vec<d> a = scene.acceleration(s.x, s.v);
         s.x += h * s.v + (0.5 * h * h) * a;
