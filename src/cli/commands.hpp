@@ -45,8 +45,8 @@ CLI::App* setup_timing(CLI::App& parent, StudyOptions& opt, TimingOptions& timin
 int run_timing(const StudyOptions& opt, const TimingOptions& timing);
 
 struct RegionOptions {
-    std::string method; ///< empty: no region
-    std::string re = "-5:1:121";
+    std::string method;          ///< empty: no region
+    std::string re = "-5:3:161"; ///< wide enough for backward Euler's circle |z - 1| = 1
     std::string im = "-4:4:161";
     std::string output_path = "-";
 };

@@ -48,9 +48,11 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
                     while (total_s < min_time_s || us.size() < 10) {
                         const auto start = clock::now();
                         out = once();
-                        const double s = std::chrono::duration<double>(clock::now() - start).count();
-                        total_s += s;
-                        us.push_back(s * 1e6);
+                        // whole nanoseconds to microseconds: 2155 ns prints as 2.155, not 2.1550000000000002
+                        const auto ns =
+                            std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - start);
+                        total_s += static_cast<double>(ns.count()) * 1e-9;
+                        us.push_back(static_cast<double>(ns.count()) / 1e3);
                     }
                     std::sort(us.begin(), us.end());
                     const double median_us = us[us.size() / 2];
