@@ -31,10 +31,8 @@ int fail(int code, const std::string& what) {
 
 /// The deepest parsed subcommand: the command being run.
 CLI::App* leaf(CLI::App* app) {
-    for (CLI::App* sub : app->get_subcommands()) {
-        return leaf(sub);
-    }
-    return app;
+    const std::vector<CLI::App*> parsed = app->get_subcommands();
+    return parsed.empty() ? app : leaf(parsed.front());
 }
 
 } // namespace
@@ -61,7 +59,7 @@ int main(int argc, char** argv) {
     CLI::App* order_app = setup_order(app, order);
     CLI::App* timing_app = setup_timing(app, timing, timing_flags);
     CLI::App* stability_app = setup_stability(app, stability, region);
-    CLI::App* methods_app = setup_methods(app);
+    setup_methods(app);
     // Every level: the footer, and --config passed up to the top from wherever it is written.
     std::vector<CLI::App*> all{&app};
     for (std::size_t i = 0; i < all.size(); ++i) {
@@ -127,7 +125,6 @@ int main(int argc, char** argv) {
         if (stability_app->parsed()) {
             return run_stability(stability, region);
         }
-        (void)methods_app;
         return run_methods();
     } catch (const UsageError& e) {
         return fail(exit_usage, e.what());

@@ -19,7 +19,7 @@ namespace odesim::cli {
 template <class Setup>
 int run_scene(const Setup& setup, const RunOptions& opt) {
     using S = typename Setup::SceneType;
-    check_step_count(setup.span_s(), setup.span_text(), opt.dt_s, opt.max_steps);
+    check_steps(setup, {opt.dt_s}, opt.max_steps);
     const AnyMethod method = *method_by_name(opt.method); // validated while parsing
     return std::visit(
         [&]<Method M>(M) {

@@ -1,6 +1,7 @@
 // Scene setups: flags, horizons and summary fields of the cannon and the spring.
 #include "cli/scene_setup.hpp"
 
+#include "cli/run_options.hpp"
 #include "cli/validators.hpp"
 
 #include <fmt/format.h>
@@ -134,5 +135,22 @@ void SpringSetup::add_params(Summary& s) const {
     s.add("v0_mps", p.v0_mps);
     s.add("duration_s", duration_s);
 }
+
+template <class Setup>
+void check_steps(const Setup& setup, const std::vector<double>& steps, std::int64_t max_steps) {
+    for (double dt : steps) {
+        if constexpr (std::is_same_v<Setup, SpringSetup>) {
+            if (dt > setup.duration_s) {
+                throw UsageError(
+                    fmt::format("--dt: {} is larger than --duration {}; allowed: steps no longer "
+                                "than the run",
+                                dt, setup.duration_s));
+            }
+        }
+        check_step_count(setup.span_s(), setup.span_text(), dt, max_steps);
+    }
+}
+template void check_steps(const CannonSetup&, const std::vector<double>&, std::int64_t);
+template void check_steps(const SpringSetup&, const std::vector<double>&, std::int64_t);
 
 } // namespace odesim::cli

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace odesim::cli {
 
@@ -80,5 +81,9 @@ struct SpringSetup {
     void add_fields(Summary& s, const Outcome& outcome, const Comparison<Spring>& c) const;
     void add_params(Summary& s) const;
 };
+
+/// Refuses steps the scene cannot take: longer than the spring's duration, or more than --max-steps.
+template <class Setup>
+void check_steps(const Setup& setup, const std::vector<double>& steps, std::int64_t max_steps);
 
 } // namespace odesim::cli

@@ -2,8 +2,6 @@
 #include "cli/commands.hpp"
 #include "cli/run_scene.hpp"
 
-#include <fmt/format.h>
-
 namespace odesim::cli {
 
 CLI::App* setup_spring(CLI::App& parent, SpringOptions& opt) {

@@ -64,23 +64,6 @@ CLI::App* add_study(CLI::App& parent, const std::string& name, const std::string
     return study;
 }
 
-template <class Setup>
-void check_steps(const Setup& setup, const std::vector<double>& steps, std::int64_t max_steps) {
-    for (double dt : steps) {
-        if constexpr (std::is_same_v<Setup, SpringSetup>) {
-            if (dt > setup.duration_s) {
-                throw UsageError(
-                    fmt::format("--dt: {} is larger than --duration {}; allowed: steps no longer "
-                                "than the run",
-                                dt, setup.duration_s));
-            }
-        }
-        check_step_count(setup.span_s(), setup.span_text(), dt, max_steps);
-    }
-}
-template void check_steps(const CannonSetup&, const std::vector<double>&, std::int64_t);
-template void check_steps(const SpringSetup&, const std::vector<double>&, std::int64_t);
-
 void write_table(const std::vector<Summary>& rows, const std::string& output_path) {
     OutputFile out(output_path);
     const std::string text = to_csv_table(rows);

@@ -58,10 +58,6 @@ int with_scene(const StudyOptions& opt, const char* study, Run&& run) {
         fmt::format("{}: a scene is required; allowed: odesim {} cannon|spring [flags]", study, study));
 }
 
-/// Refuses steps the scene cannot take: longer than the spring's duration, or more than --max-steps.
-template <class Setup>
-void check_steps(const Setup& setup, const std::vector<double>& steps, std::int64_t max_steps);
-
 /// Writes the rows as one CSV table to -o (atomically for a file).
 void write_table(const std::vector<Summary>& rows, const std::string& output_path);
 
