@@ -40,6 +40,7 @@ add_library(odesim_core STATIC
   src/cli/order_command.cpp
   src/cli/timing_command.cpp
   src/cli/stability_command.cpp
+  src/cli/aim_command.cpp
   src/cli/version.cpp
 )
 target_include_directories(odesim_core PUBLIC src)

@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
     CLI::App* order_app = setup_order(app, order);
     CLI::App* timing_app = setup_timing(app, timing, timing_flags);
     CLI::App* stability_app = setup_stability(app, stability, region);
+    AimOptions aim;
+    CLI::App* aim_app = setup_aim(app, aim);
     setup_methods(app);
     // Every level: the footer, and --config passed up to the top from wherever it is written.
     std::vector<CLI::App*> all{&app};
@@ -80,7 +82,7 @@ int main(int argc, char** argv) {
     if (!first.empty() && first[0] != '-' && !known) {
         return fail(exit_usage,
                     fmt::format("'{}' is not a subcommand; allowed: cannon, spring, sweep, order, timing, "
-                                "stability, methods (see odesim --help)",
+                                "stability, aim, methods (see odesim --help)",
                                 first));
     }
     try {
@@ -99,13 +101,14 @@ int main(int argc, char** argv) {
         CLI::App* command = leaf(&app);
         if (!config_path.empty()) {
             const std::string scene = command->get_name();
-            if (scene != "cannon" && scene != "spring") {
+            const std::string scene_of = scene == "aim" ? "cannon" : scene;
+            if (scene_of != "cannon" && scene_of != "spring") {
                 throw UsageError(
                     fmt::format("--config: '{}' is a scene's scenario; allowed: with a cannon or "
                                 "spring command only",
                                 config_path));
             }
-            apply_config(*command, scene, config_path);
+            apply_config(*command, scene_of, config_path);
         }
         if (cannon_app->parsed()) {
             return run_cannon(cannon);
@@ -121,6 +124,9 @@ int main(int argc, char** argv) {
         }
         if (timing_app->parsed()) {
             return run_timing(timing, timing_flags);
+        }
+        if (aim_app->parsed()) {
+            return run_aim(aim);
         }
         if (stability_app->parsed()) {
             return run_stability(stability, region);

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(odesim_tests
   analysis/comparison_test.cpp
   analysis/convergence_test.cpp
+  analysis/fire_control_test.cpp
   analysis/stability_test.cpp
   cli/validators_test.cpp
   core/ground_impact_test.cpp

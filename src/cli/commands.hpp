@@ -53,6 +53,18 @@ struct RegionOptions {
 CLI::App* setup_stability(CLI::App& parent, StudyOptions& opt, RegionOptions& region);
 int run_stability(const StudyOptions& opt, const RegionOptions& region);
 
+struct AimOptions {
+    CannonFlags scene;
+    std::string solve = "elevation";
+    std::string arc = "low";
+    std::string method = "rk4";
+    double dt_s = 0.01;
+    std::string output_path = "-";
+    std::int64_t max_steps = 1'000'000'000;
+};
+CLI::App* setup_aim(CLI::App& parent, AimOptions& opt);
+int run_aim(const AimOptions& opt);
+
 CLI::App* setup_methods(CLI::App& parent);
 int run_methods();
 

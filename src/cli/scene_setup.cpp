@@ -37,6 +37,9 @@ void add_cannon_flags(CLI::App& app, CannonFlags& flags) {
     app.add_option("--target", flags.target_xz,
                    "X,Z on the ground (m): the summary reports the miss distance")
         ->check(point_xz());
+    app.add_option("--hit-radius", flags.hit_radius_m, "with --target: a landing this close is a hit (m)")
+        ->check(number_in(non_negative))
+        ->capture_default_str();
 }
 
 void add_spring_flags(CLI::App& app, SpringFlags& flags) {
@@ -59,7 +62,8 @@ void add_spring_flags(CLI::App& app, SpringFlags& flags) {
 }
 
 CannonSetup::CannonSetup(const CannonFlags& flags)
-    : scene(flags.params), flight_s(scene.exact_impact_time_s()), target(parse_point_xz(flags.target_xz)) {}
+    : scene(flags.params), flight_s(scene.exact_impact_time_s()), target(parse_point_xz(flags.target_xz)),
+      hit_radius_m(flags.hit_radius_m) {}
 
 std::string CannonSetup::span_text() const {
     return fmt::format("the {} s flight", flight_s);
@@ -91,7 +95,9 @@ void CannonSetup::add_fields(Summary& s, const Outcome& outcome, const Compariso
     when_landed("impact_error_m",
                 std::hypot(impact.x(0) - exact_impact.x(0), impact.x(2) - exact_impact.x(2)));
     if (target) {
-        when_landed("miss_m", std::hypot(impact.x(0) - (*target)[0], impact.x(2) - (*target)[1]));
+        const double miss_m = std::hypot(impact.x(0) - (*target)[0], impact.x(2) - (*target)[1]);
+        when_landed("miss_m", miss_m);
+        landed ? s.add("hit", miss_m <= hit_radius_m) : s.add("hit", SummaryValue{});
     }
 }
 

@@ -21,7 +21,8 @@ namespace odesim::cli {
 /// The flags of `odesim cannon` (and of every study of the cannon).
 struct CannonFlags {
     CannonParams params;
-    std::string target_xz; ///< "X,Z" in metres; empty: none
+    std::string target_xz;     ///< "X,Z" in metres; empty: none
+    double hit_radius_m = 1.0; ///< a landing this close to the target is a hit
 };
 void add_cannon_flags(CLI::App& app, CannonFlags& flags);
 
@@ -44,6 +45,7 @@ struct CannonSetup {
     Cannon scene;
     double flight_s; ///< exact flight time
     std::optional<std::array<double, 2>> target;
+    double hit_radius_m;
 
     /// The time a run must cover (s), for step-count checks.
     double span_s() const { return flight_s; }
@@ -52,7 +54,7 @@ struct CannonSetup {
     EventType event() const { return {}; }
     /// Mean over n ≥ 1 of |p_n - p(t_n)| / |p(t_n)|, in percent.
     double mean_rel_error_pct(const Comparison<Cannon>& c) const { return 100.0 * c.mean_relative_error(); }
-    /// muzzle_speed_mps, impact_*, range_m, apex_m, exact_impact_*, impact_error_m, miss_m.
+    /// muzzle_speed_mps, impact_*, range_m, apex_m, exact_impact_*, impact_error_m, miss_m and hit.
     void add_fields(Summary& s, const Outcome& outcome, const Comparison<Cannon>& c) const;
     /// The parameters as columns (for sweeps that concatenate).
     void add_params(Summary& s) const;

@@ -42,6 +42,9 @@ Formatted format_value(const SummaryValue& v) {
         assert(std::isfinite(*d));
         return {fmt::format("{}", *d), false, false};
     }
+    if (const auto* b = std::get_if<bool>(&v)) {
+        return {*b ? "true" : "false", false, false};
+    }
     return {fmt::format("{}", std::get<std::int64_t>(v)), false, false};
 }
 

@@ -11,7 +11,7 @@
 namespace odesim {
 
 /// A summary value; std::monostate is a value that does not exist for this run (JSON null, empty CSV cell).
-using SummaryValue = std::variant<std::monostate, std::string, double, std::int64_t>;
+using SummaryValue = std::variant<std::monostate, std::string, double, std::int64_t, bool>;
 
 /// Keys in the order they were added; keys carry SI units in their names.
 class Summary {
@@ -20,6 +20,7 @@ public:
     /// A double that is not finite is stored as missing: no summary ever shows NaN or Inf.
     void add(std::string key, double value);
     void add(std::string key, std::int64_t value) { add(std::move(key), SummaryValue(value)); }
+    void add(std::string key, bool value) { add(std::move(key), SummaryValue(value)); }
     void add(std::string key, const char* value) { add(std::move(key), SummaryValue(std::string(value))); }
 
     const std::vector<std::pair<std::string, SummaryValue>>& fields() const { return fields_; }

@@ -455,6 +455,8 @@ for k, v in s.items():
         check(row[k] == "", f"{k}: {row[k]!r} for a missing value")
     elif isinstance(v, str):
         check(row[k] == v, f"{k}: {row[k]!r} != {v!r}")
+    elif isinstance(v, bool):
+        check(row[k] == ("true" if v else "false"), f"{k}: {row[k]!r} != {v!r}")
     else:
         check(float(row[k]) == v, f"{k}: {row[k]} != {v}")
 EOF
@@ -842,6 +844,89 @@ case_bad_region_grid() { expect_usage_error --re 1:-1:5 -- stability --region rk
 case_bad_stability_nothing() { expect_usage_error stability -- stability; }
 case_bad_study_without_scene() { expect_usage_error -- sweep --methods all; }
 case_bad_study_dt_longer_than_duration() { expect_usage_error --dt 30 -- sweep spring --dt 0.1,30 -o out.csv; }
+
+# ---------------------------------------------------------------------------------------------------------
+# Fire control: aim, then fire what it found
+
+AIM_HEADER="arc,azimuth_deg,elevation_deg,powder_kg,time_of_flight_s,impact_x_m,impact_z_m,miss_m,exact_elevation_deg,exact_powder_kg"
+
+# aim_then_fire TARGET ROWS AIM-ONLY-FLAGS -- SHARED-FLAGS...: each solution row fed back through
+# odesim cannon (with the shared flags) lands within 1e-6 (relative to the target's distance) of the target.
+aim_then_fire() {
+    local target=$1 rows=$2
+    shift 2
+    local aim_only=()
+    while [[ $# -gt 0 && "$1" != "--" ]]; do
+        aim_only+=("$1")
+        shift
+    done
+    shift
+    run_to aim.csv aim --target "$target" "${aim_only[@]}" "$@"
+    assert_rc 0
+    check_table "$OUT/aim.csv" "$AIM_HEADER" "$rows"
+    local line az el kg
+    while IFS=, read -r _ az el kg _; do
+        run cannon "$@" --azimuth "$az" --elevation "$el" --powder "$kg" --target "$target" -q -o out.csv --summary s.json
+        assert_rc 0
+        py "$RUN/s.json" "$target" <<'PY'
+data = load_json(sys.argv[1])
+x, z = (float(v) for v in sys.argv[2].split(","))
+r = math.hypot(x, z)
+check(data["miss_m"] <= 1e-6 * r, f"miss {data['miss_m']} m at range {r} m")
+check(data["hit"] is True, "hit")
+PY
+        rm -f "$RUN/out.csv" "$RUN/s.json"
+    done < <(tail -n +2 "$OUT/aim.csv")
+}
+case_aim_then_fire_drag() { aim_then_fire 0.4,0.2 2 --arc both --; }
+case_aim_then_fire_light_drag() { aim_then_fire 20,-15 2 --arc both -- --drag 0.1 --method midpoint --dt 0.005; }
+case_aim_then_fire_drag_free() { aim_then_fire 30,10 2 --arc both -- --drag 0; }
+case_aim_then_fire_powder() { aim_then_fire 12,5 1 --solve powder --elevation 30 -- --drag 0.5; }
+
+case_aim_drag_free_arcs_are_the_textbook_ones() {
+    run aim --target 30,0 --drag 0 --arc both
+    assert_rc 0
+    py "$OUT/stdout" <<'PY'
+h, rows = read_csv(sys.argv[1])
+low, high = (float(r[2]) for r in rows)
+v = 20.0
+theory = 0.5 * math.degrees(math.asin(9.81 * 30 / v ** 2))
+check(abs(low - theory) < 1e-6 and abs(high - (90 - theory)) < 1e-6, f"arcs {low}, {high}; theory {theory}")
+check(abs(float(rows[0][8]) - theory) < 1e-9, "exact_elevation_deg is the closed form's")
+PY
+}
+
+case_aim_unreachable() {
+    run aim --target 100,0 --drag 0 -o out.csv
+    assert_rc 4
+    assert_empty "$OUT/stdout"
+    assert_one_line "$OUT/stderr"
+    assert_contains "$OUT/stderr" "unreachable: target at 100 m, maximum range 40.77"
+    assert_contains "$OUT/stderr" "at elevation 45"
+    assert_run_dir_empty
+}
+
+case_aim_target_at_the_gun() {
+    run aim --target 0,0
+    assert_rc 0
+    check_table "$OUT/stdout" "$AIM_HEADER" 1
+    assert_contains "$OUT/stdout" "vertical,0,90,"
+}
+
+case_cannon_hit_radius() {
+    run cannon --target 0.5,0 --hit-radius 0.01 -q -o out.csv --summary s.json
+    assert_rc 0
+    py "$RUN/s.json" <<'PY'
+d = load_json(sys.argv[1])
+check(d["hit"] is False and d["miss_m"] > 0.01, "a 0.066 m miss is outside a 0.01 m radius")
+PY
+}
+
+case_bad_aim_target_missing() { expect_usage_error --target -- aim -o out.csv; }
+case_bad_aim_target_not_numbers() { expect_usage_error --target a,b -- aim --target a,b -o out.csv; }
+case_bad_aim_target_nan() { expect_usage_error --target nan,1 -- aim --target nan,1 -o out.csv; }
+case_bad_aim_solve() { expect_usage_error --solve -- aim --target 1,1 --solve azimuth -o out.csv; }
+case_bad_hit_radius() { expect_usage_error --hit-radius -1 -- cannon --target 1,1 --hit-radius -1 -o out.csv; }
 
 # ---------------------------------------------------------------------------------------------------------
 # Main

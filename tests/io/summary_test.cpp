@@ -44,6 +44,14 @@ TEST(Summary, NumbersRoundTrip) {
     EXPECT_EQ(std::stod(value), third);
 }
 
+TEST(Summary, BooleansAreJsonBooleans) {
+    Summary s;
+    s.add("hit", true);
+    s.add("ok", false);
+    EXPECT_EQ(to_json(s), "{\n  \"hit\": true,\n  \"ok\": false\n}\n");
+    EXPECT_EQ(to_csv(s), "hit,ok\ntrue,false\n");
+}
+
 TEST(Summary, StringsAreEscaped) {
     Summary s;
     s.add("name", "a \"b\", c");

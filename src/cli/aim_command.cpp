@@ -1,0 +1,158 @@
+// `odesim aim`: the elevation (or the powder) that lands a shot on --target, solved on the simulated flight
+// of the chosen method and step, with the closed form's answer beside it.
+#include "analysis/fire_control.hpp"
+#include "cli/commands.hpp"
+#include "cli/validators.hpp"
+#include "io/output_file.hpp"
+#include "methods/registry.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace odesim::cli {
+
+namespace {
+
+constexpr double deg_per_rad = 180.0 / std::numbers::pi;
+/// Elevations are searched in [min_elevation_deg, 90]: at 0 the shot never leaves the ground.
+constexpr double min_elevation_deg = 1e-6;
+
+struct Solution {
+    std::string arc;
+    double elevation_deg;
+    double powder_kg;
+    std::optional<double> exact_elevation_deg;
+    std::optional<double> exact_powder_kg;
+};
+
+template <Method M>
+int run_aim(const AimOptions& opt) {
+    const std::array<double, 2> target = *parse_point_xz(opt.scene.target_xz);
+    const double target_m = std::hypot(target[0], target[1]);
+    CannonParams base = opt.scene.params;
+    base.azimuth_deg = target_m > 0.0 ? std::atan2(target[1], target[0]) * deg_per_rad : 0.0;
+
+    // range as a function of the solved-for parameter, simulated and closed-form
+    auto with = [&](double value) {
+        CannonParams p = base;
+        (opt.solve == "powder" ? p.powder_kg : p.elevation_deg) = value;
+        return p;
+    };
+    const RangeOf simulated = [&](double v) {
+        const Landing l = simulated_landing<M>(with(v), opt.dt_s, opt.max_steps);
+        return l.landed ? l.range_m() : 0.0;
+    };
+    const RangeOf exact = [&](double v) { return exact_landing(with(v)).range_m(); };
+
+    std::vector<Solution> found;
+    if (opt.solve == "elevation") {
+        const Maximum best = maximise(simulated, min_elevation_deg, 90.0);
+        const Maximum best_exact = maximise(exact, min_elevation_deg, 90.0);
+        if (target_m == 0.0) {
+            found.push_back({"vertical", 90.0, base.powder_kg, 90.0, std::nullopt});
+        } else if (target_m > best.range_m) {
+            fmt::print(stderr,
+                       "odesim: unreachable: target at {} m, maximum range {} m at elevation {} deg\n",
+                       target_m, best.range_m, best.at);
+            return exit_unreachable;
+        } else {
+            const bool low = opt.arc != "high";
+            const bool high = opt.arc != "low";
+            auto add = [&](const char* arc, double lo, double hi, double lo_exact, double hi_exact) {
+                if (const std::optional<double> el = solve(simulated, target_m, lo, hi)) {
+                    found.push_back(
+                        {arc, *el, base.powder_kg, solve(exact, target_m, lo_exact, hi_exact), std::nullopt});
+                }
+            };
+            if (low) {
+                add("low", min_elevation_deg, best.at, min_elevation_deg, best_exact.at);
+            }
+            if (high) {
+                add("high", best.at, 90.0, best_exact.at, 90.0);
+            }
+        }
+    } else {
+        // Range grows with the powder: bracket it by doubling from the given powder.
+        double lo = base.powder_kg * 1e-9;
+        double hi = base.powder_kg;
+        int doublings = 0;
+        while (simulated(hi) < target_m && doublings < 60) {
+            lo = hi;
+            hi *= 2.0;
+            ++doublings;
+        }
+        if (simulated(hi) < target_m) {
+            fmt::print(stderr,
+                       "odesim: unreachable: target at {} m, beyond the {} m of {} kg of powder at elevation "
+                       "{} deg\n",
+                       target_m, simulated(hi), hi, base.elevation_deg);
+            return exit_unreachable;
+        }
+        if (const std::optional<double> powder = solve(simulated, target_m, lo, hi)) {
+            double hi_exact = hi;
+            for (int i = 0; i < 60 && exact(hi_exact) < target_m; ++i) {
+                hi_exact *= 2.0;
+            }
+            found.push_back(
+                {"powder", base.elevation_deg, *powder, std::nullopt, solve(exact, target_m, lo, hi_exact)});
+        }
+    }
+
+    std::vector<Summary> rows;
+    for (const Solution& s : found) {
+        CannonParams p = base;
+        p.elevation_deg = s.elevation_deg;
+        p.powder_kg = s.powder_kg;
+        const Landing l = simulated_landing<M>(p, opt.dt_s, opt.max_steps);
+        Summary row;
+        row.add("arc", s.arc);
+        row.add("azimuth_deg", base.azimuth_deg);
+        row.add("elevation_deg", s.elevation_deg);
+        row.add("powder_kg", s.powder_kg);
+        row.add("time_of_flight_s", l.time_s);
+        row.add("impact_x_m", l.x_m);
+        row.add("impact_z_m", l.z_m);
+        row.add("miss_m", std::hypot(l.x_m - target[0], l.z_m - target[1]));
+        s.exact_elevation_deg ? row.add("exact_elevation_deg", *s.exact_elevation_deg)
+                              : row.add("exact_elevation_deg", SummaryValue{});
+        s.exact_powder_kg ? row.add("exact_powder_kg", *s.exact_powder_kg)
+                          : row.add("exact_powder_kg", SummaryValue{});
+        rows.push_back(std::move(row));
+    }
+    write_table(rows, opt.output_path);
+    return exit_ok;
+}
+
+} // namespace
+
+CLI::App* setup_aim(CLI::App& parent, AimOptions& opt) {
+    CLI::App* app = parent.add_subcommand("aim", "find the elevation (or powder) that hits --target");
+    add_version_flag(*app);
+    add_cannon_flags(*app, opt.scene);
+    app->get_option("--target")->required();
+    app->add_option("--solve", opt.solve, "what to solve for")
+        ->check(CLI::IsMember({"elevation", "powder"}))
+        ->capture_default_str();
+    app->add_option("--arc", opt.arc, "which solutions of an elevation solve")
+        ->check(CLI::IsMember({"low", "high", "both"}))
+        ->capture_default_str();
+    app->add_option("--method", opt.method, "integration method of the simulated flight")
+        ->check(method_name())
+        ->capture_default_str();
+    app->add_option("--dt", opt.dt_s, "time step (s)")->check(number_in(positive))->capture_default_str();
+    app->add_option("-o,--output", opt.output_path, "CSV path; - is stdout")->capture_default_str();
+    app->add_option("--max-steps", opt.max_steps, "refuse flights longer than this many steps")
+        ->check(integer_at_least(1))
+        ->capture_default_str();
+    return app;
+}
+
+int run_aim(const AimOptions& opt) {
+    const CannonSetup setup(opt.scene);
+    check_steps(setup, {opt.dt_s}, opt.max_steps);
+    return std::visit([&]<Method M>(M) { return run_aim<M>(opt); }, *method_by_name(opt.method));
+}
+
+} // namespace odesim::cli
