@@ -14,6 +14,9 @@
 
 namespace odesim::cli {
 
+/// How long a run's ns_per_step is measured for, at least (s).
+inline constexpr double summary_timing_s = 0.02;
+
 /// Integrates the setup's scene as `opt` says and writes the trajectory; then, unless the summary would
 /// be shown nowhere, times the integration alone and writes the summary. Returns the exit code.
 template <class Setup>
@@ -28,7 +31,7 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
             TrajectoryCsv<S> csv(out, opt.every, opt.exact ? &comparison : nullptr);
             const bool wanted = !opt.quiet || !opt.summary_path.empty();
             const Measured m =
-                measure<M>(setup, opt.dt_s, opt.max_steps, comparison, csv, wanted ? 0.02 : 0.0);
+                measure<M>(setup, opt.dt_s, opt.max_steps, comparison, csv, wanted ? summary_timing_s : 0.0);
 
             std::optional<OutputFile> summary_file;
             if (!opt.quiet) {
