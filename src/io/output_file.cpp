@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -18,6 +19,24 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
     if (path_ == "-") {
         file_ = stdout;
         return;
+    }
+    // A device, a FIFO or a terminal (/dev/null, /dev/stdout, a named pipe) is written in place: renaming
+    // a temporary over it would replace the device with a regular file.
+    struct stat st {};
+    if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+        file_ = std::fopen(path_.c_str(), "wb");
+        if (file_ == nullptr) {
+            throw IoError(system_error("cannot open", path_));
+        }
+        return;
+    }
+    // A symbolic link to a file keeps being a link: the file it names is the one replaced.
+    std::error_code ec;
+    if (std::filesystem::is_symlink(path_, ec)) {
+        const std::filesystem::path target = std::filesystem::weakly_canonical(path_, ec);
+        if (!ec) {
+            path_ = target.string();
+        }
     }
     temp_path_ = path_ + ".tmp.XXXXXX";
     const int fd = ::mkstemp(temp_path_.data());
@@ -56,7 +75,14 @@ void OutputFile::commit() {
     if (std::fflush(file_) != 0 || std::ferror(file_)) {
         throw IoError(system_error("cannot write", name));
     }
-    if (file_ == stdout) {
+    if (temp_path_.empty()) { // stdout, or a device written in place
+        if (file_ != stdout) {
+            std::FILE* f = file_;
+            file_ = nullptr;
+            if (std::fclose(f) != 0) {
+                throw IoError(system_error("cannot write", name));
+            }
+        }
         committed_ = true;
         return;
     }

@@ -13,9 +13,11 @@ struct IoError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// "-" is stdout. Any other path is written to a temporary file beside it, which commit() flushes and
-/// renames over the path; destroyed without commit() (an error, an exception) it removes the temporary,
-/// so a failed run never leaves a partial file and never touches an existing one.
+/// "-" is stdout. A regular file (or a new path) is written to a temporary file beside it, which commit()
+/// flushes and renames over the path; destroyed without commit() (an error, an exception) it removes the
+/// temporary, so a failed run never leaves a partial file and never touches an existing one. A symbolic
+/// link is followed (the file it names is replaced, the link stays); a path that exists and is not a
+/// regular file (/dev/null, /dev/stdout, a FIFO) is written in place.
 class OutputFile {
 public:
     explicit OutputFile(std::string path);

@@ -3,11 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace odesim {
 namespace {
@@ -66,6 +68,34 @@ TEST_F(OutputFileTest, CommitReplacesAnExistingFile) {
     out.commit();
     EXPECT_EQ(read(target), "{}\n");
     EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(OutputFileTest, AFifoIsWrittenInPlaceNotReplaced) {
+    const fs::path fifo = dir / "pipe";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    std::string received;
+    std::thread reader([&] { received = read(fifo); });
+    {
+        OutputFile out(fifo.string());
+        out.write("row\n", 4);
+        out.commit();
+    }
+    reader.join();
+    EXPECT_EQ(received, "row\n");
+    EXPECT_TRUE(fs::is_fifo(fifo)); // a rename over it would have left a regular file
+    EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(OutputFileTest, ASymlinkStaysALinkToTheNewFile) {
+    const fs::path target = dir / "data.csv";
+    const fs::path link = dir / "latest.csv";
+    std::ofstream(target) << "old";
+    fs::create_symlink(target, link);
+    OutputFile out(link.string());
+    out.write("new", 3);
+    out.commit();
+    EXPECT_TRUE(fs::is_symlink(link));
+    EXPECT_EQ(read(target), "new");
 }
 
 } // namespace
