@@ -77,17 +77,17 @@ int run_aim(const AimOptions& opt) {
         // Range grows with the powder: bracket it by doubling from the given powder.
         double lo = base.powder_kg * 1e-9;
         double hi = base.powder_kg;
-        int doublings = 0;
-        while (simulated(hi) < target_m && doublings < 60) {
+        double range_hi = simulated(hi);
+        for (int doublings = 0; range_hi < target_m && doublings < 60; ++doublings) {
             lo = hi;
             hi *= 2.0;
-            ++doublings;
+            range_hi = simulated(hi);
         }
-        if (simulated(hi) < target_m) {
+        if (range_hi < target_m) {
             fmt::print(stderr,
                        "odesim: unreachable: target at {} m, beyond the {} m of {} kg of powder at elevation "
                        "{} deg\n",
-                       target_m, simulated(hi), hi, base.elevation_deg);
+                       target_m, range_hi, hi, base.elevation_deg);
             return exit_unreachable;
         }
         if (const std::optional<double> powder = solve(simulated, target_m, lo, hi)) {

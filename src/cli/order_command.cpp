@@ -3,6 +3,7 @@
 #include "analysis/convergence.hpp"
 #include "analysis/stability.hpp"
 #include "cli/commands.hpp"
+#include "cli/measure.hpp"
 #include "cli/study_options.hpp"
 #include "methods/registry.hpp"
 
@@ -44,6 +45,12 @@ Summary order_row(std::string_view scene, const MethodInfo& info, const char* no
     return row;
 }
 
+/// A summary's number, or NaN where it has none.
+double number(const Summary& s, const char* key) {
+    const SummaryValue* v = s.find(key);
+    return v != nullptr && std::holds_alternative<double>(*v) ? std::get<double>(*v) : NAN;
+}
+
 template <class Setup>
 int run_order(const Setup& setup, const StudyOptions& opt) {
     using S = typename Setup::SceneType;
@@ -57,16 +64,15 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
                 std::vector<double> impact;
                 double scale_m = 0.0;
                 for (double dt : steps) {
+                    // the same errors a run's summary reports, untimed
                     Comparison<S> c(setup.scene);
-                    const Outcome out =
-                        integrate<M>(setup.scene, dt, setup.horizon(opt.max_steps), setup.event(), c);
-                    const bool ok = out.status != Status::diverged;
-                    max_abs.push_back(ok ? c.max_error_m() : NAN);
+                    NullObserver none;
+                    const Measured m = measure<M>(setup, dt, opt.max_steps, c, none, 0.0);
+                    const bool ok = m.outcome.status != Status::diverged;
+                    max_abs.push_back(ok ? number(m.summary, "max_abs_error_m") : NAN);
                     scale_m = std::max(scale_m, c.max_exact_norm_m());
                     if constexpr (std::is_same_v<S, Cannon>) {
-                        const State<3> exact = setup.scene.exact(setup.flight_s);
-                        const State<3>& hit = c.final_state();
-                        impact.push_back(ok ? std::hypot(hit.x(0) - exact.x(0), hit.x(2) - exact.x(2)) : NAN);
+                        impact.push_back(ok ? number(m.summary, "impact_error_m") : NAN);
                     }
                 }
                 const MethodInfo& info = method_infos[AnyMethod(M{}).index()];

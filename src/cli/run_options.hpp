@@ -31,8 +31,8 @@ struct RunOptions {
 /// Throws UsageError when covering span_s (described as `what`) at step dt_s takes more than max_steps steps.
 void check_step_count(double span_s, const std::string& what, double dt_s, std::int64_t max_steps);
 
-/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --max-steps and --config to a scene
-/// subcommand, with their validators, and --version.
+/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet and --max-steps to a scene
+/// subcommand, with their validators.
 void add_run_options(CLI::App& app, RunOptions& opt);
 
 } // namespace odesim::cli

@@ -59,14 +59,9 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
 } // namespace
 
 CLI::App* setup_stability(CLI::App& parent, StudyOptions& opt, RegionOptions& region) {
+    // the methods list, but no steps: the steps are what the study finds
     CLI::App* app =
-        add_study(parent, "stability", "largest stable step of each method", opt, {false, false}, {});
-    // only the methods list among the shared flags; the steps are what the study finds
-    for (CLI::App* scene : {opt.cannon_app, opt.spring_app}) {
-        scene->add_option("--methods", opt.methods, "all, or a comma-separated list of methods")
-            ->check(method_list())
-            ->capture_default_str();
-    }
+        add_study(parent, "stability", "largest stable step of each method", opt, {true, false}, {});
     app->add_option("--region", region.method, "print |R(z)| on a grid for this Runge-Kutta method")
         ->check(method_with_stability_function());
     app->add_option("--re", region.re, "real axis of the grid, LO:HI:N")
