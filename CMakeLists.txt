@@ -42,6 +42,7 @@ add_library(odesim_core STATIC
   src/cli/stability_command.cpp
   src/cli/aim_command.cpp
   src/cli/version.cpp
+  src/cli/app.cpp
 )
 target_include_directories(odesim_core PUBLIC src)
 target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 fmt::fmt Boost::headers

@@ -10,54 +10,66 @@
 
 namespace odesim::cli {
 
+namespace {
+// Bounds of the scene flags: wide enough for any physical case, narrow enough that no intermediate
+// quantity (muzzle speed, energies, the closed forms) overflows.
+constexpr Interval mass_kg = between(1e-6, 1e6);
+} // namespace
+
 void add_cannon_flags(CLI::App& app, CannonFlags& flags) {
     CannonParams& p = flags.params;
     app.add_option("--mass", p.mass_kg, "projectile mass (kg)")
-        ->check(number_in(positive))
+        ->check(number_in(mass_kg))
         ->capture_default_str();
     app.add_option("--powder", p.powder_kg, "powder mass (kg)")
-        ->check(number_in(positive))
+        ->check(number_in(mass_kg))
         ->capture_default_str();
     app.add_option("--force-per-kg", p.force_per_kg_n, "force one kilogram of powder produces (N/kg)")
-        ->check(number_in(positive))
+        ->check(number_in(between(1.0, 1e9)))
         ->capture_default_str();
     app.add_option("--contact-time", p.contact_time_s, "how long the powder's force acts (s)")
-        ->check(number_in(positive))
+        ->check(number_in(between(1e-9, 1.0)))
         ->capture_default_str();
     app.add_option("--azimuth", p.azimuth_deg, "from +X toward +Z (deg)")
-        ->check(number_in({}))
+        ->check(number_in(between(-360.0, 360.0)))
         ->capture_default_str();
     app.add_option("--elevation", p.elevation_deg, "above the ground plane (deg)")
-        ->check(number_in({0.0, 90.0, true, false}))
+        ->check(number_in(between(0.0, 90.0, true)))
         ->capture_default_str();
     app.add_option("--drag", p.drag_kg_per_s, "linear air friction, F = -drag*v (kg/s)")
-        ->check(number_in(non_negative))
+        ->check(number_in(between(0.0, 1e6)))
         ->capture_default_str();
-    app.add_option("--gravity", p.gravity_mps2, "(m/s^2)")->check(number_in(positive))->capture_default_str();
+    app.add_option("--gravity", p.gravity_mps2, "(m/s^2)")
+        ->check(number_in(between(1e-3, 1e3)))
+        ->capture_default_str();
     app.add_option("--target", flags.target_xz,
                    "X,Z on the ground (m): the summary reports the miss distance")
         ->check(point_xz());
     app.add_option("--hit-radius", flags.hit_radius_m, "with --target: a landing this close is a hit (m)")
-        ->check(number_in(non_negative))
+        ->check(number_in(between(0.0, max_point_m)))
         ->capture_default_str();
 }
 
 void add_spring_flags(CLI::App& app, SpringFlags& flags) {
     SpringParams& p = flags.params;
-    app.add_option("--mass", p.mass_kg, "(kg)")->check(number_in(positive))->capture_default_str();
+    app.add_option("--mass", p.mass_kg, "(kg)")->check(number_in(mass_kg))->capture_default_str();
     app.add_option("--k", p.k_n_per_m, "spring constant (kg/s^2 = N/m)")
-        ->check(number_in(positive))
+        ->check(number_in(between(1e-6, 1e9)))
         ->capture_default_str();
     app.add_option("--damping", p.damping_kg_per_s, "linear damping (kg/s)")
-        ->check(number_in(non_negative))
+        ->check(number_in(between(0.0, 1e9)))
         ->capture_default_str();
     app.add_option("--gravity", p.gravity_mps2, "(m/s^2)")
-        ->check(number_in(non_negative))
+        ->check(number_in(between(0.0, 1e3)))
         ->capture_default_str();
-    app.add_option("--y0", p.y0_m, "initial displacement (m)")->check(number_in({}))->capture_default_str();
-    app.add_option("--v0", p.v0_mps, "initial velocity (m/s)")->check(number_in({}))->capture_default_str();
+    app.add_option("--y0", p.y0_m, "initial displacement (m)")
+        ->check(number_in(between(-1e6, 1e6)))
+        ->capture_default_str();
+    app.add_option("--v0", p.v0_mps, "initial velocity (m/s)")
+        ->check(number_in(between(-1e6, 1e6)))
+        ->capture_default_str();
     app.add_option("--duration", flags.duration_s, "simulated time (s)")
-        ->check(number_in(positive))
+        ->check(number_in(between(0.0, 1e9, true)))
         ->capture_default_str();
 }
 
@@ -145,13 +157,9 @@ void SpringSetup::add_params(Summary& s) const {
 template <class Setup>
 void check_steps(const Setup& setup, const std::vector<double>& steps, std::int64_t max_steps) {
     for (double dt : steps) {
-        if constexpr (std::is_same_v<Setup, SpringSetup>) {
-            if (dt > setup.duration_s) {
-                throw UsageError(
-                    fmt::format("--dt: {} is larger than --duration {}; allowed: steps no longer "
-                                "than the run",
-                                dt, setup.duration_s));
-            }
+        if (dt > setup.span_s()) {
+            throw UsageError(fmt::format("--dt: {} s is longer than {}; allowed: a step no longer than the run",
+                                         dt, setup.span_text()));
         }
         check_step_count(setup.span_s(), setup.span_text(), dt, max_steps);
     }

@@ -84,7 +84,8 @@ struct SpringSetup {
     void add_params(Summary& s) const;
 };
 
-/// Refuses steps the scene cannot take: longer than the spring's duration, or more than --max-steps.
+/// Refuses steps the scene cannot take: longer than the run (the flight, the duration), or more than
+/// --max-steps of them.
 template <class Setup>
 void check_steps(const Setup& setup, const std::vector<double>& steps, std::int64_t max_steps);
 

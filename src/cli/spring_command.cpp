@@ -14,11 +14,6 @@ CLI::App* setup_spring(CLI::App& parent, SpringOptions& opt) {
 }
 
 int run_spring(const SpringOptions& opt) {
-    if (opt.run.dt_s > opt.scene.duration_s) {
-        throw UsageError(
-            fmt::format("--dt: {} is larger than --duration {}; allowed: a step no longer than the run",
-                        opt.run.dt_s, opt.scene.duration_s));
-    }
     return run_scene(SpringSetup(opt.scene), opt.run);
 }
 

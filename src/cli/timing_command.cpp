@@ -83,16 +83,20 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
 CLI::App* setup_timing(CLI::App& parent, StudyOptions& opt, TimingOptions& timing) {
     return add_study(parent, "timing", "time for N steps of each method", opt, {}, [&](CLI::App& app) {
         app.add_option("--steps", timing.steps, "steps per timed run")
-            ->check(integer_at_least(1))
+            ->check(integer_at_least(1, 100'000'000))
             ->capture_default_str();
         app.add_option("--min-time-ms", timing.min_time_ms,
                        "measure each (method, dt) for at least this long")
-            ->check(number_in(positive))
+            ->check(number_in(between(0.0, 60'000.0, true)))
             ->capture_default_str();
     });
 }
 
 int run_timing(const StudyOptions& opt, const TimingOptions& timing) {
+    if (timing.steps > opt.max_steps) {
+        throw UsageError(fmt::format("--steps: {}; allowed: at most --max-steps {}", timing.steps,
+                                     opt.max_steps));
+    }
     return with_scene(opt, "timing", [&](const auto& setup) {
         return run_timing(setup, opt, timing.steps, timing.min_time_ms * 1e-3);
     });

@@ -52,10 +52,17 @@ std::vector<std::string_view> split(std::string_view text, char sep) {
     }
 }
 
-std::optional<long long> parse_whole(std::string_view text) {
+/// Digits only; a number too large for a long long is reported through `too_large`.
+std::optional<long long> parse_whole(std::string_view text, bool* too_large = nullptr) {
     long long value = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || ec != std::errc() || end != text.data() + text.size()) {
+    const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+        return c >= '0' && c <= '9';
+    });
+    if (too_large != nullptr) {
+        *too_large = digits && ec == std::errc::result_out_of_range;
+    }
+    if (!digits || ec != std::errc() || end != text.data() + text.size()) {
         return std::nullopt;
     }
     return value;
@@ -137,13 +144,20 @@ CLI::Validator number_in(Interval allowed) {
         describe(allowed), describe(allowed));
 }
 
-CLI::Validator integer_at_least(long long min) {
+CLI::Validator integer_at_least(long long min, long long max) {
+    const std::string allowed = max == std::numeric_limits<long long>::max()
+                                    ? fmt::format("a whole number >= {}", min)
+                                    : fmt::format("a whole number in [{}, {}]", min, max);
     return checked(
-        [min](std::string_view text) -> std::string {
-            const std::optional<long long> v = parse_whole(text);
-            return !v ? "is not a whole number" : *v < min ? "is out of range" : "";
+        [min, max](std::string_view text) -> std::string {
+            bool too_large = false;
+            const std::optional<long long> v = parse_whole(text, &too_large);
+            if (!v) {
+                return too_large ? "is too large" : "is not a whole number";
+            }
+            return *v < min || *v > max ? "is out of range" : "";
         },
-        fmt::format("a whole number >= {}", min), fmt::format("a whole number >= {}", min));
+        allowed, allowed);
 }
 
 CLI::Validator method_name() {
@@ -174,7 +188,7 @@ std::optional<std::array<double, 2>> parse_point_xz(std::string_view text) {
     }
     const std::optional<double> x = parse_finite(parts[0]);
     const std::optional<double> z = parse_finite(parts[1]);
-    if (!x || !z) {
+    if (!x || !z || std::abs(*x) > max_point_m || std::abs(*z) > max_point_m) {
         return std::nullopt;
     }
     return std::array<double, 2>{*x, *z};
@@ -183,7 +197,7 @@ std::optional<std::array<double, 2>> parse_point_xz(std::string_view text) {
 CLI::Validator point_xz() {
     return checked(
         [](std::string_view text) -> std::string { return parse_point_xz(text) ? "" : "is not a point"; },
-        "X,Z as two finite numbers in metres, e.g. 120,-35", "X,Z (m)");
+        fmt::format("X,Z as two numbers in [-{0}, {0}] metres, e.g. 120,-35", max_point_m), "X,Z (m)");
 }
 
 CLI::Validator method_list() {
@@ -224,20 +238,23 @@ std::vector<std::string> parse_method_list(std::string_view text) {
 CLI::Validator dt_list() {
     return checked(
         [](std::string_view text) -> std::string {
-            std::vector<double> seen;
+            std::optional<double> previous;
             for (std::string_view item : split(text, ',')) {
                 const std::optional<double> v = parse_finite(item);
                 if (!v || *v <= 0.0) {
                     return fmt::format("has {}, which is not a finite step > 0", shown(item));
                 }
-                if (std::find(seen.begin(), seen.end(), *v) != seen.end()) {
+                if (previous && *v == *previous) {
                     return fmt::format("lists {} twice", shown(item));
                 }
-                seen.push_back(*v);
+                if (previous && *v < *previous) {
+                    return fmt::format("has {} after a longer step", shown(item));
+                }
+                previous = v;
             }
             return {};
         },
-        "distinct finite steps > 0 (s), e.g. 0.01,0.05,0.1", "DT,DT,...");
+        "finite steps > 0 (s) in increasing order, e.g. 0.01,0.05,0.1", "DT,DT,...");
 }
 
 std::vector<double> parse_dt_list(std::string_view text) {

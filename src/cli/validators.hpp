@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,6 +24,11 @@ struct Interval {
 inline constexpr Interval positive{0.0, std::nullopt, true, false};
 inline constexpr Interval non_negative{0.0, std::nullopt, false, false};
 
+/// [lo, hi]; (lo, hi] with lo_open.
+constexpr Interval between(double lo, double hi, bool lo_open = false) {
+    return Interval{lo, hi, lo_open, false};
+}
+
 /// "a finite number > 0", "a finite number in (0, 90]", ...
 std::string describe(const Interval& allowed);
 
@@ -32,8 +38,8 @@ std::optional<double> parse_finite(std::string_view text);
 /// A finite number in `allowed`; the message quotes the value and what is allowed.
 CLI::Validator number_in(Interval allowed);
 
-/// A whole number >= min (written as digits, no sign, no exponent).
-CLI::Validator integer_at_least(long long min);
+/// A whole number >= min (written as digits, no sign, no exponent), and <= max.
+CLI::Validator integer_at_least(long long min, long long max = std::numeric_limits<long long>::max());
 
 /// The name of a method of the registry.
 CLI::Validator method_name();
@@ -41,7 +47,8 @@ CLI::Validator method_name();
 /// The name of a method with a scalar stability function R(z) (not a partitioned one).
 CLI::Validator method_with_stability_function();
 
-/// "X,Z": two finite numbers separated by a comma.
+/// "X,Z": two finite numbers separated by a comma, each of magnitude at most max_point_m.
+inline constexpr double max_point_m = 1e7;
 CLI::Validator point_xz();
 std::optional<std::array<double, 2>> parse_point_xz(std::string_view text);
 
@@ -49,7 +56,7 @@ std::optional<std::array<double, 2>> parse_point_xz(std::string_view text);
 CLI::Validator method_list();
 std::vector<std::string> parse_method_list(std::string_view text);
 
-/// A comma-separated list of distinct finite steps > 0 (s).
+/// A comma-separated list of finite steps > 0 (s) in increasing order.
 CLI::Validator dt_list();
 std::vector<double> parse_dt_list(std::string_view text);
 

@@ -1,7 +1,10 @@
 // Output destinations: stdout, or an atomically written file.
 #include "io/output_file.hpp"
 
+#include <atomic>
 #include <cerrno>
+#include <climits>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <sys/stat.h>
@@ -13,7 +16,64 @@ namespace {
 std::string system_error(const std::string& what, const std::string& path) {
     return what + " '" + path + "': " + std::strerror(errno);
 }
+
+// The temporaries a signal handler must remove: fixed storage and lock-free flags, so that the handler
+// only reads memory and calls unlink (both async-signal-safe).
+struct TemporarySlot {
+    std::atomic<int> state{0}; ///< 0 free, 1 being filled, 2 holds a live temporary's path
+    char path[PATH_MAX]{};
+};
+static_assert(std::atomic<int>::is_always_lock_free);
+constexpr int slot_count = 8; // a run opens at most two files at a time
+TemporarySlot slots[slot_count];
+
+int register_temporary(const std::string& path) {
+    if (path.size() >= PATH_MAX) {
+        return -1;
+    }
+    for (int i = 0; i < slot_count; ++i) {
+        int expected = 0;
+        if (slots[i].state.compare_exchange_strong(expected, 1)) {
+            std::memcpy(slots[i].path, path.c_str(), path.size() + 1);
+            slots[i].state.store(2);
+            return i;
+        }
+    }
+    return -1;
+}
+
+void release_temporary(int slot) {
+    if (slot >= 0) {
+        slots[slot].state.store(0);
+    }
+}
+
+extern "C" void remove_temporaries_and_reraise(int sig) {
+    for (TemporarySlot& s : slots) {
+        if (s.state.load() == 2) {
+            ::unlink(s.path);
+        }
+    }
+    // SA_RESETHAND restored the default action; the signal is blocked until this handler returns, then
+    // it ends the process as if no handler had been installed.
+    ::raise(sig);
+}
 } // namespace
+
+void remove_temporaries_on_signal() {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) {
+        struct sigaction old {};
+        ::sigaction(sig, nullptr, &old);
+        if (old.sa_handler == SIG_IGN && sig != SIGPIPE) {
+            continue;
+        }
+        struct sigaction act {};
+        act.sa_handler = remove_temporaries_and_reraise;
+        act.sa_flags = SA_RESETHAND;
+        sigemptyset(&act.sa_mask);
+        ::sigaction(sig, &act, nullptr);
+    }
+}
 
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
     if (path_ == "-") {
@@ -39,8 +99,17 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
         }
     }
     temp_path_ = path_ + ".tmp.XXXXXX";
+    // No signal between creating the temporary and registering it for removal.
+    sigset_t all{};
+    sigset_t before{};
+    sigfillset(&all);
+    ::sigprocmask(SIG_BLOCK, &all, &before);
     const int fd = ::mkstemp(temp_path_.data());
+    const int mkstemp_errno = errno;
+    slot_ = fd >= 0 ? register_temporary(temp_path_) : -1;
+    ::sigprocmask(SIG_SETMASK, &before, nullptr);
     if (fd < 0) {
+        errno = mkstemp_errno;
         throw IoError(system_error("cannot create", path_));
     }
     // mkstemp makes the file private (0600); give it the permissions a plain fopen would have.
@@ -51,6 +120,7 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
     if (file_ == nullptr) {
         ::close(fd);
         ::unlink(temp_path_.c_str());
+        release_temporary(slot_);
         throw IoError(system_error("cannot open", path_));
     }
 }
@@ -62,6 +132,7 @@ OutputFile::~OutputFile() {
     if (!committed_ && !temp_path_.empty()) {
         ::unlink(temp_path_.c_str());
     }
+    release_temporary(slot_);
 }
 
 void OutputFile::write(const char* data, std::size_t size) {
@@ -95,6 +166,8 @@ void OutputFile::commit() {
         throw IoError(system_error("cannot rename the output to", name));
     }
     committed_ = true;
+    release_temporary(slot_);
+    slot_ = -1;
 }
 
 } // namespace odesim

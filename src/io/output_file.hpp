@@ -37,8 +37,15 @@ public:
 private:
     std::string path_;
     std::string temp_path_;
+    int slot_ = -1; ///< where the signal handler finds temp_path_; -1: not registered
     std::FILE* file_ = nullptr;
     bool committed_ = false;
 };
+
+/// Installs handlers for SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGPIPE that remove the temporary files of
+/// the OutputFiles still open, then end the process by the same signal (so an interrupted run leaves no
+/// temporary behind, and a reader closing the pipe ends the run quietly). A signal ignored at start
+/// (nohup, a background job) stays ignored, except SIGPIPE.
+void remove_temporaries_on_signal();
 
 } // namespace odesim

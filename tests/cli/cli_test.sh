@@ -520,6 +520,68 @@ case_io_error_summary_keeps_no_trajectory() {
     expect_error 1 "$IN/missing-dir/s.json" -- cannon -q -o out.csv --summary "$IN/missing-dir/s.json"
 }
 
+# A device is written in place, and a write error on it is exit 1 with a message. (The device must stay a
+# device: an implementation that renamed a temporary over it would replace /dev/full with a file.)
+case_io_error_dev_full() {
+    [[ -c /dev/full ]] || fail "/dev/full is not a character device on this machine"
+    expect_error 1 "cannot write" "/dev/full" "No space left" -- cannon -q -o /dev/full
+    [[ -c /dev/full ]] || fail "the run replaced /dev/full with a regular file"
+    expect_error 1 "/dev/full" -- sweep spring --methods euler -o /dev/full
+    [[ -c /dev/full ]] || fail "the study replaced /dev/full with a regular file"
+}
+
+# A reader that goes away ends the run quietly: killed by SIGPIPE at its next write (no message, no
+# crash), whether or not the caller ignored SIGPIPE. The full output would be about 200 MB.
+case_closed_pipe_ends_quietly() {
+    local mode
+    for mode in default ignored; do
+        py "$ODESIM" "$mode" <<'EOF' || fail "closed pipe ($mode SIGPIPE)"
+import signal, subprocess
+odesim, mode = sys.argv[1], sys.argv[2]
+pre = (lambda: signal.signal(signal.SIGPIPE, signal.SIG_IGN)) if mode == "ignored" else None
+p = subprocess.Popen([odesim, "cannon", "--dt", "1e-6"], stdout=subprocess.PIPE,
+                     stderr=subprocess.PIPE, preexec_fn=pre)
+first = p.stdout.readline()
+p.stdout.close()
+err = p.stderr.read()
+rc = p.wait(timeout=20)
+check(first.startswith(b"t_s,"), f"first line {first!r}")
+check(rc == -signal.SIGPIPE, f"exit status {rc}, expected death by SIGPIPE")
+check(err == b"", f"stderr {err!r}")
+EOF
+    done
+}
+
+# An interrupted run (SIGTERM, SIGINT, SIGHUP) leaves the existing output files untouched and no
+# temporary behind.
+case_interrupted_run_keeps_old_output() {
+    local sig
+    for sig in TERM INT HUP; do
+        printf 'old\n' >"$RUN/out.csv"
+        printf '{}\n' >"$RUN/s.json"
+        py "$ODESIM" "$RUN" "$sig" <<'EOF' || fail "SIG$sig"
+import os, signal, subprocess, time
+odesim, run, name = sys.argv[1], sys.argv[2], sys.argv[3]
+sig = getattr(signal, "SIG" + name)
+# About 10^8 steps: long enough to be interrupted mid-run.
+p = subprocess.Popen([odesim, "spring", "--dt", "1e-7", "--duration", "10", "--every", "1000", "-q",
+                      "-o", "out.csv", "--summary", "s.json"], cwd=run)
+deadline = time.time() + 10
+while not any(".tmp." in f for f in os.listdir(run)):
+    check(time.time() < deadline, "no temporary file appeared")
+    check(p.poll() is None, "the run ended before it could be interrupted")
+    time.sleep(0.01)
+time.sleep(0.05)
+p.send_signal(sig)
+rc = p.wait(timeout=20)
+check(rc == -sig, f"exit status {rc}, expected death by SIG{name}")
+check(sorted(os.listdir(run)) == ["out.csv", "s.json"], f"left behind: {sorted(os.listdir(run))}")
+check(open(os.path.join(run, "out.csv")).read() == "old\n", "out.csv was changed")
+check(open(os.path.join(run, "s.json")).read() == "{}\n", "s.json was changed")
+EOF
+    done
+}
+
 # ---------------------------------------------------------------------------------------------------------
 # Invalid input: exit 2, one line on stderr naming the flag and the value, no stdout, no files.
 
