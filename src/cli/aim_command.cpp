@@ -141,7 +141,7 @@ CLI::App* setup_aim(CLI::App& parent, AimOptions& opt) {
     app->add_option("--method", opt.method, "integration method of the simulated flight")
         ->check(method_name())
         ->capture_default_str();
-    app->add_option("--dt", opt.dt_s, "time step (s)")->check(number_in(positive))->capture_default_str();
+    app->add_option("--dt", opt.dt_s, "time step (s)")->check(number_in(step_s))->capture_default_str();
     app->add_option("-o,--output", opt.output_path, "CSV path; - is stdout")->capture_default_str();
     app->add_option("--max-steps", opt.max_steps, "refuse flights longer than this many steps")
         ->check(integer_at_least(1))

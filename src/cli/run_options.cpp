@@ -24,7 +24,7 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
     app.add_option("--method", opt.method, "integration method (odesim methods lists them)")
         ->check(method_name())
         ->capture_default_str();
-    app.add_option("--dt", opt.dt_s, "time step (s)")->check(number_in(positive))->capture_default_str();
+    app.add_option("--dt", opt.dt_s, "time step (s)")->check(number_in(step_s))->capture_default_str();
     app.add_option("-o,--output", opt.output_path, "trajectory CSV path; - is stdout")->capture_default_str();
     app.add_flag("--exact", opt.exact, "append the closed-form positions and the error to each row");
     app.add_option("--every", opt.every, "keep every Nth step (the first and last rows always)")

@@ -241,8 +241,8 @@ CLI::Validator dt_list() {
             std::optional<double> previous;
             for (std::string_view item : split(text, ',')) {
                 const std::optional<double> v = parse_finite(item);
-                if (!v || *v <= 0.0) {
-                    return fmt::format("has {}, which is not a finite step > 0", shown(item));
+                if (!v || *v <= 0.0 || *v > max_step_s) {
+                    return fmt::format("has {}, which is not a step in (0, {}] s", shown(item), max_step_s);
                 }
                 if (previous && *v == *previous) {
                     return fmt::format("lists {} twice", shown(item));
@@ -254,7 +254,7 @@ CLI::Validator dt_list() {
             }
             return {};
         },
-        "finite steps > 0 (s) in increasing order, e.g. 0.01,0.05,0.1", "DT,DT,...");
+        fmt::format("steps in (0, {}] s in increasing order, e.g. 0.01,0.05,0.1", max_step_s), "DT,DT,...");
 }
 
 std::vector<double> parse_dt_list(std::string_view text) {
@@ -270,10 +270,14 @@ CLI::Validator dt_range() {
         [](std::string_view text) -> std::string {
             Grid g;
             const std::string problem = grid_problem(text, max_dt_range, &g);
-            return !problem.empty() ? problem : g.lo > 0.0 ? "" : "needs 0 < LO";
+            return !problem.empty() ? problem
+                   : g.lo <= 0.0    ? "needs 0 < LO"
+                   : g.hi > max_step_s ? fmt::format("needs HI <= {} s", max_step_s)
+                                       : "";
         },
-        fmt::format("LO:HI:N, N in [2, {}] steps log-spaced from LO to HI, 0 < LO < HI, e.g. 1e-4:0.1:13",
-                    max_dt_range),
+        fmt::format("LO:HI:N, N in [2, {}] steps log-spaced from LO to HI, 0 < LO < HI <= {} s, e.g. "
+                    "1e-4:0.1:13",
+                    max_dt_range, max_step_s),
         "LO:HI:N");
 }
 

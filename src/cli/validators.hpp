@@ -29,6 +29,10 @@ constexpr Interval between(double lo, double hi, bool lo_open = false) {
     return Interval{lo, hi, lo_open, false};
 }
 
+/// A time step: (0, 10⁶] s.
+inline constexpr double max_step_s = 1e6;
+inline constexpr Interval step_s = between(0.0, max_step_s, true);
+
 /// "a finite number > 0", "a finite number in (0, 90]", ...
 std::string describe(const Interval& allowed);
 
@@ -56,11 +60,11 @@ std::optional<std::array<double, 2>> parse_point_xz(std::string_view text);
 CLI::Validator method_list();
 std::vector<std::string> parse_method_list(std::string_view text);
 
-/// A comma-separated list of finite steps > 0 (s) in increasing order.
+/// A comma-separated list of steps in (0, 10⁶] s, in increasing order.
 CLI::Validator dt_list();
 std::vector<double> parse_dt_list(std::string_view text);
 
-/// "LO:HI:N": N >= 2 steps log-spaced from LO to HI, 0 < LO < HI, both finite.
+/// "LO:HI:N": N >= 2 steps log-spaced from LO to HI, 0 < LO < HI <= 10⁶ s.
 CLI::Validator dt_range();
 std::vector<double> parse_dt_range(std::string_view text);
 

@@ -587,36 +587,153 @@ EOF
 
 OUTS=(-o out.csv --summary s.json)
 
-case_bad_dt_not_number() { expect_usage_error --dt abc -- cannon --dt abc "${OUTS[@]}"; }
-case_bad_dt_nan() { expect_usage_error --dt nan -- spring --dt nan "${OUTS[@]}"; }
-case_bad_dt_nan_upper() { expect_usage_error --dt NaN -- cannon --dt NaN "${OUTS[@]}"; }
-case_bad_dt_inf() { expect_usage_error --dt inf -- cannon --dt inf "${OUTS[@]}"; }
-case_bad_dt_overflow() { expect_usage_error --dt 1e999 -- spring --dt 1e999 "${OUTS[@]}"; }
-case_bad_dt_zero() { expect_usage_error --dt "'0'" -- spring --dt 0 "${OUTS[@]}"; }
-case_bad_dt_empty() { expect_usage_error --dt "''" -- cannon --dt "" "${OUTS[@]}"; }
-case_bad_mass_negative_cannon() { expect_usage_error --mass -1 -- cannon --mass -1 "${OUTS[@]}"; }
-case_bad_mass_negative_spring() { expect_usage_error --mass -1 -- spring --mass -1 "${OUTS[@]}"; }
-case_bad_mass_inf() { expect_usage_error --mass inf -- cannon --mass inf "${OUTS[@]}"; }
-case_bad_mass_missing_value() { expect_usage_error --mass -- cannon "${OUTS[@]}" --mass; }
-case_bad_k_zero() { expect_usage_error --k "'0'" -- spring --k 0 "${OUTS[@]}"; }
-case_bad_duration_negative() { expect_usage_error --duration -5 -- spring --duration -5 "${OUTS[@]}"; }
-case_bad_drag_negative() { expect_usage_error --drag -0.5 -- cannon --drag -0.5 "${OUTS[@]}"; }
-case_bad_elevation_zero() { expect_usage_error --elevation "'0'" -- cannon --elevation 0 "${OUTS[@]}"; }
-case_bad_elevation_91() { expect_usage_error --elevation 91 -- cannon --elevation 91 "${OUTS[@]}"; }
-case_bad_every_zero() { expect_usage_error --every "'0'" -- spring --every 0 "${OUTS[@]}"; }
-case_bad_every_fraction() { expect_usage_error --every 1.5 -- cannon --every 1.5 "${OUTS[@]}"; }
-case_bad_method_unknown() { expect_usage_error --method foo -- cannon --method foo "${OUTS[@]}"; }
-case_bad_flag_unknown() { expect_usage_error --bogus -- cannon --bogus "${OUTS[@]}"; }
-case_bad_flag_of_other_scene() { expect_usage_error --k -- cannon --k 3 "${OUTS[@]}"; }
-case_bad_subcommand_unknown() { expect_usage_error bogus subcommand -- bogus "${OUTS[@]}"; }
-case_bad_subcommand_missing() { expect_usage_error subcommand -- ; }
-case_bad_target_one_number() { expect_usage_error --target "'1'" -- cannon --target 1 "${OUTS[@]}"; }
-case_bad_target_not_numbers() { expect_usage_error --target a,b -- cannon --target a,b "${OUTS[@]}"; }
-case_bad_summary_extension() { expect_usage_error --summary x.txt -- cannon -o out.csv --summary x.txt; }
-case_bad_spring_dt_longer_than_duration() { expect_usage_error --dt 30 -- spring --dt 30 "${OUTS[@]}"; }
-case_bad_max_steps_cannon() { expect_usage_error --max-steps 10 -- cannon --max-steps 10 "${OUTS[@]}"; }
-case_bad_max_steps_spring() { expect_usage_error --max-steps 10 -- spring --max-steps 10 "${OUTS[@]}"; }
-case_bad_max_steps_zero() { expect_usage_error --max-steps "'0'" -- spring --max-steps 0 "${OUTS[@]}"; }
+# corpus NAME NEEDLE... -- ARGS...: defines the case bad_NAME, a usage error: exit 2, nothing on stdout,
+# one line on stderr containing every NEEDLE, no file written.
+corpus() {
+    local name=$1 quoted
+    shift
+    printf -v quoted '%q ' "$@"
+    eval "case_bad_${name}() { expect_usage_error $quoted; }"
+}
+
+# The bad values each numeric flag is tried with. Real flags take the kinds that are invalid for them
+# (a flag that allows 0 is not tried with 0); whole-number flags have their own set.
+declare -A BAD_REAL=([text]=abc [empty]="" [nan]=nan [inf]=inf [ninf]=-inf [neg]=-1 [zero]=0 [huge]=1e300
+                     [nhuge]=-1e300 [overflow]=1e999)
+declare -A BAD_WHOLE=([text]=abc [empty]="" [neg]=-1 [zero]=0 [huge]=99999999999999999999 [frac]=1.5
+                      [exp]=1e3 [nan]=nan)
+POSITIVE="text empty nan inf ninf neg zero huge overflow" # (lo, hi] or [lo, hi] with lo > 0
+NONNEG="text empty nan inf ninf neg huge overflow"        # [0, hi]
+SIGNED="text empty nan inf ninf huge nhuge overflow"      # [-hi, hi]
+WHOLE="text empty neg zero huge frac exp nan"             # whole numbers >= 1
+
+# numeric ID KINDS TABLE FLAG -- ARGS...: the cases bad_ID_<kind>: ARGS then FLAG with each bad value;
+# the message names the flag and quotes the value.
+numeric() {
+    local id=$1 kinds=$2 table=$3 flag=$4
+    shift 5
+    local kind value
+    for kind in $kinds; do
+        eval "value=\${$table[$kind]}"
+        corpus "${id}_$kind" "$flag:" "'$value'" -- "$@" "$flag" "$value"
+    done
+}
+
+# Every numeric flag of the scenes (the studies and aim share these validators).
+numeric cannon_mass "$POSITIVE" BAD_REAL --mass -- cannon "${OUTS[@]}"
+numeric cannon_powder "$POSITIVE" BAD_REAL --powder -- cannon "${OUTS[@]}"
+numeric cannon_force_per_kg "$POSITIVE" BAD_REAL --force-per-kg -- cannon "${OUTS[@]}"
+numeric cannon_contact_time "$POSITIVE" BAD_REAL --contact-time -- cannon "${OUTS[@]}"
+numeric cannon_azimuth "$SIGNED" BAD_REAL --azimuth -- cannon "${OUTS[@]}"
+numeric cannon_elevation "$POSITIVE" BAD_REAL --elevation -- cannon "${OUTS[@]}"
+numeric cannon_drag "$NONNEG" BAD_REAL --drag -- cannon "${OUTS[@]}"
+numeric cannon_gravity "$POSITIVE" BAD_REAL --gravity -- cannon "${OUTS[@]}"
+numeric cannon_hit_radius "$NONNEG" BAD_REAL --hit-radius -- cannon --target 100,0 "${OUTS[@]}"
+numeric cannon_dt "$POSITIVE" BAD_REAL --dt -- cannon "${OUTS[@]}"
+numeric cannon_every "$WHOLE" BAD_WHOLE --every -- cannon "${OUTS[@]}"
+numeric cannon_max_steps "$WHOLE" BAD_WHOLE --max-steps -- cannon "${OUTS[@]}"
+numeric spring_mass "$POSITIVE" BAD_REAL --mass -- spring "${OUTS[@]}"
+numeric spring_k "$POSITIVE" BAD_REAL --k -- spring "${OUTS[@]}"
+numeric spring_damping "$NONNEG" BAD_REAL --damping -- spring "${OUTS[@]}"
+numeric spring_gravity "$NONNEG" BAD_REAL --gravity -- spring "${OUTS[@]}"
+numeric spring_y0 "$SIGNED" BAD_REAL --y0 -- spring "${OUTS[@]}"
+numeric spring_v0 "$SIGNED" BAD_REAL --v0 -- spring "${OUTS[@]}"
+numeric spring_duration "$POSITIVE" BAD_REAL --duration -- spring "${OUTS[@]}"
+numeric spring_dt "$POSITIVE" BAD_REAL --dt -- spring "${OUTS[@]}"
+numeric spring_every "$WHOLE" BAD_WHOLE --every -- spring "${OUTS[@]}"
+numeric spring_max_steps "$WHOLE" BAD_WHOLE --max-steps -- spring "${OUTS[@]}"
+# The numeric flags of the other subcommands.
+numeric aim_dt "$POSITIVE" BAD_REAL --dt -- aim --target 100,0 -o out.csv
+numeric aim_max_steps "$WHOLE" BAD_WHOLE --max-steps -- aim --target 100,0 -o out.csv
+numeric aim_mass "$POSITIVE" BAD_REAL --mass -- aim --target 100,0 -o out.csv
+numeric sweep_max_steps "$WHOLE" BAD_WHOLE --max-steps -- sweep cannon -o out.csv
+numeric sweep_spring_k "$POSITIVE" BAD_REAL --k -- sweep spring -o out.csv
+numeric order_max_steps "$WHOLE" BAD_WHOLE --max-steps -- order spring -o out.csv
+numeric timing_steps "$WHOLE" BAD_WHOLE --steps -- timing cannon -o out.csv
+numeric timing_min_time_ms "$POSITIVE" BAD_REAL --min-time-ms -- timing spring -o out.csv
+numeric stability_drag "$NONNEG" BAD_REAL --drag -- stability cannon -o out.csv
+
+# A few spellings the tables miss.
+corpus dt_nan_upper --dt NaN -- cannon --dt NaN "${OUTS[@]}"
+corpus dt_infinity --dt Infinity -- spring --dt Infinity "${OUTS[@]}"
+corpus dt_hex --dt 0x1p-4 -- spring --dt 0x1p-4 "${OUTS[@]}"
+corpus dt_trailing_unit --dt 0.01s -- cannon --dt 0.01s "${OUTS[@]}"
+corpus dt_space --dt "' 0.01'" -- cannon --dt " 0.01" "${OUTS[@]}"
+corpus elevation_91 --elevation 91 -- cannon --elevation 91 "${OUTS[@]}"
+corpus mass_missing_value --mass -- cannon "${OUTS[@]}" --mass
+corpus mass_twice --mass -- cannon --mass 1 --mass 2 "${OUTS[@]}"
+corpus timing_min_time_ms_huge --min-time-ms 1e6 -- timing cannon --min-time-ms 1e6 -o out.csv
+corpus timing_steps_over_max_steps --steps 1000 --max-steps -- timing cannon --steps 1000 --max-steps 10 -o out.csv
+corpus timing_steps_huge --steps 200000000 -- timing cannon --steps 200000000 -o out.csv
+
+# Steps against the run: longer than it, or more of them than --max-steps.
+corpus spring_dt_longer_than_duration --dt 30 "--duration 20" -- spring --dt 30 "${OUTS[@]}"
+corpus cannon_dt_longer_than_flight --dt 5 flight -- cannon --dt 5 "${OUTS[@]}"
+corpus aim_dt_longer_than_flight --dt 5 flight -- aim --target 100,0 --dt 5 -o out.csv
+corpus max_steps_cannon --max-steps 10 -- cannon --max-steps 10 "${OUTS[@]}"
+corpus max_steps_spring --max-steps 10 -- spring --max-steps 10 "${OUTS[@]}"
+corpus max_steps_default --max-steps 1000000000 -- spring --dt 1e-9 "${OUTS[@]}"
+corpus max_steps_sweep --max-steps 100 -- sweep cannon --dt 0.001,0.01 --max-steps 100 -o out.csv
+corpus max_steps_aim --max-steps 100 -- aim --target 100,0 --dt 0.001 --max-steps 100 -o out.csv
+
+# Names: methods, flags, subcommands, summary paths.
+corpus method_unknown --method foo -- cannon --method foo "${OUTS[@]}"
+corpus method_empty --method "''" -- spring --method "" "${OUTS[@]}"
+corpus method_case --method RK4 -- spring --method RK4 "${OUTS[@]}"
+corpus aim_method_unknown --method foo -- aim --target 100,0 --method foo -o out.csv
+corpus flag_unknown --bogus -- cannon --bogus "${OUTS[@]}"
+corpus flag_unknown_study --bogus -- sweep spring --bogus -o out.csv
+corpus flag_of_other_scene --k -- cannon --k 3 "${OUTS[@]}"
+corpus flag_single_dash -mass -- cannon -mass 2 "${OUTS[@]}"
+corpus subcommand_unknown bogus subcommand -- bogus "${OUTS[@]}"
+corpus subcommand_missing subcommand --
+corpus subcommand_scene_unknown moon -- sweep moon -o out.csv
+corpus summary_extension --summary x.txt -- cannon -o out.csv --summary x.txt
+corpus summary_empty --summary "''" -- cannon -o out.csv --summary ""
+corpus solve_unknown --solve -- aim --target 1,1 --solve azimuth -o out.csv
+corpus arc_unknown --arc -- aim --target 1,1 --arc middle -o out.csv
+corpus aim_target_missing --target -- aim -o out.csv
+
+# Lists and ranges: --target, --methods, --dt, --dt-range, --re/--im.
+corpus target_one_number --target "'1'" -- cannon --target 1 "${OUTS[@]}"
+corpus target_three_numbers --target 1,2,3 -- cannon --target 1,2,3 "${OUTS[@]}"
+corpus target_not_numbers --target a,b -- cannon --target a,b "${OUTS[@]}"
+corpus target_empty --target "''" -- cannon --target "" "${OUTS[@]}"
+corpus target_empty_item --target "',5'" -- aim --target ,5 -o out.csv
+corpus target_nan --target nan,1 -- aim --target nan,1 -o out.csv
+corpus target_inf --target 1,-inf -- aim --target 1,-inf -o out.csv
+corpus target_huge --target 1e300,0 -- aim --target 1e300,0 -o out.csv
+corpus methods_duplicated --methods rk4,rk4 twice -- sweep cannon --methods rk4,rk4 -o out.csv
+corpus methods_unknown --methods rk5 -- order spring --methods euler,rk5 -o out.csv
+corpus methods_empty --methods "''" -- sweep spring --methods "" -o out.csv
+corpus methods_empty_item --methods euler,,rk4 -- timing spring --methods euler,,rk4 -o out.csv
+corpus methods_trailing_comma --methods rk4, -- stability spring --methods rk4, -o out.csv
+corpus dt_list_empty --dt "''" -- sweep cannon --dt "" -o out.csv
+corpus dt_list_empty_item --dt 0.1,,0.2 -- sweep cannon --dt 0.1,,0.2 -o out.csv
+corpus dt_list_duplicated --dt twice -- timing spring --dt 0.1,0.1 -o out.csv
+corpus dt_list_out_of_order --dt "after a longer step" -- sweep spring --dt 0.1,0.01 -o out.csv
+corpus dt_list_negative --dt -0.1 -- sweep spring --dt 0.1,-0.1 -o out.csv
+corpus dt_list_nan --dt nan -- order cannon --dt 0.001,nan -o out.csv
+corpus dt_list_huge --dt 1e300 -- sweep spring --dt 0.1,1e300 -o out.csv
+corpus dt_list_semicolons --dt "0.1;0.2" -- sweep cannon --dt "0.1;0.2" -o out.csv
+corpus dt_list_longer_than_duration --dt 30 -- sweep spring --dt 0.1,30 -o out.csv
+corpus dt_range_reversed --dt-range 0.1:0.01:5 "LO < HI" -- sweep cannon --dt-range 0.1:0.01:5 -o out.csv
+corpus dt_range_two_fields --dt-range 0.01:0.1 -- order cannon --dt-range 0.01:0.1 -o out.csv
+corpus dt_range_empty --dt-range "''" -- order cannon --dt-range "" -o out.csv
+corpus dt_range_zero_lo --dt-range 0:0.1:4 -- sweep spring --dt-range 0:0.1:4 -o out.csv
+corpus dt_range_one_point --dt-range 0.01:0.1:1 -- sweep spring --dt-range 0.01:0.1:1 -o out.csv
+corpus dt_range_too_many --dt-range 0.001:0.1:100000 -- sweep spring --dt-range 0.001:0.1:100000 -o out.csv
+corpus dt_range_fraction_n --dt-range 0.001:0.1:2.5 -- sweep spring --dt-range 0.001:0.1:2.5 -o out.csv
+corpus dt_range_nan --dt-range nan:0.1:3 -- order spring --dt-range nan:0.1:3 -o out.csv
+corpus dt_range_huge_hi --dt-range 0.1:1e300:3 -- order spring --dt-range 0.1:1e300:3 -o out.csv
+corpus dt_and_dt_range --dt -- sweep spring --dt 0.1 --dt-range 0.01:0.1:3 -o out.csv
+corpus region_partitioned --region verlet -- stability --region verlet -o out.csv
+corpus region_unknown --region foo -- stability --region foo -o out.csv
+corpus region_grid_reversed --re 1:-1:5 -- stability --region rk4 --re 1:-1:5 -o out.csv
+corpus region_grid_too_fine --im -1:1:5000 -- stability --region rk4 --im -1:1:5000 -o out.csv
+corpus region_grid_inf --re -inf:1:5 -- stability --region rk4 --re -inf:1:5 -o out.csv
+corpus stability_nothing stability -- stability
+corpus study_without_scene -- sweep --methods all
 
 # Config errors.
 case_bad_config_missing_file() {
@@ -891,22 +1008,6 @@ check(close(at[(-1.0, 0.0)], 0.375, 1e-12), "|R(-1)| = 1 - 1 + 1/2 - 1/6 + 1/24"
 PY
 }
 
-case_bad_methods_duplicated() { expect_usage_error --methods rk4,rk4 -- sweep cannon --methods rk4,rk4 -o out.csv; }
-case_bad_methods_unknown() { expect_usage_error --methods rk5 -- order spring --methods euler,rk5 -o out.csv; }
-case_bad_methods_empty() { expect_usage_error --methods "''" -- sweep spring --methods "" -o out.csv; }
-case_bad_dt_list_empty_item() { expect_usage_error --dt 0.1,,0.2 -- sweep cannon --dt 0.1,,0.2 -o out.csv; }
-case_bad_dt_list_duplicated() { expect_usage_error --dt "twice" -- timing spring --dt 0.1,0.1 -o out.csv; }
-case_bad_dt_list_negative() { expect_usage_error --dt -0.1 -- sweep spring --dt 0.1,-0.1 -o out.csv; }
-case_bad_dt_range_reversed() { expect_usage_error --dt-range 0.1:0.01:5 "LO < HI" -- sweep cannon --dt-range 0.1:0.01:5 -o out.csv; }
-case_bad_dt_range_malformed() { expect_usage_error --dt-range 0.01:0.1 -- order cannon --dt-range 0.01:0.1 -o out.csv; }
-case_bad_dt_range_zero_lo() { expect_usage_error --dt-range 0:0.1:4 -- sweep spring --dt-range 0:0.1:4 -o out.csv; }
-case_bad_dt_and_dt_range() { expect_usage_error --dt -- sweep spring --dt 0.1 --dt-range 0.01:0.1:3 -o out.csv; }
-case_bad_region_partitioned() { expect_usage_error --region verlet -- stability --region verlet -o out.csv; }
-case_bad_region_grid() { expect_usage_error --re 1:-1:5 -- stability --region rk4 --re 1:-1:5 -o out.csv; }
-case_bad_stability_nothing() { expect_usage_error stability -- stability; }
-case_bad_study_without_scene() { expect_usage_error -- sweep --methods all; }
-case_bad_study_dt_longer_than_duration() { expect_usage_error --dt 30 -- sweep spring --dt 0.1,30 -o out.csv; }
-
 # ---------------------------------------------------------------------------------------------------------
 # Fire control: aim, then fire what it found
 
@@ -984,11 +1085,6 @@ check(d["hit"] is False and d["miss_m"] > 0.01, "a 0.066 m miss is outside a 0.0
 PY
 }
 
-case_bad_aim_target_missing() { expect_usage_error --target -- aim -o out.csv; }
-case_bad_aim_target_not_numbers() { expect_usage_error --target a,b -- aim --target a,b -o out.csv; }
-case_bad_aim_target_nan() { expect_usage_error --target nan,1 -- aim --target nan,1 -o out.csv; }
-case_bad_aim_solve() { expect_usage_error --solve -- aim --target 1,1 --solve azimuth -o out.csv; }
-case_bad_hit_radius() { expect_usage_error --hit-radius -1 -- cannon --target 1,1 --hit-radius -1 -o out.csv; }
 
 # ---------------------------------------------------------------------------------------------------------
 # Main
