@@ -9,6 +9,27 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(ODESIM_WERROR "Treat warnings as errors" OFF)
+option(ODESIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ODESIM_FUZZ "Build the libFuzzer target tests/fuzz (clang only; implies ODESIM_SANITIZE)" OFF)
+option(ODESIM_COVERAGE "Build with gcov instrumentation (scripts/coverage)" OFF)
+
+if(ODESIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ODESIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(ODESIM_SANITIZE ON)
+  # Coverage feedback for the fuzzer from every object; the fuzzer's main is linked only into odesim_fuzz.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(ODESIM_SANITIZE)
+  # Any report is fatal: a test that triggers one fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(ODESIM_COVERAGE)
+  add_compile_options(--coverage -O0)
+  add_link_options(--coverage)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(CLI11 2.1 REQUIRED CONFIG)

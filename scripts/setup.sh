@@ -1,9 +1,14 @@
-# Shared set-up for scripts/run and scripts/test (sourced, not run):
-# install missing Debian packages, configure build/ once, rebuild incrementally.
+# Shared set-up for scripts/run, scripts/test, scripts/fuzz, scripts/bench and scripts/coverage (sourced,
+# not run): install missing Debian packages, configure a build folder once, rebuild incrementally.
 
 odesim_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-odesim_build="$odesim_root/build"
-odesim_packages=(g++ cmake make libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev python3)
+odesim_build="$odesim_root/build"                   # Release, g++: what users run
+odesim_build_sanitized="$odesim_root/build-sanitize" # clang, ASan + UBSan, and the libFuzzer target
+odesim_build_coverage="$odesim_root/build-coverage"  # g++ --coverage, for gcovr
+# Compiler, libraries, the benchmark (Google Benchmark), the sanitized build and fuzzer (clang and its
+# runtime), scripts/sweep and its test (GNU parallel), the CLI tests (python3, standard library only).
+odesim_packages=(g++ cmake make libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev
+                 libbenchmark-dev clang libclang-rt-dev parallel python3)
 
 odesim_install_missing() {
     local missing=()
@@ -23,19 +28,37 @@ odesim_install_missing() {
     apt-get install -y -qq "${missing[@]}" >&2
 }
 
-# Configure once and rebuild; with "quiet", the build log is shown only if the build fails.
-odesim_build_all() {
+# odesim_configure_and_build DIR CMAKE-ARGS...: configure DIR once (again when ODESIM_WERROR changed), then
+# rebuild it.
+odesim_configure_and_build() {
+    local dir=$1
+    shift
     local werror=${ODESIM_WERROR:-OFF}
+    if [ ! -f "$dir/CMakeCache.txt" ]; then
+        cmake -S "$odesim_root" -B "$dir" -DODESIM_WERROR="$werror" "$@" >&2
+    elif ! grep -q "^ODESIM_WERROR:BOOL=$werror\$" "$dir/CMakeCache.txt"; then
+        cmake "$dir" -DODESIM_WERROR="$werror" >&2
+    fi
+    cmake --build "$dir" --parallel "$(nproc)" -- --no-print-directory >&2
+}
+
+# Configure build/ once and rebuild; with "quiet", the build log is shown only if the build fails.
+odesim_build_all() {
     if [ "${1:-}" = quiet ]; then
         mkdir -p "$odesim_build"
         odesim_build_all >"$odesim_build/build.log" 2>&1 || { cat "$odesim_build/build.log" >&2; return 1; }
         return 0
     fi
-    if [ ! -f "$odesim_build/CMakeCache.txt" ]; then
-        cmake -S "$odesim_root" -B "$odesim_build" -DCMAKE_BUILD_TYPE=Release \
-            -DODESIM_WERROR="$werror" >&2
-    elif ! grep -q "^ODESIM_WERROR:BOOL=$werror\$" "$odesim_build/CMakeCache.txt"; then
-        cmake "$odesim_build" -DODESIM_WERROR="$werror" >&2
-    fi
-    cmake --build "$odesim_build" --parallel "$(nproc)" -- --no-print-directory >&2
+    odesim_configure_and_build "$odesim_build" -DCMAKE_BUILD_TYPE=Release
 }
+
+# build-sanitize/: everything under AddressSanitizer and UndefinedBehaviorSanitizer, built with clang so
+# that the libFuzzer target can be built with it.
+odesim_build_sanitized_all() {
+    odesim_configure_and_build "$odesim_build_sanitized" -DCMAKE_CXX_COMPILER=clang++ -DODESIM_FUZZ=ON \
+        -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
+}
+
+# Any sanitizer report aborts the process: the test (or the fuzzer) that triggered it fails.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}

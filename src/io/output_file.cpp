@@ -69,7 +69,7 @@ void remove_temporaries_on_signal() {
         }
         struct sigaction act {};
         act.sa_handler = remove_temporaries_and_reraise;
-        act.sa_flags = SA_RESETHAND;
+        act.sa_flags = static_cast<int>(SA_RESETHAND);
         sigemptyset(&act.sa_mask);
         ::sigaction(sig, &act, nullptr);
     }
