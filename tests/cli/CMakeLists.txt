@@ -30,3 +30,13 @@ foreach(cli_case IN LISTS cli_cases)
                        TIMEOUT 30
                        ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION}")
 endforeach()
+
+# scripts/sweep end to end (GNU parallel): a spring grid against direct runs, --resume, refusals, divergence,
+# --sshlogin through a stand-in ssh. ODESIM keeps the script from building the project itself.
+add_test(NAME cli.sweep_script
+         COMMAND ${ODESIM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_script_test.sh
+                 $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR}/scripts/sweep)
+set_tests_properties(cli.sweep_script PROPERTIES
+                     LABELS cli
+                     TIMEOUT 60
+                     ENVIRONMENT "ODESIM=$<TARGET_FILE:odesim>")
