@@ -9,9 +9,10 @@
 namespace odesim {
 
 /// Times `run_once` (a callable that integrates once, without output, and returns its step count).
-/// Runs are grouped into batches of at least 1 ms (the batch size found during the warm-up), and
-/// batches are repeated until at least `min_total_s` has been measured (and at least 5 batches);
-/// the result is the median over batches of nanoseconds per step.
+/// Runs are grouped into batches of at least min_total_s / 20 (within [0.1 ms, 1 ms]; the batch size is
+/// found during the warm-up), and batches are repeated until at least `min_total_s` has been measured
+/// and at least 5 batches; the result is the median over batches of nanoseconds per step. A single run
+/// that already takes min_total_s is timed once, as it is: a long run is not repeated five times.
 template <class F>
 double median_ns_per_step(F&& run_once, double min_total_s = 0.02) {
     using clock = std::chrono::steady_clock;
@@ -23,17 +24,26 @@ double median_ns_per_step(F&& run_once, double min_total_s = 0.02) {
         }
         return std::chrono::duration<double>(clock::now() - start).count();
     };
+    auto per_step_ns = [](double seconds, std::int64_t steps) {
+        return steps > 0 ? seconds * 1e9 / static_cast<double>(steps) : 0.0;
+    };
+    const double batch_s = std::clamp(min_total_s / 20.0, 1e-4, 1e-3);
     std::int64_t steps = 0;
     std::int64_t batch = 1;
-    while (time_batch(batch, steps) < 1e-3 && batch < (std::int64_t{1} << 40)) {
-        batch *= 2; // warm-up, and the batch size that reaches 1 ms
+    double seconds = time_batch(batch, steps);
+    if (seconds >= min_total_s) {
+        return per_step_ns(seconds, steps);
+    }
+    while (seconds < batch_s && batch < (std::int64_t{1} << 40)) {
+        batch *= 2; // warm-up, and the batch size that reaches batch_s
+        seconds = time_batch(batch, steps);
     }
     std::vector<double> ns_per_step;
     double total_s = 0.0;
     while (total_s < min_total_s || ns_per_step.size() < 5) {
-        const double seconds = time_batch(batch, steps);
+        seconds = time_batch(batch, steps);
         total_s += seconds;
-        ns_per_step.push_back(steps > 0 ? seconds * 1e9 / static_cast<double>(steps) : 0.0);
+        ns_per_step.push_back(per_step_ns(seconds, steps));
     }
     const auto mid = ns_per_step.begin() + static_cast<std::ptrdiff_t>(ns_per_step.size() / 2);
     std::nth_element(ns_per_step.begin(), mid, ns_per_step.end());

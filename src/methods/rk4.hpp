@@ -34,8 +34,12 @@ struct Rk4 {
         const V v4 = s.v + h * a3;
         const V a4 = scene.acceleration(s.x + h * v3, v4);
         const double h6 = h / 6.0;
+        const double h3 = h / 3.0;
         s.x += h6 * (s.v + 2.0 * (v2 + v3) + v4);
-        s.v += h6 * (a1 + 2.0 * (a2 + a3) + a4);
+        // a4 is the last slope the step computes: everything else is summed while it is evaluated, so
+        // that only one multiply-add follows it on the step's critical path.
+        const V v_early = s.v + h6 * a1 + h3 * (a2 + a3);
+        s.v = v_early + h6 * a4;
     }
 };
 
