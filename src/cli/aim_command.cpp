@@ -53,8 +53,9 @@ int run_aim(const AimOptions& opt) {
         if (target_m == 0.0) {
             found.push_back({"vertical", 90.0, base.powder_kg, 90.0, std::nullopt});
         } else if (target_m > best.range_m) {
+            // The range is flat at its maximum: the elevation is known to about 1e-6 deg, so 4 decimals.
             fmt::print(stderr,
-                       "odesim: unreachable: target at {} m, maximum range {} m at elevation {} deg\n",
+                       "odesim: unreachable: target at {} m, maximum range {} m at elevation {:.4f} deg\n",
                        target_m, best.range_m, best.at);
             return exit_unreachable;
         } else {

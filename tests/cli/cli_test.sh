@@ -1065,7 +1065,7 @@ case_aim_unreachable() {
     assert_empty "$OUT/stdout"
     assert_one_line "$OUT/stderr"
     assert_contains "$OUT/stderr" "unreachable: target at 100 m, maximum range 40.77"
-    assert_contains "$OUT/stderr" "at elevation 45"
+    assert_contains "$OUT/stderr" "at elevation 45.0000 deg"
     assert_run_dir_empty
 }
 
