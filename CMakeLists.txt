@@ -48,6 +48,7 @@ add_library(odesim_core STATIC
   src/scenes/spring.cpp
   src/analysis/convergence.cpp
   src/io/output_file.cpp
+  src/io/progress.cpp
   src/io/summary.cpp
   src/cli/validators.cpp
   src/cli/run_options.cpp

@@ -4,6 +4,7 @@
 #include "cli/measure.hpp"
 #include "cli/run_options.hpp"
 #include "io/output_file.hpp"
+#include "io/progress.hpp"
 #include "io/trajectory_csv.hpp"
 #include "methods/registry.hpp"
 
@@ -30,9 +31,11 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
             OutputFile out(opt.output_path);
             Comparison<S> comparison(setup.scene);
             TrajectoryCsv<S> csv(out, opt.every, opt.exact ? &comparison : nullptr);
+            Progress progress(setup.span_s(), Progress::stderr_is_terminal());
+            Tee<TrajectoryCsv<S>, Progress> output{csv, progress};
             const bool wanted = !opt.quiet || !opt.summary_path.empty();
-            const Measured m =
-                measure<M>(setup, opt.dt_s, opt.max_steps, comparison, csv, wanted ? summary_timing_s : 0.0);
+            const Measured m = measure<M>(setup, opt.dt_s, opt.max_steps, comparison, output,
+                                          wanted ? summary_timing_s : 0.0);
 
             std::optional<OutputFile> summary_file;
             if (!opt.quiet) {

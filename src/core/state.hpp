@@ -36,11 +36,12 @@ bool is_bounded(const State<D>& s, double limit) {
     // One comparison per component, so that NaN fails it; combined without branches (&, not &&), so that
     // the check costs a few instructions per step instead of a chain of branches that splits the
     // scheduling of the step around it (about 25 % of an RK4 cannon step, measured with odesim_bench).
-    bool ok = true;
+    unsigned ok = 1;
     for (int i = 0; i < D; ++i) {
-        ok &= (std::abs(s.x(i)) < limit) & (std::abs(s.v(i)) < limit);
+        ok &= static_cast<unsigned>(std::abs(s.x(i)) < limit);
+        ok &= static_cast<unsigned>(std::abs(s.v(i)) < limit);
     }
-    return ok;
+    return ok != 0;
 }
 
 } // namespace odesim

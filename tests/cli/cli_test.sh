@@ -863,6 +863,56 @@ EOF
 }
 
 # ---------------------------------------------------------------------------------------------------------
+# Long runs: constant memory, and a progress line on a terminal only
+
+# Peak memory does not grow with the number of steps: 10^5 and 10^7 steps (--every 1000) peak within 1 MB
+# of each other. (The README's 10^8-step figure is measured the same way.)
+case_memory_independent_of_steps() {
+    py "$ODESIM" "$RUN" <<'EOF' || fail "memory"
+import os, subprocess
+odesim, run = sys.argv[1], sys.argv[2]
+def peak_kb(duration):
+    p = subprocess.Popen([odesim, "spring", "--dt", "1e-6", "--duration", duration, "--every", "1000",
+                          "-q", "-o", "out.csv"], cwd=run)
+    _, status, usage = os.wait4(p.pid, 0)
+    check(os.waitstatus_to_exitcode(status) == 0, f"exit status {status}")
+    return usage.ru_maxrss
+small, large = peak_kb("0.1"), peak_kb("10")
+check(large - small < 1024, f"peak RSS {small} kB at 1e5 steps, {large} kB at 1e7 steps")
+EOF
+}
+
+# A run longer than a second shows its progress on stderr when stderr is a terminal, rewritten in place
+# and erased at the end; with stderr a file, nothing.
+case_progress_on_terminal_only() {
+    py "$ODESIM" "$RUN" <<'EOF' || fail "progress line"
+import os, pty, subprocess
+odesim, run = sys.argv[1], sys.argv[2]
+args = [odesim, "spring", "--dt", "1e-7", "--duration", "3", "-q", "--every", "100000", "-o", "out.csv"]
+master, slave = pty.openpty()
+p = subprocess.Popen(args, cwd=run, stderr=slave)
+os.close(slave)
+seen = b""
+while True:
+    try:
+        chunk = os.read(master, 4096)
+    except OSError:
+        break
+    if not chunk:
+        break
+    seen += chunk
+check(p.wait() == 0, "the run failed")
+check(b"\rodesim: " in seen and b" % (t = " in seen, f"no progress line on the terminal: {seen[:200]!r}")
+check(seen.endswith(b"\r\x1b[K"), f"the line is not erased at the end: {seen[-40:]!r}")
+with open(os.path.join(run, "err.txt"), "wb") as err:
+    check(subprocess.run(args, cwd=run, stderr=err).returncode == 0, "the run failed")
+check(os.path.getsize(os.path.join(run, "err.txt")) == 0, "progress written to a file")
+body = open(os.path.join(run, "out.csv"), "rb").read()
+check(b"%" not in body and b"\r" not in body, "progress in the CSV")
+EOF
+}
+
+# ---------------------------------------------------------------------------------------------------------
 # Determinism
 
 case_deterministic() {
