@@ -10,6 +10,7 @@ add_executable(odesim_tests
   core/ground_impact_test.cpp
   core/integrate_test.cpp
   io/output_file_test.cpp
+  io/progress_test.cpp
   io/summary_test.cpp
   methods/convergence_test.cpp
   methods/stability_test.cpp

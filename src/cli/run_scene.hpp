@@ -31,7 +31,7 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
             OutputFile out(opt.output_path);
             Comparison<S> comparison(setup.scene);
             TrajectoryCsv<S> csv(out, opt.every, opt.exact ? &comparison : nullptr);
-            Progress progress(setup.span_s(), Progress::stderr_is_terminal());
+            Progress progress(setup.span_s(), Progress::stderr_if_terminal());
             Tee<TrajectoryCsv<S>, Progress> output{csv, progress};
             const bool wanted = !opt.quiet || !opt.summary_path.empty();
             const Measured m = measure<M>(setup, opt.dt_s, opt.max_steps, comparison, output,

@@ -3,24 +3,26 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 
 namespace odesim {
 
-/// An observer that, once a run has taken about a second, shows "odesim: 42 % (t = 4.2 s of 10 s)" on
-/// stderr, rewritten in place a few times a second and erased when the run ends. Inert unless enabled
-/// (main enables it only when stderr is a terminal, so it never reaches a file, a pipe or the CSV). Its
-/// cost in the loop is one test of the step count per step; the clock is read every 65536 steps.
+/// An observer that, once a run has taken about a second, shows "odesim: 42 % (t = 4.2 s of 10 s)" on a
+/// terminal, rewritten in place a few times a second and erased when the run ends. Inert without a
+/// terminal (runs get stderr only when it is one, so the line never reaches a file, a pipe or the CSV).
+/// Its cost in the loop is one test of the step count per step; the clock is read every 65536 steps.
 class Progress {
 public:
-    /// t_end_s: where the run is expected to end (the duration, a flight's closed-form impact time).
-    Progress(double t_end_s, bool enabled);
+    /// t_end_s: where the run is expected to end (the duration, a flight's closed-form impact time);
+    /// terminal: where the line goes, nullptr for none.
+    Progress(double t_end_s, std::FILE* terminal);
 
-    /// Whether stderr is a terminal.
-    static bool stderr_is_terminal();
+    /// stderr when it is a terminal, else nullptr.
+    static std::FILE* stderr_if_terminal();
 
     template <class St>
     void operator()(std::int64_t n, double t_s, const St& /*s*/) {
-        if (enabled_ && (n & check_mask) == 0) {
+        if (terminal_ != nullptr && (n & check_mask) == 0) {
             update(t_s);
         }
     }
@@ -37,7 +39,7 @@ private:
     void erase();
 
     double t_end_s_;
-    bool enabled_;
+    std::FILE* terminal_;
     bool shown_ = false;
     clock::time_point start_;
     clock::time_point last_shown_;

@@ -882,33 +882,33 @@ check(large - small < 1024, f"peak RSS {small} kB at 1e5 steps, {large} kB at 1e
 EOF
 }
 
-# A run longer than a second shows its progress on stderr when stderr is a terminal, rewritten in place
-# and erased at the end; with stderr a file, nothing.
+# A run longer than a second shows its progress on stderr when stderr is a terminal (rewritten in place;
+# tests/io/progress_test.cpp checks the erasing), and with stderr a file, nothing. The runs are far longer
+# than needed and are interrupted once there is something to see, so the case stays short even under the
+# sanitizers.
 case_progress_on_terminal_only() {
     py "$ODESIM" "$RUN" <<'EOF' || fail "progress line"
-import os, pty, subprocess
+import os, pty, select, signal, subprocess, time
 odesim, run = sys.argv[1], sys.argv[2]
-args = [odesim, "spring", "--dt", "1e-7", "--duration", "3", "-q", "--every", "100000", "-o", "out.csv"]
+args = [odesim, "spring", "--dt", "1e-7", "--duration", "90", "-q", "--every", "1000000", "-o", "out.csv"]
 master, slave = pty.openpty()
 p = subprocess.Popen(args, cwd=run, stderr=slave)
 os.close(slave)
-seen = b""
-while True:
-    try:
-        chunk = os.read(master, 4096)
-    except OSError:
-        break
-    if not chunk:
-        break
-    seen += chunk
-check(p.wait() == 0, "the run failed")
-check(b"\rodesim: " in seen and b" % (t = " in seen, f"no progress line on the terminal: {seen[:200]!r}")
-check(seen.endswith(b"\r\x1b[K"), f"the line is not erased at the end: {seen[-40:]!r}")
+seen, deadline = b"", time.time() + 20
+while b"\x1b[K" not in seen and time.time() < deadline and p.poll() is None:
+    if select.select([master], [], [], 0.5)[0]:
+        seen += os.read(master, 4096)
+check(p.poll() is None, f"the run ended early, exit status {p.returncode}")
+p.send_signal(signal.SIGTERM)
+p.wait()
+check(seen.startswith(b"\rodesim: ") and b" % (t = " in seen and b"\n" not in seen,
+      f"no progress line on the terminal: {seen[:200]!r}")
 with open(os.path.join(run, "err.txt"), "wb") as err:
-    check(subprocess.run(args, cwd=run, stderr=err).returncode == 0, "the run failed")
+    p = subprocess.Popen(args, cwd=run, stderr=err)
+    time.sleep(3)
+    p.send_signal(signal.SIGTERM)
+    p.wait()
 check(os.path.getsize(os.path.join(run, "err.txt")) == 0, "progress written to a file")
-body = open(os.path.join(run, "out.csv"), "rb").read()
-check(b"%" not in body and b"\r" not in body, "progress in the CSV")
 EOF
 }
 
