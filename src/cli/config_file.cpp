@@ -36,7 +36,9 @@ void apply_config(CLI::App& command, std::string_view scene, const std::string& 
         "--config: '{}' is not a scenario file; allowed: TOML with one [cannon] or [spring] section "
         "of flag = value lines",
         path);
+    bool has_section = false; // an empty file, or one of comments only, is not a scenario
     for (const CLI::ConfigItem& item : items) {
+        has_section = has_section || (item.parents.size() == 1 && item.parents.front() == scene);
         if (item.name == "++" || item.name == "--") {
             continue; // CLI11's markers where a section opens and closes
         }
@@ -72,6 +74,11 @@ void apply_config(CLI::App& command, std::string_view scene, const std::string& 
         } catch (const CLI::Error& e) {
             throw UsageError(fmt::format("--config: '{}': {}", path, e.what()));
         }
+    }
+    if (!has_section) {
+        throw UsageError(fmt::format("--config: '{}' has no [{}] section; allowed: a scenario file with a "
+                                     "[{}] section of flag = value lines",
+                                     path, scene, scene));
     }
 }
 

@@ -767,6 +767,30 @@ case_bad_config_garbage_control_chars() {
     expect_usage_error --config garbage.dat -- cannon --config "$IN/garbage.dat" "${OUTS[@]}"
 }
 
+case_bad_config_empty() {
+    : >"$IN/empty.toml"
+    expect_usage_error --config empty.toml "no [cannon] section" -- cannon --config "$IN/empty.toml" "${OUTS[@]}"
+}
+case_bad_config_comments_only() {
+    printf '# mass = 2\n\n' >"$IN/comments.toml"
+    expect_usage_error --config comments.toml "no [spring] section" -- sweep spring --config "$IN/comments.toml" -o out.csv
+}
+case_bad_config_unclosed_section() {
+    printf '[cannon\nmass = 2\n' >"$IN/unclosed.toml"
+    expect_usage_error --config unclosed.toml -- cannon --config "$IN/unclosed.toml" "${OUTS[@]}"
+}
+case_bad_config_directory() {
+    expect_usage_error --config "cannot be read" -- cannon --config "$IN" "${OUTS[@]}"
+}
+case_bad_config_value_not_number() {
+    printf '[spring]\nk = "stiff"\n' >"$IN/text.toml"
+    expect_usage_error --config --k stiff -- spring --config "$IN/text.toml" "${OUTS[@]}"
+}
+case_bad_config_value_nan() {
+    printf '[cannon]\ndrag = nan\n' >"$IN/nan.toml"
+    expect_usage_error --config --drag nan -- aim --target 10,0 --config "$IN/nan.toml" -o out.csv
+}
+
 case_bad_config_wrong_scene() {
     expect_usage_error --config cannon-default.toml -- spring --config "$SCENARIOS/cannon-default.toml" "${OUTS[@]}"
 }
