@@ -19,13 +19,15 @@ namespace {
 constexpr double floor_rel = 1e-10;
 constexpr double ceiling_rel = 0.1;
 
-/// 12 steps halving from τ/2, τ the scene's characteristic time.
+/// 12 steps halving from τ/2, τ the scene's characteristic time (or the run's span, when that is
+/// shorter: a step never exceeds the run).
 template <class Setup>
 std::vector<double> default_steps(const Setup& setup) {
     const double tau = characteristic_time_s(setup.scene.linearisation(), setup.span_s() / 10);
+    const double top = std::min(tau, setup.span_s());
     std::vector<double> steps;
     for (int k = 1; k <= 12; ++k) {
-        steps.push_back(tau / std::pow(2.0, k));
+        steps.push_back(top / std::pow(2.0, k));
     }
     return steps;
 }

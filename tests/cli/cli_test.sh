@@ -950,6 +950,20 @@ case_deterministic() {
         assert_nonempty "$OUT/a.csv"
         cmp -s "$OUT/a.csv" "$OUT/b.csv" || fail "two runs of $2 differ"
     done
+    # The studies without timing columns, and the file outputs, byte for byte too.
+    local i
+    for i in 1 2; do
+        run order cannon --config "$SCENARIOS/cannon-light-drag.toml" -o "order$i.csv"
+        assert_rc 0
+        run stability spring --config "$SCENARIOS/spring-damped.toml" -o "stability$i.csv"
+        assert_rc 0
+        run aim --target 40,-10 --arc both --config "$SCENARIOS/cannon-light-drag.toml" -o "aim$i.csv"
+        assert_rc 0
+    done
+    for f in order stability aim; do
+        assert_nonempty "$RUN/${f}1.csv"
+        cmp -s "$RUN/${f}1.csv" "$RUN/${f}2.csv" || fail "two $f studies differ"
+    done
 }
 
 # ---------------------------------------------------------------------------------------------------------
