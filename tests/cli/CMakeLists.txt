@@ -22,12 +22,19 @@ if(NOT cli_list_result EQUAL 0 OR cli_cases STREQUAL "")
 endif()
 string(REPLACE "\n" ";" cli_cases "${cli_cases}")
 
+# The sanitizers make the executable several times slower.
+if(ODESIM_SANITIZE)
+  set(cli_timeout_s 150)
+else()
+  set(cli_timeout_s 30)
+endif()
+
 foreach(cli_case IN LISTS cli_cases)
   add_test(NAME cli.${cli_case}
            COMMAND ${ODESIM_BASH} ${cli_driver} $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR}/scenarios ${cli_case})
   set_tests_properties(cli.${cli_case} PROPERTIES
                        LABELS cli
-                       TIMEOUT 30
+                       TIMEOUT ${cli_timeout_s}
                        ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION}")
 endforeach()
 

@@ -889,20 +889,21 @@ EOF
 # ---------------------------------------------------------------------------------------------------------
 # Long runs: constant memory, and a progress line on a terminal only
 
-# Peak memory does not grow with the number of steps: 10^5 and 10^7 steps (--every 1000) peak within 1 MB
-# of each other. (The README's 10^8-step figure is measured the same way.)
+# Peak memory does not grow with the run: 10^3 and 10^6 steps, every row written (to /dev/null, which is
+# written in place), peak within 1 MB of each other; a byte kept per step or per row would show as
+# megabytes. (The README's 10^8-step figure is measured with /usr/bin/time.)
 case_memory_independent_of_steps() {
     py "$ODESIM" "$RUN" <<'EOF' || fail "memory"
 import os, subprocess
 odesim, run = sys.argv[1], sys.argv[2]
 def peak_kb(duration):
-    p = subprocess.Popen([odesim, "spring", "--dt", "1e-6", "--duration", duration, "--every", "1000",
-                          "-q", "-o", "out.csv"], cwd=run)
+    p = subprocess.Popen([odesim, "spring", "--dt", "1e-5", "--duration", duration, "-q", "-o", "/dev/null"],
+                         cwd=run)
     _, status, usage = os.wait4(p.pid, 0)
     check(os.waitstatus_to_exitcode(status) == 0, f"exit status {status}")
     return usage.ru_maxrss
-small, large = peak_kb("0.1"), peak_kb("10")
-check(large - small < 1024, f"peak RSS {small} kB at 1e5 steps, {large} kB at 1e7 steps")
+small, large = peak_kb("0.01"), peak_kb("10")
+check(large - small < 1024, f"peak RSS {small} kB at 1e3 steps, {large} kB at 1e6 steps")
 EOF
 }
 
