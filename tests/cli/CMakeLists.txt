@@ -22,8 +22,8 @@ if(NOT cli_list_result EQUAL 0 OR cli_cases STREQUAL "")
 endif()
 string(REPLACE "\n" ";" cli_cases "${cli_cases}")
 
-# The sanitizers make the executable several times slower.
-if(ODESIM_SANITIZE)
+# The sanitizers and the coverage build (-O0) make the executable several times slower.
+if(ODESIM_SANITIZE OR ODESIM_COVERAGE)
   set(cli_timeout_s 150)
 else()
   set(cli_timeout_s 30)
