@@ -17,7 +17,7 @@ namespace odesim::cli {
 
 /// How long a run's ns_per_step is measured for, at least (s): short, so that a default run takes a few
 /// milliseconds from start to exit (`odesim timing` measures longer).
-inline constexpr double summary_timing_s = 0.003;
+inline constexpr double summary_timing_s = 0.001;
 
 /// Integrates the setup's scene as `opt` says and writes the trajectory; then, unless the summary would
 /// be shown nowhere, times the integration alone and writes the summary. Returns the exit code.
