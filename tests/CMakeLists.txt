@@ -6,6 +6,7 @@ add_executable(odesim_tests
   analysis/convergence_test.cpp
   analysis/fire_control_test.cpp
   analysis/stability_test.cpp
+  cli/app_test.cpp
   cli/validators_test.cpp
   core/ground_impact_test.cpp
   core/integrate_test.cpp

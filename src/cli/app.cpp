@@ -128,7 +128,6 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds) {
     }
 
     try {
-        apply_bounds(bounds, cannon, spring, {&sweep, &order, &timing, &stability}, timing_flags, region, aim);
         CLI::App* command = leaf(&app);
         if (!config_path.empty()) {
             const std::string scene = command->get_name();
@@ -141,6 +140,8 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds) {
             }
             apply_config(*command, scene_of, config_path);
         }
+        // After the scenario file, which may set the same flags.
+        apply_bounds(bounds, cannon, spring, {&sweep, &order, &timing, &stability}, timing_flags, region, aim);
         if (cannon_app->parsed()) {
             return run_cannon(cannon);
         }
