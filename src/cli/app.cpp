@@ -52,8 +52,8 @@ void apply_bounds(const RunBounds& b, CannonOptions& cannon, SpringOptions& spri
     timing.min_time_ms = std::min(timing.min_time_ms, b.max_min_time_ms);
     auto limit = [&](std::size_t n, const char* flag) {
         if (n > b.max_points) {
-            throw UsageError(fmt::format("{}: {} points; allowed: at most {} in this bounded run", flag, n,
-                                         b.max_points));
+            throw UsageError(
+                fmt::format("{}: {} points; allowed: at most {} in this bounded run", flag, n, b.max_points));
         }
     };
     for (StudyOptions* study : studies) {
@@ -141,7 +141,8 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds) {
             apply_config(*command, scene_of, config_path);
         }
         // After the scenario file, which may set the same flags.
-        apply_bounds(bounds, cannon, spring, {&sweep, &order, &timing, &stability}, timing_flags, region, aim);
+        apply_bounds(bounds, cannon, spring, {&sweep, &order, &timing, &stability}, timing_flags, region,
+                     aim);
         if (cannon_app->parsed()) {
             return run_cannon(cannon);
         }

@@ -158,8 +158,9 @@ template <class Setup>
 void check_steps(const Setup& setup, const std::vector<double>& steps, std::int64_t max_steps) {
     for (double dt : steps) {
         if (dt > setup.span_s()) {
-            throw UsageError(fmt::format("--dt: {} s is longer than {}; allowed: a step no longer than the run",
-                                         dt, setup.span_text()));
+            throw UsageError(
+                fmt::format("--dt: {} s is longer than {}; allowed: a step no longer than the run", dt,
+                            setup.span_text()));
         }
         check_step_count(setup.span_s(), setup.span_text(), dt, max_steps);
     }

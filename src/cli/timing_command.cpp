@@ -94,8 +94,8 @@ CLI::App* setup_timing(CLI::App& parent, StudyOptions& opt, TimingOptions& timin
 
 int run_timing(const StudyOptions& opt, const TimingOptions& timing) {
     if (timing.steps > opt.max_steps) {
-        throw UsageError(fmt::format("--steps: {}; allowed: at most --max-steps {}", timing.steps,
-                                     opt.max_steps));
+        throw UsageError(
+            fmt::format("--steps: {}; allowed: at most --max-steps {}", timing.steps, opt.max_steps));
     }
     return with_scene(opt, "timing", [&](const auto& setup) {
         return run_timing(setup, opt, timing.steps, timing.min_time_ms * 1e-3);

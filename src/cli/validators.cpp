@@ -56,9 +56,8 @@ std::vector<std::string_view> split(std::string_view text, char sep) {
 std::optional<long long> parse_whole(std::string_view text, bool* too_large = nullptr) {
     long long value = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
-        return c >= '0' && c <= '9';
-    });
+    const bool digits =
+        !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
     if (too_large != nullptr) {
         *too_large = digits && ec == std::errc::result_out_of_range;
     }
@@ -270,8 +269,8 @@ CLI::Validator dt_range() {
         [](std::string_view text) -> std::string {
             Grid g;
             const std::string problem = grid_problem(text, max_dt_range, &g);
-            return !problem.empty() ? problem
-                   : g.lo <= 0.0    ? "needs 0 < LO"
+            return !problem.empty()    ? problem
+                   : g.lo <= 0.0       ? "needs 0 < LO"
                    : g.hi > max_step_s ? fmt::format("needs HI <= {} s", max_step_s)
                                        : "";
         },

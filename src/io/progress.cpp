@@ -10,7 +10,7 @@
 namespace odesim {
 
 namespace {
-constexpr double show_after_s = 1.0;   // runs shorter than this never show a line
+constexpr double show_after_s = 1.0; // runs shorter than this never show a line
 constexpr double refresh_every_s = 0.25;
 } // namespace
 

@@ -50,7 +50,8 @@ TEST(RunBounds, AScenarioFileCannotRaiseThem) {
 }
 
 TEST(RunBounds, CapTheStepsOfAStudy) {
-    EXPECT_EQ(run({"sweep", "spring", "--dt", "0.1,0.2,0.3,0.4,0.5", "-o", "/dev/null"}, tight()), exit_usage);
+    EXPECT_EQ(run({"sweep", "spring", "--dt", "0.1,0.2,0.3,0.4,0.5", "-o", "/dev/null"}, tight()),
+              exit_usage);
     EXPECT_EQ(run({"sweep", "spring", "--dt", "0.1,0.2,0.3,0.4", "-o", "/dev/null"}, tight()), exit_ok);
 }
 
