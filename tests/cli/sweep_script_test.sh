@@ -39,19 +39,28 @@ trap 'rm -rf "$T"' EXIT
 cd "$T" || fail "cannot enter $T"
 
 # The wrapper: logs the arguments of every point it runs (the calls with --summary), then runs odesim.
+# On a host where the stand-in ssh sets ODESIM_STAND_IN_VERSION, --version prints that instead.
 cat >"$T/odesim" <<EOF
 #!/bin/sh
 case " \$* " in *" --summary "*) echo "\$*" >>"$T/calls" ;; esac
+if [ "\$*" = --version ] && [ -n "\${ODESIM_STAND_IN_VERSION:-}" ]; then echo "\$ODESIM_STAND_IN_VERSION"; exit 0; fi
 exec "$ODESIM_BIN" "\$@"
 EOF
 chmod +x "$T/odesim"
 
 # A stand-in for ssh (GNU parallel's PARALLEL_SSH): logs the host, then runs the remote command here, through a
-# shell as ssh would; it lets the test drive --sshlogin without an ssh server.
+# shell as ssh would; it lets the test drive --sshlogin without an ssh server. Like sshd it sets SHELL to the
+# login shell (parallel's remote worker runs the command with $SHELL, and nothing at all without it), except
+# on the host "mutehost"; on "oldhost" the odesim wrapper reports another version.
 cat >"$T/ssh" <<EOF
 #!/bin/bash
 while [ \$# -gt 0 ]; do case \$1 in -[bcDEeFIiJLlmOopQRSWw]) shift 2 ;; -*) shift ;; *) break ;; esac; done
 echo "\$1" >>"$T/hosts"
+case \$1 in
+    mutehost) unset SHELL ;;
+    oldhost) export SHELL=/bin/sh ODESIM_STAND_IN_VERSION="odesim 0.0.1" ;;
+    *) export SHELL=/bin/sh ;;
+esac
 shift
 [ "\${1:-}" = -- ] && shift
 exec bash -c "\$*"
@@ -155,6 +164,19 @@ grep -q -- '--method=euler --dt=0.005 --mass=1 ' "$T/calls" && grep -q -- '--met
 [ -f grid.csv ] || fail "resume wrote no grid.csv"
 diff grid.untimed <(untimed grid.csv) >diff.out || fail "grid.csv after resume (2 rows run remotely) differs:
 $(cat diff.out)"
+
+# a host that runs another odesim, or runs nothing, is refused before any point runs (exit 1, grid.csv kept)
+cp grid.csv grid.before
+for host_says in "oldhost"$'\t'"odesim 0.0.1" "mutehost"$'\t'"(printed no version"; do
+    host=${host_says%%$'\t'*}
+    PARALLEL_SSH="$T/ssh" sweep --resume -S "1/hostA,1/$host" -o grid.csv "${GRID[@]}"
+    [ "$RC" = 1 ] || fail "a sweep with --sshlogin $host: exit $RC, expected 1"
+    [ "$(calls)" = 0 ] || fail "a sweep with --sshlogin $host ran $(calls) points"
+    grep -qF -- "$host_says" "$T/stderr" && ! grep -q '^hostA'$'\t' "$T/stderr" ||
+        fail "a sweep with --sshlogin $host: stderr does not say '$host_says' (and nothing of hostA)"
+    grep -q '^sweep: error: --sshlogin: not every host runs ' "$T/stderr" || fail "--sshlogin $host: no sweep error"
+    cmp -s grid.csv grid.before || fail "a sweep with --sshlogin $host changed grid.csv"
+done
 
 # a different grid is refused and leaves the CSV alone
 cp grid.csv grid.before
