@@ -128,26 +128,23 @@ int run_aim(const AimOptions& opt) {
 
 } // namespace
 
-CLI::App* setup_aim(CLI::App& parent, AimOptions& opt) {
-    CLI::App* app = parent.add_subcommand("aim", "find the elevation (or powder) that hits --target");
-    add_version_flag(*app);
-    add_cannon_flags(*app, opt.scene);
-    app->get_option("--target")->required();
-    app->add_option("--solve", opt.solve, "what to solve for")
+void setup_aim(CLI::App& app, AimOptions& opt) {
+    add_cannon_flags(app, opt.scene);
+    app.get_option("--target")->required();
+    app.add_option("--solve", opt.solve, "what to solve for")
         ->check(CLI::IsMember({"elevation", "powder"}))
         ->capture_default_str();
-    app->add_option("--arc", opt.arc, "which solutions of an elevation solve")
+    app.add_option("--arc", opt.arc, "which solutions of an elevation solve")
         ->check(CLI::IsMember({"low", "high", "both"}))
         ->capture_default_str();
-    app->add_option("--method", opt.method, "integration method of the simulated flight")
+    app.add_option("--method", opt.method, "integration method of the simulated flight")
         ->check(method_name())
         ->capture_default_str();
-    app->add_option("--dt", opt.dt_s, "time step (s)")->check(number_in(step_s))->capture_default_str();
-    app->add_option("-o,--output", opt.output_path, "CSV path; - is stdout")->capture_default_str();
-    app->add_option("--max-steps", opt.max_steps, "refuse flights longer than this many steps")
+    app.add_option("--dt", opt.dt_s, "time step (s)")->check(number_in(step_s))->capture_default_str();
+    app.add_option("-o,--output", opt.output_path, "CSV path; - is stdout")->capture_default_str();
+    app.add_option("--max-steps", opt.max_steps, "refuse flights longer than this many steps")
         ->check(integer_at_least(1))
         ->capture_default_str();
-    return app;
 }
 
 int run_aim(const AimOptions& opt) {

@@ -11,8 +11,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <exception>
+#include <string_view>
 
 namespace odesim::cli {
 
@@ -66,14 +68,70 @@ void apply_bounds(const RunBounds& b, CannonOptions& cannon, SpringOptions& spri
     }
 }
 
+/// The subcommands, in --help's order. Every run declares them all (for --help and the error messages),
+/// but only the one being run gets its flags.
+struct Subcommand {
+    const char* name;
+    const char* description;
+};
+constexpr std::array<Subcommand, 8> subcommands{{
+    {"cannon", "fire a projectile from the origin (Y up) until it lands"},
+    {"spring", "release a mass on a vertical spring (y up from the unstretched length)"},
+    {"sweep", "error and cost for every (method, dt)"},
+    {"order", "convergence order of each method"},
+    {"timing", "time for N steps of each method"},
+    {"stability", "largest stable step of each method"},
+    {"aim", "find the elevation (or powder) that hits --target"},
+    {"methods", "list the integration methods as CSV"},
+}};
+
+bool is_subcommand(std::string_view name) {
+    return std::any_of(subcommands.begin(), subcommands.end(),
+                       [&](const Subcommand& s) { return name == s.name; });
+}
+
+/// The subcommand the arguments name, as CLI11 will find it: the first argument that is neither an
+/// option nor the value of the top level's one option with a value, --config. Empty when there is none.
+std::string_view named_subcommand(int argc, const char* const* argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg = argv[i];
+        if (arg == "--config") {
+            ++i;
+        } else if (arg.empty() || arg[0] != '-') {
+            return arg;
+        }
+    }
+    return {};
+}
+
 } // namespace
 
-int run_odesim(int argc, const char* const* argv, const RunBounds& bounds) {
+int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Declare declare) {
     CLI::App app("odesim: fixed-step ODE integrators compared on a cannon and a spring", "odesim");
     add_version_flag(app);
     app.require_subcommand(1);
     std::string config_path;
     app.add_option("--config", config_path, "read flags from a scenario file (TOML)");
+
+    const std::string_view first = argc > 1 ? argv[1] : "";
+    if (!first.empty() && first[0] != '-' && !is_subcommand(first)) {
+        return fail(exit_usage,
+                    fmt::format("'{}' is not a subcommand; allowed: cannon, spring, sweep, order, timing, "
+                                "stability, aim, methods (see odesim --help)",
+                                first));
+    }
+    // Declaring every subcommand's flags was two thirds of a default run's instructions. When the named
+    // subcommand is unknown (CLI11 reports it), everything is declared, as the tests' Declare::all does.
+    const std::string_view named = named_subcommand(argc, argv);
+    const bool declare_all = declare == Declare::all || (!named.empty() && !is_subcommand(named));
+    for (const Subcommand& s : subcommands) {
+        add_version_flag(*app.add_subcommand(s.name, s.description));
+    }
+    auto declare_flags = [&](const char* name, auto&& setup) {
+        if (declare_all || named == name) {
+            setup(*app.get_subcommand(name));
+        }
+    };
 
     CannonOptions cannon;
     SpringOptions spring;
@@ -83,15 +141,14 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds) {
     TimingOptions timing_flags;
     StudyOptions stability;
     RegionOptions region;
-    CLI::App* cannon_app = setup_cannon(app, cannon);
-    CLI::App* spring_app = setup_spring(app, spring);
-    CLI::App* sweep_app = setup_sweep(app, sweep);
-    CLI::App* order_app = setup_order(app, order);
-    CLI::App* timing_app = setup_timing(app, timing, timing_flags);
-    CLI::App* stability_app = setup_stability(app, stability, region);
     AimOptions aim;
-    CLI::App* aim_app = setup_aim(app, aim);
-    setup_methods(app);
+    declare_flags("cannon", [&](CLI::App& sub) { setup_cannon(sub, cannon); });
+    declare_flags("spring", [&](CLI::App& sub) { setup_spring(sub, spring); });
+    declare_flags("sweep", [&](CLI::App& sub) { setup_sweep(sub, sweep); });
+    declare_flags("order", [&](CLI::App& sub) { setup_order(sub, order); });
+    declare_flags("timing", [&](CLI::App& sub) { setup_timing(sub, timing, timing_flags); });
+    declare_flags("stability", [&](CLI::App& sub) { setup_stability(sub, stability, region); });
+    declare_flags("aim", [&](CLI::App& sub) { setup_aim(sub, aim); });
     // Every level: the footer, and --config passed up to the top from wherever it is written.
     std::vector<CLI::App*> all{&app};
     for (std::size_t i = 0; i < all.size(); ++i) {
@@ -101,20 +158,7 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds) {
             all.push_back(sub);
         }
     }
-    for (CLI::App* study : {sweep_app, order_app, timing_app, stability_app}) {
-        study->require_subcommand(0, 1); // which scene: checked by the study, with a message naming it
-    }
 
-    const std::string first = argc > 1 ? argv[1] : "";
-    const auto top = app.get_subcommands({});
-    const bool known =
-        std::any_of(top.begin(), top.end(), [&](const CLI::App* sub) { return sub->get_name() == first; });
-    if (!first.empty() && first[0] != '-' && !known) {
-        return fail(exit_usage,
-                    fmt::format("'{}' is not a subcommand; allowed: cannon, spring, sweep, order, timing, "
-                                "stability, aim, methods (see odesim --help)",
-                                first));
-    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -143,26 +187,27 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds) {
         // After the scenario file, which may set the same flags.
         apply_bounds(bounds, cannon, spring, {&sweep, &order, &timing, &stability}, timing_flags, region,
                      aim);
-        if (cannon_app->parsed()) {
+        const std::string name = app.get_subcommands().front()->get_name();
+        if (name == "cannon") {
             return run_cannon(cannon);
         }
-        if (spring_app->parsed()) {
+        if (name == "spring") {
             return run_spring(spring);
         }
-        if (sweep_app->parsed()) {
+        if (name == "sweep") {
             return run_sweep(sweep);
         }
-        if (order_app->parsed()) {
+        if (name == "order") {
             return run_order(order);
         }
-        if (timing_app->parsed()) {
+        if (name == "timing") {
             return run_timing(timing, timing_flags);
         }
-        if (aim_app->parsed()) {
-            return run_aim(aim);
-        }
-        if (stability_app->parsed()) {
+        if (name == "stability") {
             return run_stability(stability, region);
+        }
+        if (name == "aim") {
+            return run_aim(aim);
         }
         return run_methods();
     } catch (const UsageError& e) {

@@ -4,13 +4,9 @@
 
 namespace odesim::cli {
 
-CLI::App* setup_cannon(CLI::App& parent, CannonOptions& opt) {
-    CLI::App* app =
-        parent.add_subcommand("cannon", "fire a projectile from the origin (Y up) until it lands");
-    add_version_flag(*app);
-    add_cannon_flags(*app, opt.scene);
-    add_run_options(*app, opt.run);
-    return app;
+void setup_cannon(CLI::App& app, CannonOptions& opt) {
+    add_cannon_flags(app, opt.scene);
+    add_run_options(app, opt.run);
 }
 
 int run_cannon(const CannonOptions& opt) {

@@ -1,4 +1,5 @@
-// The subcommands: each an options struct, a setup_…() that declares its flags and a run_…().
+// The subcommands: each an options struct, a setup_…() that declares its flags on the subcommand app.cpp
+// created for it, and a run_…().
 #pragma once
 
 #include "cli/run_options.hpp"
@@ -21,27 +22,27 @@ struct CannonOptions {
     CannonFlags scene;
     RunOptions run;
 };
-CLI::App* setup_cannon(CLI::App& parent, CannonOptions& opt);
+void setup_cannon(CLI::App& app, CannonOptions& opt);
 int run_cannon(const CannonOptions& opt);
 
 struct SpringOptions {
     SpringFlags scene;
     RunOptions run;
 };
-CLI::App* setup_spring(CLI::App& parent, SpringOptions& opt);
+void setup_spring(CLI::App& app, SpringOptions& opt);
 int run_spring(const SpringOptions& opt);
 
-CLI::App* setup_sweep(CLI::App& parent, StudyOptions& opt);
+void setup_sweep(CLI::App& app, StudyOptions& opt);
 int run_sweep(const StudyOptions& opt);
 
-CLI::App* setup_order(CLI::App& parent, StudyOptions& opt);
+void setup_order(CLI::App& app, StudyOptions& opt);
 int run_order(const StudyOptions& opt);
 
 struct TimingOptions {
     std::int64_t steps = 500;  ///< the seed's protocol: time for 500 steps
     double min_time_ms = 20.0; ///< per (method, dt)
 };
-CLI::App* setup_timing(CLI::App& parent, StudyOptions& opt, TimingOptions& timing);
+void setup_timing(CLI::App& study, StudyOptions& opt, TimingOptions& timing);
 int run_timing(const StudyOptions& opt, const TimingOptions& timing);
 
 struct RegionOptions {
@@ -50,7 +51,7 @@ struct RegionOptions {
     std::string im = "-4:4:161";
     std::string output_path = "-";
 };
-CLI::App* setup_stability(CLI::App& parent, StudyOptions& opt, RegionOptions& region);
+void setup_stability(CLI::App& app, StudyOptions& opt, RegionOptions& region);
 int run_stability(const StudyOptions& opt, const RegionOptions& region);
 
 struct AimOptions {
@@ -62,10 +63,9 @@ struct AimOptions {
     std::string output_path = "-";
     std::int64_t max_steps = 1'000'000'000;
 };
-CLI::App* setup_aim(CLI::App& parent, AimOptions& opt);
+void setup_aim(CLI::App& app, AimOptions& opt);
 int run_aim(const AimOptions& opt);
 
-CLI::App* setup_methods(CLI::App& parent);
 int run_methods();
 
 } // namespace odesim::cli

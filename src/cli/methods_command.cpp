@@ -8,12 +8,6 @@
 
 namespace odesim::cli {
 
-CLI::App* setup_methods(CLI::App& parent) {
-    CLI::App* app = parent.add_subcommand("methods", "list the integration methods as CSV");
-    add_version_flag(*app);
-    return app;
-}
-
 int run_methods() {
     fmt::print("name,order,stages,implicit,symplectic,description\n");
     for (const MethodInfo& m : method_infos) {

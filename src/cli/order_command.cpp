@@ -101,8 +101,8 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
 
 } // namespace
 
-CLI::App* setup_order(CLI::App& parent, StudyOptions& opt) {
-    return add_study(parent, "order", "convergence order of each method", opt, {});
+void setup_order(CLI::App& app, StudyOptions& opt) {
+    add_study(app, opt, {});
 }
 
 int run_order(const StudyOptions& opt) {

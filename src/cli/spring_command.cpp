@@ -4,13 +4,9 @@
 
 namespace odesim::cli {
 
-CLI::App* setup_spring(CLI::App& parent, SpringOptions& opt) {
-    CLI::App* app = parent.add_subcommand(
-        "spring", "release a mass on a vertical spring (y up from the unstretched length)");
-    add_version_flag(*app);
-    add_spring_flags(*app, opt.scene);
-    add_run_options(*app, opt.run);
-    return app;
+void setup_spring(CLI::App& app, SpringOptions& opt) {
+    add_spring_flags(app, opt.scene);
+    add_run_options(app, opt.run);
 }
 
 int run_spring(const SpringOptions& opt) {

@@ -58,21 +58,19 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
 
 } // namespace
 
-CLI::App* setup_stability(CLI::App& parent, StudyOptions& opt, RegionOptions& region) {
+void setup_stability(CLI::App& app, StudyOptions& opt, RegionOptions& region) {
     // the methods list, but no steps: the steps are what the study finds
-    CLI::App* app =
-        add_study(parent, "stability", "largest stable step of each method", opt, {true, false}, {});
-    app->add_option("--region", region.method, "print |R(z)| on a grid for this Runge-Kutta method")
+    add_study(app, opt, {true, false}, {});
+    app.add_option("--region", region.method, "print |R(z)| on a grid for this Runge-Kutta method")
         ->check(method_with_stability_function());
-    app->add_option("--re", region.re, "real axis of the grid, LO:HI:N")
+    app.add_option("--re", region.re, "real axis of the grid, LO:HI:N")
         ->check(linear_grid())
         ->capture_default_str();
-    app->add_option("--im", region.im, "imaginary axis of the grid, LO:HI:N")
+    app.add_option("--im", region.im, "imaginary axis of the grid, LO:HI:N")
         ->check(linear_grid())
         ->capture_default_str();
-    app->add_option("-o,--output", region.output_path, "CSV path for --region; - is stdout")
+    app.add_option("-o,--output", region.output_path, "CSV path for --region; - is stdout")
         ->capture_default_str();
-    return app;
 }
 
 int run_stability(const StudyOptions& opt, const RegionOptions& region) {

@@ -24,13 +24,12 @@ std::vector<double> StudyOptions::steps(const std::vector<double>& fallback) con
     return fallback;
 }
 
-CLI::App* add_study(CLI::App& parent, const std::string& name, const std::string& description,
-                    StudyOptions& opt, StudyFlags flags, const std::function<void(CLI::App&)>& configure) {
-    CLI::App* study = parent.add_subcommand(name, description);
-    add_version_flag(*study);
-    study->fallthrough();
+void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
+               const std::function<void(CLI::App&)>& configure) {
+    study.require_subcommand(0, 1); // which scene: checked by the study, with a message naming it
     for (const char* scene : {"cannon", "spring"}) {
-        CLI::App* app = study->add_subcommand(scene, fmt::format("{} of the {}", description, scene));
+        CLI::App* app =
+            study.add_subcommand(scene, fmt::format("{} of the {}", study.get_description(), scene));
         add_version_flag(*app);
         app->fallthrough();
         if (std::string(scene) == "cannon") {
@@ -61,7 +60,6 @@ CLI::App* add_study(CLI::App& parent, const std::string& name, const std::string
             configure(*app);
         }
     }
-    return study;
 }
 
 void write_table(const std::vector<Summary>& rows, const std::string& output_path) {

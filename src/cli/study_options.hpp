@@ -38,11 +38,10 @@ struct StudyFlags {
     bool dt = true;      ///< --dt and --dt-range (mutually exclusive)
 };
 
-/// Adds `name` with `cannon` and `spring` subcommands carrying the scene flags, --config support,
+/// Gives the study subcommand `study` its `cannon` and `spring` subcommands, carrying the scene flags,
 /// -o, --max-steps and what `flags` asks for. `configure` may add study-specific flags to both.
-CLI::App* add_study(CLI::App& parent, const std::string& name, const std::string& description,
-                    StudyOptions& opt, StudyFlags flags,
-                    const std::function<void(CLI::App&)>& configure = {});
+void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
+               const std::function<void(CLI::App&)>& configure = {});
 
 /// Runs `run(setup)` with the setup of the scene subcommand given (CannonSetup or SpringSetup); without
 /// one, a usage error naming the study.

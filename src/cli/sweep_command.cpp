@@ -55,8 +55,8 @@ int run_sweep(const Setup& setup, const StudyOptions& opt) {
 
 } // namespace
 
-CLI::App* setup_sweep(CLI::App& parent, StudyOptions& opt) {
-    return add_study(parent, "sweep", "error and cost for every (method, dt)", opt, {});
+void setup_sweep(CLI::App& app, StudyOptions& opt) {
+    add_study(app, opt, {});
 }
 
 int run_sweep(const StudyOptions& opt) {

@@ -80,8 +80,8 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
 
 } // namespace
 
-CLI::App* setup_timing(CLI::App& parent, StudyOptions& opt, TimingOptions& timing) {
-    return add_study(parent, "timing", "time for N steps of each method", opt, {}, [&](CLI::App& app) {
+void setup_timing(CLI::App& study, StudyOptions& opt, TimingOptions& timing) {
+    add_study(study, opt, {}, [&](CLI::App& app) {
         app.add_option("--steps", timing.steps, "steps per timed run")
             ->check(integer_at_least(1, 100'000'000))
             ->capture_default_str();
