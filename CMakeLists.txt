@@ -12,6 +12,17 @@ option(ODESIM_WERROR "Treat warnings as errors" OFF)
 option(ODESIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ODESIM_FUZZ "Build the libFuzzer target tests/fuzz (clang only; implies ODESIM_SANITIZE)" OFF)
 option(ODESIM_COVERAGE "Build with gcov instrumentation (scripts/coverage)" OFF)
+# A static PIE starts without the dynamic loader, which was half of a default run's instructions (and
+# fmt is then used header-only: Debian ships no static libfmt). The sanitizers need dynamic linking.
+if(ODESIM_SANITIZE OR ODESIM_FUZZ OR ODESIM_COVERAGE)
+  set(odesim_static_default OFF)
+else()
+  set(odesim_static_default ON)
+endif()
+option(ODESIM_STATIC "Link the odesim executable as a static PIE (fmt header-only)" ${odesim_static_default})
+if(ODESIM_STATIC AND (ODESIM_SANITIZE OR ODESIM_FUZZ OR ODESIM_COVERAGE))
+  message(FATAL_ERROR "ODESIM_STATIC cannot be combined with ODESIM_SANITIZE, ODESIM_FUZZ or ODESIM_COVERAGE")
+endif()
 
 if(ODESIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -67,13 +78,22 @@ add_library(odesim_core STATIC
   src/cli/app.cpp
 )
 target_include_directories(odesim_core PUBLIC src)
-target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 fmt::fmt Boost::headers
+if(ODESIM_STATIC)
+  set(ODESIM_FMT fmt::fmt-header-only)
+else()
+  set(ODESIM_FMT fmt::fmt)
+endif()
+target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 ${ODESIM_FMT} Boost::headers
                       PRIVATE odesim_warnings)
 
 target_compile_definitions(odesim_core PRIVATE ODESIM_VERSION="${PROJECT_VERSION}")
 
 add_executable(odesim src/main.cpp)
 target_link_libraries(odesim PRIVATE odesim_core odesim_warnings)
+if(ODESIM_STATIC)
+  set_target_properties(odesim_core odesim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_options(odesim PRIVATE -static-pie)
+endif()
 
 enable_testing()
 add_subdirectory(tests)
