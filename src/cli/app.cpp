@@ -115,10 +115,12 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
 
     const std::string_view first = argc > 1 ? argv[1] : "";
     if (!first.empty() && first[0] != '-' && !is_subcommand(first)) {
+        std::string allowed;
+        for (const Subcommand& s : subcommands) {
+            allowed += allowed.empty() ? s.name : fmt::format(", {}", s.name);
+        }
         return fail(exit_usage,
-                    fmt::format("'{}' is not a subcommand; allowed: cannon, spring, sweep, order, timing, "
-                                "stability, aim, methods (see odesim --help)",
-                                first));
+                    fmt::format("'{}' is not a subcommand; allowed: {} (see odesim --help)", first, allowed));
     }
     // Declaring every subcommand's flags was two thirds of a default run's instructions. When the named
     // subcommand is unknown (CLI11 reports it), everything is declared, as the tests' Declare::all does.

@@ -685,7 +685,7 @@ corpus flag_unknown --bogus -- cannon --bogus "${OUTS[@]}"
 corpus flag_unknown_study --bogus -- sweep spring --bogus -o out.csv
 corpus flag_of_other_scene --k -- cannon --k 3 "${OUTS[@]}"
 corpus flag_single_dash -mass -- cannon -mass 2 "${OUTS[@]}"
-corpus subcommand_unknown bogus subcommand -- bogus "${OUTS[@]}"
+corpus subcommand_unknown bogus "allowed: cannon, spring, sweep, order, timing, stability, aim, methods" -- bogus "${OUTS[@]}"
 corpus subcommand_missing subcommand --
 corpus subcommand_scene_unknown moon -- sweep moon -o out.csv
 corpus summary_extension --summary x.txt -- cannon -o out.csv --summary x.txt
