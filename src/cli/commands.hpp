@@ -1,5 +1,5 @@
-// The subcommands: each an options struct, a setup_…() that declares its flags on the subcommand app.cpp
-// created for it, and a run_…().
+// The subcommands: each an options struct, a setup_…() that declares its flags on its CLI11 subcommand
+// (app.cpp creates the subcommands and calls only the setup of the one being run), and a run_…().
 #pragma once
 
 #include "cli/run_options.hpp"
