@@ -20,10 +20,6 @@ struct Interval {
     bool hi_open = false;
 };
 
-/// Positive: (0, ∞); non-negative: [0, ∞).
-inline constexpr Interval positive{0.0, std::nullopt, true, false};
-inline constexpr Interval non_negative{0.0, std::nullopt, false, false};
-
 /// [lo, hi]; (lo, hi] with lo_open.
 constexpr Interval between(double lo, double hi, bool lo_open = false) {
     return Interval{lo, hi, lo_open, false};

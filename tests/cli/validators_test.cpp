@@ -10,6 +10,10 @@ std::string check(const CLI::Validator& v, std::string text) {
     return v(text);
 }
 
+// One-sided intervals (every flag now has both bounds, but Interval and describe() take either alone).
+constexpr Interval positive{0.0, std::nullopt, true, false};      // (0, ∞)
+constexpr Interval non_negative{0.0, std::nullopt, false, false}; // [0, ∞)
+
 TEST(ParseFinite, AcceptsPlainNumbersOnly) {
     EXPECT_EQ(parse_finite("0.01"), 0.01);
     EXPECT_EQ(parse_finite("-3"), -3.0);
