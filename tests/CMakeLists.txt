@@ -22,6 +22,7 @@ target_include_directories(odesim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(odesim_tests PRIVATE odesim_core odesim_warnings GTest::gtest_main)
 gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(cli)
+add_subdirectory(corpus)
 if(NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE)
   add_subdirectory(bench) # timings of instrumented code mean nothing
 endif()
