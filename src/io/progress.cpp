@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <unistd.h>
 
@@ -14,18 +15,21 @@ constexpr double show_after_s = 1.0; // runs shorter than this never show a line
 constexpr double refresh_every_s = 0.25;
 } // namespace
 
-Progress::Progress(double t_end_s, std::FILE* terminal)
-    : t_end_s_(t_end_s), terminal_(terminal), start_(clock::now()), last_shown_(start_) {}
+double Progress::steady_clock_s() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+Progress::Progress(double t_end_s, std::FILE* terminal, Clock clock)
+    : t_end_s_(t_end_s), terminal_(terminal), clock_(clock), start_s_(clock_()), last_shown_s_(start_s_) {}
 
 std::FILE* Progress::stderr_if_terminal() {
     return ::isatty(STDERR_FILENO) == 1 ? stderr : nullptr;
 }
 
 void Progress::update(double t_s) {
-    const clock::time_point now = clock::now();
-    const double running_s = std::chrono::duration<double>(now - start_).count();
-    if (running_s < show_after_s ||
-        (shown_ && std::chrono::duration<double>(now - last_shown_).count() < refresh_every_s)) {
+    const double now_s = clock_();
+    const double running_s = now_s - start_s_;
+    if (running_s < show_after_s || (shown_ && now_s - last_shown_s_ < refresh_every_s)) {
         return;
     }
     const double pct = t_end_s_ > 0.0 ? std::clamp(100.0 * t_s / t_end_s_, 0.0, 100.0) : 0.0;
@@ -34,7 +38,7 @@ void Progress::update(double t_s) {
                t_end_s_, running_s);
     std::fflush(terminal_);
     shown_ = true;
-    last_shown_ = now;
+    last_shown_s_ = now_s;
 }
 
 void Progress::erase() {

@@ -1,7 +1,6 @@
 // A progress line for long runs, on stderr when it is a terminal.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <cstdio>
 
@@ -13,9 +12,17 @@ namespace odesim {
 /// Its cost in the loop is one test of the step count per step; the clock is read every 65536 steps.
 class Progress {
 public:
+    /// A clock: seconds since any fixed origin, never decreasing. Runs use steady_clock_s; tests pass a
+    /// fake one, so that what is shown when does not depend on how fast the machine is.
+    using Clock = double (*)();
+
+    /// std::chrono::steady_clock, in seconds: the default clock.
+    static double steady_clock_s();
+
     /// t_end_s: where the run is expected to end (the duration, a flight's closed-form impact time);
-    /// terminal: where the line goes, nullptr for none.
-    Progress(double t_end_s, std::FILE* terminal);
+    /// terminal: where the line goes, nullptr for none; clock: where the time comes from (not null),
+    /// read once here (the run's start) and then only at the steps the line is checked at.
+    Progress(double t_end_s, std::FILE* terminal, Clock clock = steady_clock_s);
 
     /// stderr when it is a terminal, else nullptr.
     static std::FILE* stderr_if_terminal();
@@ -33,16 +40,16 @@ public:
 
 private:
     static constexpr std::int64_t check_mask = (std::int64_t{1} << 16) - 1;
-    using clock = std::chrono::steady_clock;
 
     void update(double t_s);
     void erase();
 
     double t_end_s_;
     std::FILE* terminal_;
+    Clock clock_;
     bool shown_ = false;
-    clock::time_point start_;
-    clock::time_point last_shown_;
+    double start_s_;      // clock_() when the run started
+    double last_shown_s_; // clock_() when the line was last written
 };
 
 } // namespace odesim

@@ -1,58 +1,139 @@
-// The progress line: silent for short runs and without a terminal, rewritten in place, erased at the end.
+// The progress line: silent for short runs and without a terminal, shown after a second, refreshed at most
+// every 0.25 s, rewritten in place, erased at the end. A fake clock sets the time: nothing sleeps, and the
+// texts (such as "1 s elapsed") do not depend on how loaded the machine is.
 #include "io/progress.hpp"
 
 #include "core/state.hpp"
 
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <string>
-#include <thread>
 
 namespace odesim {
 namespace {
 
-std::string contents(std::FILE* f) {
-    std::fflush(f);
-    std::rewind(f);
-    std::string out;
-    for (int c = std::fgetc(f); c != EOF; c = std::fgetc(f)) {
-        out += static_cast<char>(c);
-    }
-    return out;
+// The fake clock: the tests set now_s; reads counts the calls. It starts far from 0 so that a Progress
+// that forgot to subtract its start would show.
+double now_s = 0.0;
+int reads = 0;
+double fake_clock() {
+    ++reads;
+    return now_s;
 }
 
 const State<1> any_state{};
+constexpr std::int64_t checked = 65536; // the line is checked at multiples of this step count
+const std::string erase = "\r\x1b[K";
 
-TEST(Progress, ShortRunShowsNothing) {
-    std::FILE* f = std::tmpfile();
-    ASSERT_NE(f, nullptr);
-    Progress p(10.0, f);
-    for (std::int64_t n = 0; n <= 3 * 65536; ++n) {
-        p(n, 1e-4 * static_cast<double>(n), any_state);
-    }
-    p.finish(3 * 65536, 19.66, any_state);
-    EXPECT_EQ(contents(f), "");
-    std::fclose(f);
+std::string line(const std::string& text) {
+    return "\rodesim: " + text + "\x1b[K";
 }
 
-TEST(Progress, AfterASecondTheLineIsShownInPlaceAndErased) {
-    std::FILE* f = std::tmpfile();
-    ASSERT_NE(f, nullptr);
-    Progress p(10.0, f);
+class ProgressTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        now_s = 100.0;
+        reads = 0;
+        f_ = std::tmpfile();
+        ASSERT_NE(f_, nullptr);
+    }
+    void TearDown() override {
+        if (f_ != nullptr) {
+            std::fclose(f_);
+        }
+    }
+    // Everything written so far.
+    std::string written() {
+        std::fflush(f_);
+        std::rewind(f_);
+        std::string out;
+        for (int c = std::fgetc(f_); c != EOF; c = std::fgetc(f_)) {
+            out += static_cast<char>(c);
+        }
+        return out;
+    }
+    std::FILE* f_ = nullptr;
+};
+
+TEST_F(ProgressTest, ShortRunShowsNothing) {
+    Progress p(10.0, f_, fake_clock);
+    for (std::int64_t n = 0; n <= 3 * checked; ++n) {
+        if (n % checked == 0) {
+            now_s = 100.0 + 0.3 * static_cast<double>(n / checked); // up to 0.9 s
+        }
+        p(n, 1e-4 * static_cast<double>(n), any_state);
+    }
+    p.finish(3 * checked, 19.66, any_state);
+    EXPECT_EQ(written(), "") << "nothing shown, so nothing to erase";
+}
+
+TEST_F(ProgressTest, AfterASecondTheLineIsShownInPlaceAndErased) {
+    Progress p(10.0, f_, fake_clock);
     p(0, 0.0, any_state);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
-    p(65536, 4.2, any_state); // a step count the line is checked at
-    p(65537, 4.3, any_state); // not checked: no second line
-    const std::string shown = contents(f);
-    EXPECT_EQ(shown.rfind("\rodesim: 42 % (t = 4.2 s of 10 s, 1 s elapsed)\x1b[K", 0), 0u) << shown;
-    EXPECT_EQ(shown.find('\n'), std::string::npos) << "the line must be rewritten in place";
-    std::fseek(f, 0, SEEK_END);
-    p.finish(65537, 10.0, any_state);
-    const std::string all = contents(f);
-    EXPECT_EQ(all.substr(shown.size()), "\r\x1b[K") << "erased at the end";
-    std::fclose(f);
+    now_s = 100.9375;
+    p(checked, 3.9, any_state); // checked, but not a second yet
+    EXPECT_EQ(written(), "");
+    now_s = 101.1;
+    p(2 * checked, 4.2, any_state);
+    EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed)"));
+    now_s = 102.0;
+    p(2 * checked + 1, 4.3, any_state); // not a step the line is checked at: no second line
+    EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed)"));
+    p.finish(2 * checked + 1, 10.0, any_state);
+    EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed)") + erase) << "erased at the end";
+    EXPECT_EQ(written().find('\n'), std::string::npos) << "the line must be rewritten in place";
+}
+
+TEST_F(ProgressTest, RefreshedAtMostEveryQuarterSecond) {
+    Progress p(20.0, f_, fake_clock);
+    const auto at = [&](double running_s, std::int64_t k, double t_s) {
+        now_s = 100.0 + running_s;
+        p(k * checked, t_s, any_state);
+    };
+    at(1.0, 1, 2.0);   // shown: a second has passed
+    at(1.125, 2, 3.0); // too soon after the last one
+    at(1.25, 3, 4.0);  // 0.25 s after the last one: shown
+    at(1.375, 4, 5.0); // too soon
+    at(1.4375, 5, 6.0);
+    at(2.25, 6, 25.0);     // shown, at most 100 %
+    at(2.484375, 7, 26.0); // too soon, if only just (0.234375 s)
+    EXPECT_EQ(written(), line("10 % (t = 2 s of 20 s, 1 s elapsed)") +
+                             line("20 % (t = 4 s of 20 s, 1 s elapsed)") +
+                             line("100 % (t = 25 s of 20 s, 2 s elapsed)"));
+    p.finish(7 * checked, 26.0, any_state);
+    const std::string all = written();
+    EXPECT_EQ(all.substr(all.size() - erase.size()), erase);
+    EXPECT_EQ(all.find('\n'), std::string::npos) << "the line must be rewritten in place";
+}
+
+TEST_F(ProgressTest, TheClockIsReadOnlyAtTheCheckedSteps) {
+    Progress p(10.0, f_, fake_clock);
+    EXPECT_EQ(reads, 1) << "the start";
+    for (std::int64_t n = 1; n < 3 * checked; ++n) {
+        p(n, 0.0, any_state);
+    }
+    EXPECT_EQ(reads, 3) << "at steps 65536 and 131072";
+}
+
+TEST_F(ProgressTest, NoTerminalNothingAtAll) {
+    Progress p(10.0, nullptr, fake_clock);
+    for (std::int64_t n = 0; n <= 4 * checked; ++n) {
+        now_s = 100.0 + 1e-4 * static_cast<double>(n); // up to 26 s
+        p(n, 1e-4 * static_cast<double>(n), any_state);
+    }
+    p.finish(4 * checked, 10.0, any_state);
+    EXPECT_EQ(reads, 1) << "only the start: without a terminal the line is never checked";
+}
+
+TEST_F(ProgressTest, TheDefaultClockIsSteady) {
+    const double a = Progress::steady_clock_s();
+    const double b = Progress::steady_clock_s();
+    EXPECT_LE(a, b);
+    Progress p(10.0, nullptr); // the callers' form: the steady clock by default
+    p(0, 0.0, any_state);
+    p.finish(0, 0.0, any_state);
 }
 
 } // namespace
