@@ -1,5 +1,6 @@
-# CLI tests: every case_<name> of cli_test.sh is its own CTest test, cli.<name>, run against the real
-# odesim executable. The case list is read from the driver at configure time; editing the driver
+# CLI tests: every case_<name> of the topic files *_test.sh below is its own CTest test, cli.<name>, run
+# against the real odesim executable. Each file sources harness.sh (the helpers) and runs the Python checks
+# of checks.py. The case list is read from each file at configure time (FILE --list); editing a file
 # re-runs the configure step.
 find_program(ODESIM_BASH bash REQUIRED)
 find_program(ODESIM_PYTHON3 NAMES python3 REQUIRED)
@@ -10,17 +11,26 @@ if(NOT cli_python_result EQUAL 0 OR NOT EXISTS "${cli_python}")
   set(cli_python ${ODESIM_PYTHON3})
 endif()
 
-set(cli_driver ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${cli_driver})
-
-execute_process(COMMAND ${ODESIM_BASH} ${cli_driver} --list
-                OUTPUT_VARIABLE cli_cases
-                RESULT_VARIABLE cli_list_result
-                OUTPUT_STRIP_TRAILING_WHITESPACE)
-if(NOT cli_list_result EQUAL 0 OR cli_cases STREQUAL "")
-  message(FATAL_ERROR "tests/cli: '${cli_driver} --list' failed (${cli_list_result})")
-endif()
-string(REPLACE "\n" ";" cli_cases "${cli_cases}")
+set(cli_topic_files
+    help_test.sh
+    trajectory_test.sh
+    summary_test.sh
+    output_test.sh
+    bad_number_test.sh
+    bad_input_test.sh
+    config_test.sh
+    divergence_test.sh
+    long_run_test.sh
+    studies_test.sh
+    aim_test.sh)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness.sh)
+# A topic file left out of the list above would silently not run.
+file(GLOB cli_found_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh)
+foreach(cli_file IN LISTS cli_found_files)
+  if(NOT cli_file IN_LIST cli_topic_files AND NOT cli_file STREQUAL "sweep_script_test.sh")
+    message(FATAL_ERROR "tests/cli: ${cli_file} is not in cli_topic_files (tests/cli/CMakeLists.txt)")
+  endif()
+endforeach()
 
 # The sanitizers and the coverage build (-O0) make the executable several times slower.
 if(ODESIM_SANITIZE OR ODESIM_COVERAGE)
@@ -29,13 +39,30 @@ else()
   set(cli_timeout_s 30)
 endif()
 
-foreach(cli_case IN LISTS cli_cases)
-  add_test(NAME cli.${cli_case}
-           COMMAND ${ODESIM_BASH} ${cli_driver} $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR}/scenarios ${cli_case})
-  set_tests_properties(cli.${cli_case} PROPERTIES
-                       LABELS cli
-                       TIMEOUT ${cli_timeout_s}
-                       ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION}")
+set(cli_all_cases sweep_script) # the names taken so far (cli.sweep_script is registered below)
+foreach(cli_file IN LISTS cli_topic_files)
+  set(cli_driver ${CMAKE_CURRENT_SOURCE_DIR}/${cli_file})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${cli_driver})
+  execute_process(COMMAND ${ODESIM_BASH} ${cli_driver} --list
+                  OUTPUT_VARIABLE cli_cases
+                  RESULT_VARIABLE cli_list_result
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT cli_list_result EQUAL 0 OR cli_cases STREQUAL "")
+    message(FATAL_ERROR "tests/cli: '${cli_driver} --list' failed (${cli_list_result})")
+  endif()
+  string(REPLACE "\n" ";" cli_cases "${cli_cases}")
+  foreach(cli_case IN LISTS cli_cases)
+    if(cli_case IN_LIST cli_all_cases)
+      message(FATAL_ERROR "tests/cli: case '${cli_case}' of ${cli_file} is defined in another file too")
+    endif()
+    list(APPEND cli_all_cases ${cli_case})
+    add_test(NAME cli.${cli_case}
+             COMMAND ${ODESIM_BASH} ${cli_driver} $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR}/scenarios ${cli_case})
+    set_tests_properties(cli.${cli_case} PROPERTIES
+                         LABELS cli
+                         TIMEOUT ${cli_timeout_s}
+                         ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION}")
+  endforeach()
 endforeach()
 
 # scripts/sweep end to end (GNU parallel): a spring grid against direct runs, --resume, refusals, divergence,

@@ -50,19 +50,80 @@ TEST(IntegerAtLeast, WholeNumbersOnly) {
     }
 }
 
-TEST(MethodName, KnowsTheRegistry) {
-    EXPECT_EQ(check(method_name(), "rk4"), "");
-    EXPECT_EQ(check(method_name(), "symplectic-euler"), "");
-    const std::string msg = check(method_name(), "rk5");
+TEST(MethodName, KnowsTheRegistryAndStoresTheMethod) {
+    AnyMethod m = Euler{};
+    EXPECT_EQ(check(method_name(m), "rk4"), "");
+    EXPECT_TRUE(std::holds_alternative<Rk4>(m));
+    EXPECT_EQ(check(method_name(m), "symplectic-euler"), "");
+    EXPECT_TRUE(std::holds_alternative<SymplecticEuler>(m));
+    const std::string msg = check(method_name(m), "rk5");
     EXPECT_NE(msg.find("'rk5'"), std::string::npos);
-    EXPECT_NE(msg.find("trapezoid"), std::string::npos);
+    EXPECT_NE(msg.find(std::string(method_infos.back().name)), std::string::npos) << "lists the methods";
+    EXPECT_TRUE(std::holds_alternative<SymplecticEuler>(m)) << "a refused name stores nothing";
+}
+
+TEST(MethodWithStabilityFunction, TheRegistrysMethodsWithRAndNoOthers) {
+    for (const MethodInfo& info : method_infos) {
+        std::optional<AnyMethod> m;
+        const std::string msg = check(method_with_stability_function(m), std::string(info.name));
+        EXPECT_EQ(msg.empty(), info.has_stability_function) << info.name << ": " << msg;
+        EXPECT_EQ(m.has_value(), info.has_stability_function) << info.name;
+    }
+}
+
+TEST(MethodList, AllIsTheRegistryInOrderAndNamesAreStoredAsGiven) {
+    std::vector<AnyMethod> methods;
+    EXPECT_EQ(check(method_list(methods), "all"), "");
+    ASSERT_EQ(methods.size(), method_infos.size());
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+        EXPECT_EQ(methods[i].index(), i);
+    }
+    EXPECT_EQ(check(method_list(methods), "rk4,euler"), "");
+    ASSERT_EQ(methods.size(), 2u);
+    EXPECT_TRUE(std::holds_alternative<Rk4>(methods[0]));
+    EXPECT_TRUE(std::holds_alternative<Euler>(methods[1]));
+    EXPECT_NE(check(method_list(methods), "rk4,rk4").find("twice"), std::string::npos);
+    EXPECT_NE(check(method_list(methods), "rk4,rk5").find("'rk5'"), std::string::npos);
+    EXPECT_EQ(methods.size(), 2u) << "a refused list stores nothing";
+}
+
+TEST(DtList, IncreasingStepsStoredOnce) {
+    std::vector<double> steps;
+    EXPECT_EQ(check(dt_list(steps), "0.01,0.05,0.1"), "");
+    EXPECT_EQ(steps, (std::vector<double>{0.01, 0.05, 0.1}));
+    for (const char* bad : {"0.1,0.01", "0.01,0.01", "0", "-1", "x", "0.01,", ""}) {
+        EXPECT_NE(check(dt_list(steps), bad), "") << bad;
+    }
+}
+
+TEST(DtRange, LogSpacedWithExactEnds) {
+    std::vector<double> steps;
+    EXPECT_EQ(check(dt_range(steps), "1e-4:0.1:4"), "");
+    ASSERT_EQ(steps.size(), 4u);
+    EXPECT_EQ(steps.front(), 1e-4);
+    EXPECT_EQ(steps.back(), 0.1);
+    EXPECT_NEAR(steps[1], 1e-3, 1e-15);
+    for (const char* bad : {"0:1:3", "1:0.1:3", "1e-4:0.1:1", "1e-4:2e6:3", "a:b:c"}) {
+        EXPECT_NE(check(dt_range(steps), bad), "") << bad;
+    }
+}
+
+TEST(LinearGrid, EvenlySpacedWithBothEnds) {
+    std::vector<double> values;
+    EXPECT_EQ(check(linear_grid(values), "-1:1:5"), "");
+    EXPECT_EQ(values, (std::vector<double>{-1.0, -0.5, 0.0, 0.5, 1.0}));
+    EXPECT_EQ(linear_grid_values("-1:1:5"), values);
+    EXPECT_NE(check(linear_grid(values), "1:-1:5"), "");
 }
 
 TEST(PointXz, TwoFiniteNumbers) {
-    EXPECT_EQ(parse_point_xz("120,-35"), (std::array<double, 2>{120.0, -35.0}));
+    EXPECT_EQ(parse_point_xz("120,-35"), (PointXz{120.0, -35.0}));
+    std::optional<PointXz> stored;
+    EXPECT_EQ(check(point_xz(stored), "120,-35"), "");
+    EXPECT_EQ(stored, (PointXz{120.0, -35.0}));
     for (const char* bad : {"1", "1,", ",2", "a,b", "1,2,3", "nan,1", "1;2", ""}) {
         EXPECT_FALSE(parse_point_xz(bad).has_value()) << bad;
-        EXPECT_NE(check(point_xz(), bad), "") << bad;
+        EXPECT_NE(check(point_xz(stored), bad), "") << bad;
     }
 }
 

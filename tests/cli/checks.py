@@ -1,0 +1,604 @@
+"""Checks of odesim's output for the command-line tests (tests/cli/*_test.sh), standard library only.
+
+    python3 -I -S checks.py CHECK ARGS...
+
+runs the function CHECK with the (string) arguments ARGS: exit 0 when every check holds, 1 with a
+"python check failed: ..." line on stderr at the first that does not (2 for a call that names no check).
+The shell cases call it through `py CHECK ARGS...` (tests/cli/harness.sh), which fails the case on a
+nonzero exit. -I -S: no site import, no user environment; it starts twice as fast.
+
+Modules beyond csv, json, math and sys are imported in the checks that need them, to keep start-up cheap.
+"""
+import csv
+import json
+import math
+import sys
+
+# ---------------------------------------------------------------------------------------------------------
+# Helpers
+
+
+def check(cond, what):
+    if not cond:
+        print("python check failed:", what, file=sys.stderr)
+        sys.exit(1)
+
+
+def read_csv(path):
+    """(header, rows) with rows as lists of strings."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    check(rows, f"{path} is empty")
+    return rows[0], rows[1:]
+
+
+def _no_constant(name):
+    raise ValueError(f"non-finite JSON constant {name}")
+
+
+def load_json(path):
+    with open(path) as f:
+        data = json.load(f, parse_constant=_no_constant)
+    check(isinstance(data, dict), "the summary is not a JSON object")
+    return data
+
+
+COMMON_KEYS = ["scene", "method", "dt_s", "steps", "rhs_evals", "status", "t_end_s", "mean_rel_error_pct",
+               "max_abs_error_m", "rms_error_m", "final_error_m", "ns_per_step"]
+CANNON_KEYS = ["muzzle_speed_mps", "impact_t_s", "impact_x_m", "impact_z_m", "impact_speed_mps", "range_m",
+               "apex_m", "exact_impact_t_s", "exact_impact_x_m", "exact_impact_z_m", "impact_error_m"]
+SPRING_KEYS = ["energy_error_rel", "period_s"]
+
+
+def check_keys(data, required, forbidden=()):
+    missing = [k for k in required if k not in data]
+    check(not missing, f"missing summary keys {missing}")
+    present = [k for k in forbidden if k in data]
+    check(not present, f"unexpected summary keys {present}")
+
+
+def close(a, b, rel=1e-9):
+    return abs(a - b) <= rel * max(abs(a), abs(b), 1e-300)
+
+
+def method_rows(methods_csv):
+    """The rows of `odesim methods` (saved by load_methods in harness.sh), by method name, in its order."""
+    header, rows = read_csv(methods_csv)
+    check(header[:1] == ["name"], f"{methods_csv}: header {header}")
+    return {r[0]: dict(zip(header, r)) for r in rows}
+
+
+CHECKS = {}
+
+
+def cli_check(fn):
+    """Makes fn callable from the shell as `py NAME ARGS...`."""
+    CHECKS[fn.__name__] = fn
+    return fn
+
+
+# ---------------------------------------------------------------------------------------------------------
+# The methods table (help_test.sh)
+
+
+@cli_check
+def methods_csv(path, method_error):
+    """`odesim methods` (path) against the methods `--method` allows (the stderr of a bad --method)."""
+    header, rows = read_csv(path)
+    check(header == ["name", "order", "stages", "implicit", "symplectic", "description"], f"header {header}")
+    names = [r[0] for r in rows]
+    with open(path, newline="") as f:
+        lines = f.read().split("\n")
+    check(lines[-1] == "" and len(lines) - 2 == len(rows) == len(names),
+          f"{len(lines) - 2} lines after the header for {len(rows)} CSV rows: one line per method")
+    check(names and len(set(names)) == len(names), f"method names {names}: none, or one twice")
+    # The names and their order are those --method allows, as its error message lists them.
+    with open(method_error) as f:
+        err = f.read()
+    tail = err.partition("allowed: ")[2].partition(" (see odesim --help)")[0]
+    check(tail != "", f"no 'allowed: ...' list in {err!r}")
+    check(names == tail.split(", "), f"method rows {names}, --method allows {tail.split(', ')}")
+    for r in rows:
+        check(len(r) == 6, f"row {r} has {len(r)} cells")
+        check(int(r[1]) >= 1 and int(r[2]) >= 1, f"order/stages of {r}")
+        check(r[3] in ("true", "false") and r[4] in ("true", "false"), f"implicit/symplectic of {r}")
+        check(r[5] != "", f"no description in {r}")
+    by = {r[0]: r for r in rows}
+    # Known properties of particular methods.
+    check(by["rk4"][1] == "4" and by["euler"][1] == "1", "orders of rk4 / euler")
+    check(by["backward-euler"][3] == "true" and by["rk4"][3] == "false", "implicit flags")
+    check(by["verlet"][4] == "true" and by["euler"][4] == "false", "symplectic flags")
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Trajectories (trajectory_test.sh)
+
+
+@cli_check
+def cannon_csv(csv_path, summary_path):
+    header, rows = read_csv(csv_path)
+    s = load_json(summary_path)
+    check(len(rows) == s["steps"] + 1, f"{len(rows)} data rows for {s['steps']} steps")
+    check(all(len(r) == 7 for r in rows), "a row without 7 cells")
+    first, last = rows[0], rows[-1]
+    check(float(first[0]) == 0.0 and all(float(v) == 0.0 for v in first[1:4]), f"first row {first}")
+    check(float(last[2]) == 0.0, f"last row y_m {last[2]} is not 0")
+    check(all(float(r[2]) > 0.0 for r in rows[1:-1]), "the ball is below ground before its last row")
+    check(float(last[0]) == s["impact_t_s"] == s["t_end_s"], "last t_s is not the impact time")
+    check(float(last[1]) == s["impact_x_m"], "last x_m is not impact_x_m")
+    ts = [float(r[0]) for r in rows]
+    check(all(a < b for a, b in zip(ts, ts[1:])), "t_s does not increase")
+
+
+@cli_check
+def cannon_csv_exact(plain_path, exact_path):
+    _, plain = read_csv(plain_path)
+    _, exact = read_csv(exact_path)
+    check(len(plain) == len(exact), "--exact changes the number of rows")
+    for p, e in zip(plain, exact):
+        check(len(e) == 11, f"row {e} has {len(e)} cells")
+        check(e[:7] == p, "--exact changes the trajectory columns")
+        err = float(e[10])
+        check(err >= 0.0 and err < 1e-3, f"err_m {err} out of range for rk4")
+        d = math.dist([float(v) for v in e[1:4]], [float(v) for v in e[7:10]])
+        check(close(err, d, 1e-6) or d < 1e-12, f"err_m {err} is not |x - x_exact| = {d}")
+
+
+@cli_check
+def spring_csv(csv_path, summary_path):
+    header, rows = read_csv(csv_path)
+    s = load_json(summary_path)
+    check(len(rows) == 2001, f"{len(rows)} data rows, expected 2001")
+    check(s["steps"] == 2000 and len(rows) == s["steps"] + 1, "rows vs steps")
+    check(all(len(r) == 3 for r in rows), "a row without 3 cells")
+    check(rows[0][0] == "0" and rows[-1][0] == "20", f"first/last t_s {rows[0][0]} {rows[-1][0]}")
+    check(rows[1000][0] == "10", f"t_s of row 1000 is {rows[1000][0]}")
+    check(float(rows[0][1]) == 0.0 and float(rows[0][2]) == 0.0, "released at rest at y = 0")
+
+
+@cli_check
+def spring_csv_exact(plain_path, exact_path):
+    _, plain = read_csv(plain_path)
+    _, exact = read_csv(exact_path)
+    check(len(plain) == len(exact) == 2001, "row counts")
+    for p, e in zip(plain, exact):
+        check(len(e) == 5 and e[:3] == p, f"row {e}")
+        check(close(float(e[4]), abs(float(e[1]) - float(e[3])), 1e-6) or float(e[4]) < 1e-12, f"err_m of {e}")
+
+
+@cli_check
+def spring_dt_not_dividing(csv_path, summary_path):
+    _, rows = read_csv(csv_path)
+    s = load_json(summary_path)
+    check(rows[-1][0] == "20", f"last t_s is {rows[-1][0]!r}, expected exactly 20")
+    check(float(rows[-2][0]) < 20.0, "two rows at t = 20")
+    check(s["steps"] == 667 and len(rows) == s["steps"] + 1, f"{len(rows)} rows for {s['steps']} steps")
+    check(s["t_end_s"] == 20, f"t_end_s {s['t_end_s']}")
+
+
+@cli_check
+def spring_every(full_path, every_path):
+    hf, full = read_csv(full_path)
+    he, every = read_csv(every_path)
+    check(hf == he, "--every changes the header")
+    check(len(every) == 21, f"{len(every)} data rows, expected 21")
+    check(every == full[::100], "--every 100 rows are not every 100th row of the full run")
+    check(every[0][0] == "0" and every[-1][0] == "20", "first/last rows")
+
+
+@cli_check
+def spring_every_dt_not_dividing(full_path, every_path):
+    _, full = read_csv(full_path)
+    _, every = read_csv(every_path)
+    # 667 steps: rows 0, 100, ..., 600 and the last one (step 667, t = 20).
+    check(len(full) == 668, f"{len(full)} rows without --every")
+    check(every == full[0:601:100] + [full[-1]], f"rows {[r[0] for r in every]}")
+    check(every[-1][0] == "20", "last row t = 20 is missing")
+
+
+@cli_check
+def cannon_every(full_path, every_path):
+    _, full = read_csv(full_path)
+    _, every = read_csv(every_path)
+    want = full[::7] if (len(full) - 1) % 7 == 0 else full[::7] + [full[-1]]
+    check(every == want, f"{len(every)} rows, expected {len(want)}")
+    check(float(every[-1][2]) == 0.0, "the impact row is missing")
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Summaries (summary_test.sh)
+
+
+@cli_check
+def summary_json_cannon(path):
+    s = load_json(path)
+    check_keys(s, COMMON_KEYS + CANNON_KEYS, ["miss_m"] + SPRING_KEYS)
+    check(s["scene"] == "cannon" and s["method"] == "rk4" and s["status"] == "landed", "scene/method/status")
+    check(s["dt_s"] == 0.01 and isinstance(s["steps"], int) and s["steps"] > 0, "dt_s/steps")
+    check(s["rhs_evals"] == 4 * s["steps"] + 2,
+          f"rhs_evals {s['rhs_evals']} for {s['steps']} rk4 steps and the impact")
+    check(s["muzzle_speed_mps"] == 20, f"muzzle_speed_mps {s['muzzle_speed_mps']}, expected 20")
+    check(s["t_end_s"] == s["impact_t_s"], "t_end_s != impact_t_s")
+    check(close(s["impact_t_s"], s["exact_impact_t_s"], 1e-6), "impact time far from the exact one")
+    check(close(s["range_m"], math.hypot(s["impact_x_m"], s["impact_z_m"])), "range_m")
+    check(s["apex_m"] > 0 and s["ns_per_step"] > 0, "apex_m / ns_per_step")
+
+
+@cli_check
+def summary_json_cannon_target(path):
+    s = load_json(path)
+    check_keys(s, COMMON_KEYS + CANNON_KEYS + ["miss_m"])
+    want = math.hypot(s["impact_x_m"] - 3, s["impact_z_m"] - 4)
+    check(close(s["miss_m"], want), f"miss_m {s['miss_m']}, expected {want}")
+
+
+@cli_check
+def summary_json_spring(path):
+    s = load_json(path)
+    check_keys(s, COMMON_KEYS + SPRING_KEYS, CANNON_KEYS + ["miss_m"])
+    check(s["scene"] == "spring" and s["status"] == "completed" and s["steps"] == 2000, "scene/status/steps")
+    check(s["t_end_s"] == 20, "t_end_s")
+    check(close(s["period_s"], 2 * math.pi * math.sqrt(5 / 15)), f"period_s {s['period_s']}")
+    check(0 <= s["energy_error_rel"] < 1e-6, f"energy_error_rel {s['energy_error_rel']}")
+
+
+@cli_check
+def summary_csv_matches_json(json_path, csv_path):
+    s = load_json(json_path)
+    text = open(csv_path).read()
+    check(text.endswith("\n") and text.count("\n") == 2, f"{text.count(chr(10))} lines, expected 2")
+    header, rows = read_csv(csv_path)
+    check(header == list(s.keys()), f"CSV header {header} != JSON keys {list(s.keys())}")
+    check(len(rows) == 1 and len(rows[0]) == len(header), "value row")
+    row = dict(zip(header, rows[0]))
+    for k, v in s.items():
+        if k == "ns_per_step":
+            continue  # a timing, differs between runs
+        if v is None:
+            check(row[k] == "", f"{k}: {row[k]!r} for a missing value")
+        elif isinstance(v, str):
+            check(row[k] == v, f"{k}: {row[k]!r} != {v!r}")
+        elif isinstance(v, bool):
+            check(row[k] == ("true" if v else "false"), f"{k}: {row[k]!r} != {v!r}")
+        else:
+            check(float(row[k]) == v, f"{k}: {row[k]} != {v}")
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Output: pipes and signals (output_test.sh)
+
+
+@cli_check
+def closed_pipe_ends_quietly(odesim, mode):
+    """The reader of odesim's stdout goes away after one line; mode: default or ignored (SIGPIPE)."""
+    import signal
+    import subprocess
+    pre = (lambda: signal.signal(signal.SIGPIPE, signal.SIG_IGN)) if mode == "ignored" else None
+    p = subprocess.Popen([odesim, "cannon", "--dt", "1e-6"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, preexec_fn=pre)
+    first = p.stdout.readline()
+    p.stdout.close()
+    err = p.stderr.read()
+    rc = p.wait(timeout=20)
+    check(first.startswith(b"t_s,"), f"first line {first!r}")
+    check(rc == -signal.SIGPIPE, f"exit status {rc}, expected death by SIGPIPE")
+    check(err == b"", f"stderr {err!r}")
+
+
+@cli_check
+def interrupted_run_keeps_old_output(odesim, run, name):
+    """A run in the folder run, writing over out.csv and s.json, killed by SIG<name> mid-run."""
+    import os
+    import signal
+    import subprocess
+    import time
+    sig = getattr(signal, "SIG" + name)
+    # About 10^8 steps: long enough to be interrupted mid-run.
+    p = subprocess.Popen([odesim, "spring", "--dt", "1e-7", "--duration", "10", "--every", "1000", "-q",
+                          "-o", "out.csv", "--summary", "s.json"], cwd=run)
+    deadline = time.time() + 10
+    while not any(".tmp." in f for f in os.listdir(run)):
+        check(time.time() < deadline, "no temporary file appeared")
+        check(p.poll() is None, "the run ended before it could be interrupted")
+        time.sleep(0.01)
+    time.sleep(0.05)
+    p.send_signal(sig)
+    rc = p.wait(timeout=20)
+    check(rc == -sig, f"exit status {rc}, expected death by SIG{name}")
+    check(sorted(os.listdir(run)) == ["out.csv", "s.json"], f"left behind: {sorted(os.listdir(run))}")
+    check(open(os.path.join(run, "out.csv")).read() == "old\n", "out.csv was changed")
+    check(open(os.path.join(run, "s.json")).read() == "{}\n", "s.json was changed")
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Scenarios and config files (config_test.sh)
+
+
+@cli_check
+def scenario_run(csv_path, summary_path, scene):
+    _, rows = read_csv(csv_path)
+    s = load_json(summary_path)
+    check(s["scene"] == scene, "scene")
+    check(s["status"] == ("landed" if scene == "cannon" else "completed"), f"status {s['status']}")
+    check(len(rows) == s["steps"] + 1, "rows vs steps")
+
+
+@cli_check
+def scenario_values_cannon_light_drag(path):
+    s = load_json(path)
+    # powder 4 kg * 10000 N/kg * 0.002 s / 2 kg; azimuth 30 deg: z/x = tan 30.
+    check(s["muzzle_speed_mps"] == 40, f"muzzle_speed_mps {s['muzzle_speed_mps']}")
+    check(close(s["exact_impact_z_m"] / s["exact_impact_x_m"], math.tan(math.radians(30)), 1e-9), "azimuth")
+
+
+@cli_check
+def scenario_values_spring_10kg(path):
+    s = load_json(path)
+    check(close(s["period_s"], 2 * math.pi * math.sqrt(10 / 20)), f"period_s {s['period_s']}")
+
+
+@cli_check
+def config_override(path):
+    """cannon-drag-free.toml with --mass 4 on the command line."""
+    s = load_json(path)
+    check(s["muzzle_speed_mps"] == 10, f"muzzle_speed_mps {s['muzzle_speed_mps']}, expected 10 (--mass 4 wins)")
+    # The rest of the scenario still applies: drag 0, 45 degrees, v0 = 10: range v0^2/g.
+    check(close(s["exact_impact_x_m"], 100 / 9.81, 1e-9), f"exact_impact_x_m {s['exact_impact_x_m']}")
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Divergence (divergence_test.sh)
+
+
+@cli_check
+def diverged_run(csv_path, summary_path):
+    _, rows = read_csv(csv_path)
+    s = load_json(summary_path)
+    check(s["status"] == "diverged", f"status {s['status']}")
+    check_keys(s, COMMON_KEYS + SPRING_KEYS)
+    vals = [abs(float(v)) for r in rows for v in r]
+    check(all(math.isfinite(v) for v in vals), "non-finite value in the trajectory")
+    check(max(vals) < 1e100, "a row past the divergence limit")
+    check(max(vals) > 1e90, f"largest |value| {max(vals)}: the run did not really blow up")
+    check(len(rows) >= 2, "no trajectory before the divergence")
+    check(float(rows[-1][0]) < 2000, "the run reached its end")
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Long runs (long_run_test.sh)
+
+
+@cli_check
+def memory_independent_of_steps(odesim, run):
+    import os
+    import subprocess
+
+    def peak_kb(duration):
+        p = subprocess.Popen([odesim, "spring", "--dt", "1e-5", "--duration", duration, "-q", "-o", "/dev/null"],
+                             cwd=run)
+        _, status, usage = os.wait4(p.pid, 0)
+        check(os.waitstatus_to_exitcode(status) == 0, f"exit status {status}")
+        return usage.ru_maxrss
+
+    small, large = peak_kb("0.01"), peak_kb("10")
+    check(large - small < 1024, f"peak RSS {small} kB at 1e3 steps, {large} kB at 1e6 steps")
+
+
+@cli_check
+def progress_on_terminal_only(odesim, run):
+    import os
+    import pty
+    import select
+    import signal
+    import subprocess
+    import time
+    args = [odesim, "spring", "--dt", "1e-7", "--duration", "90", "-q", "--every", "1000000", "-o", "out.csv"]
+    master, slave = pty.openpty()
+    p = subprocess.Popen(args, cwd=run, stderr=slave)
+    os.close(slave)
+    seen, deadline = b"", time.time() + 20
+    while b"\x1b[K" not in seen and time.time() < deadline and p.poll() is None:
+        if select.select([master], [], [], 0.5)[0]:
+            seen += os.read(master, 4096)
+    check(p.poll() is None, f"the run ended early, exit status {p.returncode}")
+    p.send_signal(signal.SIGTERM)
+    p.wait()
+    check(seen.startswith(b"\rodesim: ") and b" % (t = " in seen and b"\n" not in seen,
+          f"no progress line on the terminal: {seen[:200]!r}")
+    with open(os.path.join(run, "err.txt"), "wb") as err:
+        p = subprocess.Popen(args, cwd=run, stderr=err)
+        time.sleep(3)
+        p.send_signal(signal.SIGTERM)
+        p.wait()
+    check(os.path.getsize(os.path.join(run, "err.txt")) == 0, "progress written to a file")
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Study tables (studies_test.sh, aim_test.sh)
+
+
+@cli_check
+def table(path, header, n):
+    """The exact header and n data rows; no NaN or Inf anywhere."""
+    n = int(n)
+    h, rows = read_csv(path)
+    check(",".join(h) == header, f"header {','.join(h)!r}, expected {header!r}")
+    check(len(rows) == n, f"{len(rows)} rows, expected {n}")
+    for r in rows:
+        check(len(r) == len(h), f"row {r} has {len(r)} cells")
+        for cell in r:
+            check(cell.lower() not in ("nan", "-nan", "inf", "-inf"), f"non-finite cell in {r}")
+
+
+@cli_check
+def sweep_cannon_columns(path):
+    # the seed's case: drag 0 in the parameter columns, every run landed, ns_per_sim_s = ns_per_step·steps/t_end
+    h, rows = read_csv(path)
+    col = {k: i for i, k in enumerate(h)}
+    for r in rows:
+        check(r[col["drag_kg_per_s"]] == "0", "drag column")
+        check(r[col["status"]] == "landed", "status")
+        check(float(r[col["ns_per_step"]]) > 0, "ns_per_step")
+        check(float(r[col["ns_per_sim_s"]]) > float(r[col["ns_per_step"]]),
+              "ns per simulated second exceeds ns per step for dt < 1 s")
+
+
+@cli_check
+def sweep_spring_range(path, methods_csv):
+    """sweep spring --methods all --dt-range 0.001:0.1:5: every method of `odesim methods` at 5 steps."""
+    names = list(method_rows(methods_csv))
+    h, rows = read_csv(path)
+    col = {k: i for i, k in enumerate(h)}
+    dts = sorted({float(r[col["dt_s"]]) for r in rows})
+    check(len(dts) == 5 and close(dts[0], 0.001) and close(dts[-1], 0.1), f"dt values {dts}")
+    ratios = [dts[i + 1] / dts[i] for i in range(4)]
+    check(all(close(q, ratios[0], 1e-9) for q in ratios), f"not log-spaced: {ratios}")
+    swept = {r[col["method"]] for r in rows}
+    check(len(swept) == len(names), f"{len(swept)} methods swept, odesim methods lists {len(names)}")
+    check(swept == set(names), f"methods swept {sorted(swept)}, odesim methods lists {names}")
+
+
+@cli_check
+def order_study(path, methods_csv):
+    """The order study recovers every method's declared order (max_abs norm)."""
+    names = list(method_rows(methods_csv))
+    h, rows = read_csv(path)
+    check(",".join(h) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,note",
+          f"header {h}")
+    col = {k: i for i, k in enumerate(h)}
+    traj = [r for r in rows if r[col["norm"]] == "max_abs"]
+    check(len(traj) == len(names), f"{len(traj)} max_abs rows for the {len(names)} methods of odesim methods")
+    check([r[col["method"]] for r in traj] == names, f"max_abs rows of {[r[col['method']] for r in traj]}")
+    for r in traj:
+        est, dec = float(r[col["estimated_order"]]), int(r[col["declared_order"]])
+        check(abs(est - dec) <= 0.15, f"{r[col['method']]}: estimated {est}, declared {dec}")
+        check(float(r[col["dt_lo_s"]]) < float(r[col["dt_hi_s"]]), "range")
+        check(float(r[col["r2"]]) > 0.99, "r2")
+    for r in rows:
+        # a refusal has no estimate and says why
+        check((r[col["estimated_order"]] == "") == (r[col["note"]] != ""), f"estimate and note: {r}")
+
+
+@cli_check
+def timing_columns(path):
+    h, rows = read_csv(path)
+    col = {k: i for i, k in enumerate(h)}
+    for r in rows:
+        check(r[col["steps"]] == "500", "500 steps")
+        lo, mid, hi = (float(r[col[k]]) for k in ("min_us", "median_us", "max_us"))
+        check(0 < lo <= mid <= hi, f"min <= median <= max: {r}")
+        check(int(r[col["repeats"]]) >= 10, "repeats")
+    check({r[col["rhs_evals_per_step"]] for r in rows if r[col["method"]] == "rk4"} == {"4"}, "rk4 stages")
+
+
+def _imaginary_axis(region_path):
+    """[(y, |R(iy)|)] by increasing y from a `stability --region` table, its rows with re = 0."""
+    _, rows = read_csv(region_path)
+    return sorted((float(r[2]), float(r[3])) for r in rows if float(r[1]) == 0.0)
+
+
+@cli_check
+def stability_spring(path, methods_csv, regions_dir):
+    """stability spring on spring-5kg.toml (undamped: eigenvalues ±iω, ω = sqrt(15/5)).
+
+    The expected theory of each method is derived, not listed: a partitioned (symplectic) method is stable
+    up to a finite step; a method with a stability function R(z) is judged by |R(iy)| along the imaginary
+    axis, read from `stability --region` tables in regions_dir: <method>.csv for 0 <= y <= 4 and
+    <method>-far.csv for 0 <= y <= 1e8 (the bisection's reach, 10^8 characteristic times). Growth at every
+    y > 0 is "none", no growth anywhere is "unconditional", growth past some y is "finite".
+    """
+    import os
+    methods = method_rows(methods_csv)
+    h, rows = read_csv(path)
+    col = {k: i for i, k in enumerate(h)}
+    by = {r[col["method"]]: r for r in rows}
+    check(list(by) == list(methods), f"methods {list(by)}, odesim methods lists {list(methods)}")
+    w = math.sqrt(15 / 5)
+    tol = 1e-10  # the round-off the theory allows on marginal eigenvalues (|R| = 1 on the axis)
+    for m, props in methods.items():
+        near = os.path.join(regions_dir, m + ".csv")
+        far = os.path.join(regions_dir, m + "-far.csv")
+        if props["symplectic"] == "true":
+            check(not os.path.exists(near), f"{m}: stability --region accepted a symplectic method")
+            kind = "finite"
+        else:
+            check(os.path.exists(near), f"{m}: stability --region refused a method that is not symplectic")
+            axis = _imaginary_axis(near)
+            check(axis[0] == (0.0, 1.0) and len(axis) == 401 and close(axis[-1][0], 4.0),
+                  f"{m}: imaginary axis of {near} from {axis[0]} to {axis[-1]}, {len(axis)} points")
+            grows = [a > 1.0 + tol for y, a in axis if y > 0.0]
+            far_grows = [a > 1.0 + tol for y, a in _imaginary_axis(far) if y > 0.0]
+            check(len(far_grows) > 1000, f"{m}: {len(far_grows)} points in {far}")
+            if all(grows):
+                kind = "none"
+            elif not any(grows) and not any(far_grows):
+                kind = "unconditional"
+            else:
+                kind = "finite"
+                if any(grows):  # the limit lies within the near grid: between its last stable point and
+                    k = grows.index(True)  # the first unstable one (axis[0] is y = 0, grows[0] is axis[1])
+                    lo, hi = axis[k][0], axis[k + 1][0]
+                    y_max = float(by[m][col["theory_dt_max_s"]]) * w
+                    check(lo <= y_max <= hi, f"{m}: theory_dt_max_s * omega = {y_max}, |R(iy)| > 1 from {hi}")
+        check(by[m][col["theory"]] == kind, f"{m}: theory {by[m][col['theory']]}, expected {kind}")
+        check((by[m][col["theory_dt_max_s"]] != "") == (kind == "finite"), f"{m}: theory_dt_max_s only when finite")
+        check(by[m][col["criterion"]] != "" and float(by[m][col["horizon_s"]]) > 0, f"{m}: criterion and horizon")
+    check(close(float(by["rk4"][col["theory_dt_max_s"]]), 2 * math.sqrt(2) / w, 1e-9), "rk4: 2*sqrt(2)/omega")
+    finite = [m for m in methods if by[m][col["theory"]] == "finite"]
+    for m in finite:
+        t, s = float(by[m][col["theory_dt_max_s"]]), float(by[m][col["measured_dt_max_s"]])
+        check(t * (1 - 1e-3) <= s <= t * 1.02, f"{m}: measured {s} vs theory {t}")
+
+
+@cli_check
+def stability_region_rk4(path):
+    h, rows = read_csv(path)
+    at = {(float(r[1]), float(r[2])): float(r[3]) for r in rows}
+    check(at[(0.0, 0.0)] == 1.0, "|R(0)| = 1")
+    check(close(at[(-1.0, 0.0)], 0.375, 1e-12), "|R(-1)| = 1 - 1 + 1/2 - 1/6 + 1/24")
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Fire control (aim_test.sh)
+
+
+@cli_check
+def aimed_shot_hits(summary_path, target):
+    """The summary of a shot fired with a solution of aim lands within 1e-6 of the target's distance."""
+    data = load_json(summary_path)
+    x, z = (float(v) for v in target.split(","))
+    r = math.hypot(x, z)
+    check(data["miss_m"] <= 1e-6 * r, f"miss {data['miss_m']} m at range {r} m")
+    check(data["hit"] is True, "hit")
+
+
+@cli_check
+def aim_drag_free_arcs(path):
+    """aim --target 30,0 --drag 0 --arc both at the default 20 m/s."""
+    h, rows = read_csv(path)
+    low, high = (float(r[2]) for r in rows)
+    v = 20.0
+    theory = 0.5 * math.degrees(math.asin(9.81 * 30 / v ** 2))
+    check(abs(low - theory) < 1e-6 and abs(high - (90 - theory)) < 1e-6, f"arcs {low}, {high}; theory {theory}")
+    check(abs(float(rows[0][8]) - theory) < 1e-9, "exact_elevation_deg is the closed form's")
+
+
+@cli_check
+def cannon_hit_radius(path):
+    d = load_json(path)
+    check(d["hit"] is False and d["miss_m"] > 0.01, "a 0.066 m miss is outside a 0.01 m radius")
+
+
+# ---------------------------------------------------------------------------------------------------------
+
+
+def main(argv):
+    if not argv or argv[0] not in CHECKS:
+        print(f"usage: checks.py CHECK ARGS...; CHECK one of: {', '.join(sorted(CHECKS))}", file=sys.stderr)
+        return 2
+    CHECKS[argv[0]](*argv[1:])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

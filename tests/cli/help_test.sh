@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Command-line tests of odesim: --help and --version of every subcommand, and the `odesim methods` table.
+# Each case_<name> is one CTest test, cli.<name>; harness.sh has the helpers and the command line
+# (help_test.sh --list | help_test.sh ODESIM SCENARIOS CASE).
+source "$(dirname "${BASH_SOURCE[0]}")/harness.sh" || exit 1
+
+# ---------------------------------------------------------------------------------------------------------
+# Help
+
+case_help_top() {
+    run --help
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    local s
+    for s in cannon spring methods --config --version --help "Exit codes"; do
+        assert_contains "$OUT/stdout" "$s"
+    done
+}
+
+case_help_cannon() {
+    run cannon --help
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    local s
+    for s in --mass --powder --force-per-kg --contact-time --azimuth --elevation --drag --gravity --target \
+        --method --dt --output --exact --every --summary --quiet --max-steps --version; do
+        assert_contains "$OUT/stdout" "$s"
+    done
+}
+
+case_help_spring() {
+    run spring --help
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    local s
+    for s in --mass --k --damping --gravity --y0 --v0 --duration \
+        --method --dt --output --exact --every --summary --quiet --max-steps --version; do
+        assert_contains "$OUT/stdout" "$s"
+    done
+    ! grep -qF -- "--elevation" "$OUT/stdout" || fail "spring --help lists the cannon's --elevation"
+}
+
+case_help_methods() {
+    run methods --help
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    assert_contains "$OUT/stdout" "methods"
+    assert_contains "$OUT/stdout" "--help"
+    assert_contains "$OUT/stdout" "--version"
+}
+
+# ---------------------------------------------------------------------------------------------------------
+# Version
+
+# check_version [SUBCOMMAND]: `odesim [SUBCOMMAND] --version` prints one line, odesim X.Y.Z.
+check_version() {
+    run "$@" --version
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    assert_one_line "$OUT/stdout"
+    local line
+    line=$(cat "$OUT/stdout")
+    [[ "$line" =~ ^odesim\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "version line '$line' is not 'odesim X.Y.Z'"
+    if [[ -n "${ODESIM_VERSION_EXPECTED:-}" ]]; then
+        [[ "$line" == "odesim $ODESIM_VERSION_EXPECTED" ]] || fail "version '$line', expected 'odesim $ODESIM_VERSION_EXPECTED'"
+    fi
+}
+case_version_top() { check_version; }
+case_version_cannon() { check_version cannon; }
+case_version_spring() { check_version spring; }
+case_version_methods() { check_version methods; }
+
+# ---------------------------------------------------------------------------------------------------------
+# methods
+
+# The table's shape, one line per method, and its names are exactly (in order) those --method allows.
+case_methods_csv() {
+    run spring --method bogus -o out.csv
+    assert_rc 2
+    cp "$OUT/stderr" "$OUT/method-error.txt"
+    run methods
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    py methods_csv "$OUT/stdout" "$OUT/method-error.txt"
+    # The first line is exactly the header (no BOM, no spaces).
+    [[ "$(head -n 1 "$OUT/stdout")" == "name,order,stages,implicit,symplectic,description" ]] ||
+        fail "first line is not the exact header"
+}
+
+harness_main "$@"

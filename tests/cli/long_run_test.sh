@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Command-line tests of odesim: long runs: peak memory independent of the number of steps, and a progress
+# line on stderr when (and only when) stderr is a terminal.
+# Each case_<name> is one CTest test, cli.<name>; harness.sh has the helpers and the command line
+# (long_run_test.sh --list | long_run_test.sh ODESIM SCENARIOS CASE).
+source "$(dirname "${BASH_SOURCE[0]}")/harness.sh" || exit 1
+
+# Peak memory does not grow with the run: 10^3 and 10^6 steps, every row written (to /dev/null, which is
+# written in place), peak within 1 MB of each other; a byte kept per step or per row would show as
+# megabytes. (The README's 10^8-step figure is measured with /usr/bin/time.)
+case_memory_independent_of_steps() {
+    py memory_independent_of_steps "$ODESIM" "$RUN"
+}
+
+# A run longer than a second shows its progress on stderr when stderr is a terminal (rewritten in place;
+# tests/io/progress_test.cpp checks the erasing), and with stderr a file, nothing. The runs are far longer
+# than needed and are interrupted once there is something to see, so the case stays short even under the
+# sanitizers.
+case_progress_on_terminal_only() {
+    py progress_on_terminal_only "$ODESIM" "$RUN"
+}
+
+harness_main "$@"

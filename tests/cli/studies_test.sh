@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Command-line tests of odesim: the studies: sweep (error and cost per method and step), order (the
+# convergence order recovered), timing, and stability (largest stable step; |R(z)| on a grid). The methods
+# a study covers are taken from `odesim methods`, not listed here.
+# Each case_<name> is one CTest test, cli.<name>; harness.sh has the helpers and the command line
+# (studies_test.sh --list | studies_test.sh ODESIM SCENARIOS CASE).
+source "$(dirname "${BASH_SOURCE[0]}")/harness.sh" || exit 1
+
+SWEEP_COMMON="scene,method,dt_s,steps,rhs_evals,status,mean_rel_error_pct,max_abs_error_m,rms_error_m,final_error_m,ns_per_step,ns_per_sim_s"
+
+# ---------------------------------------------------------------------------------------------------------
+# sweep
+
+case_sweep_cannon_columns() {
+    run sweep cannon --config "$SCENARIOS/cannon-drag-free.toml" --methods euler,midpoint,rk4 --dt 0.01,0.05,0.1
+    assert_rc 0
+    check_table "$OUT/stdout" "$SWEEP_COMMON,impact_error_m,mass_kg,powder_kg,force_per_kg_n,contact_time_s,azimuth_deg,elevation_deg,drag_kg_per_s,gravity_mps2" 9
+    py sweep_cannon_columns "$OUT/stdout"
+}
+
+# --methods all: every method of `odesim methods`, each at the 5 steps of the range.
+case_sweep_spring_range() {
+    load_methods
+    run sweep spring --methods all --dt-range 0.001:0.1:5
+    assert_rc 0
+    check_table "$OUT/stdout" "$SWEEP_COMMON,energy_error_rel,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s" $((5 * ${#METHODS[@]}))
+    py sweep_spring_range "$OUT/stdout" "$METHODS_CSV"
+}
+
+# ---------------------------------------------------------------------------------------------------------
+# order
+
+# check_order SCENE: the order study (all methods by default) recovers every method's declared order
+# (max_abs norm) on the default scene.
+check_order() {
+    load_methods
+    run order "$1"
+    assert_rc 0
+    py order_study "$OUT/stdout" "$METHODS_CSV"
+}
+case_order_cannon() { check_order cannon; }
+case_order_spring() { check_order spring; }
+
+case_order_refuses_exact_methods() {
+    # drag-free, RK4 is exact: only round-off is left, and the study says so instead of fitting it
+    run order cannon --drag 0 --methods rk4
+    assert_rc 0
+    assert_contains "$OUT/stdout" "rk4,max_abs,4,,,,,0,no asymptotic range"
+}
+
+# ---------------------------------------------------------------------------------------------------------
+# timing
+
+case_timing_columns() {
+    run timing spring --methods euler,rk4 --steps 500 --dt 0.02,0.05,0.5 --min-time-ms 1
+    assert_rc 0
+    check_table "$OUT/stdout" "scene,method,dt_s,steps,rhs_evals_per_step,repeats,min_us,median_us,max_us,ns_per_step,status" 6
+    py timing_columns "$OUT/stdout"
+}
+
+# ---------------------------------------------------------------------------------------------------------
+# stability
+
+# The spring of spring-5kg.toml is undamped: its eigenvalues are ±iω, and each method's theory follows
+# from |R(iy)| on the imaginary axis, which `stability --region` prints for the methods it accepts (those
+# with a stability function R(z)); the symplectic (partitioned) methods it refuses, and they are stable
+# up to a finite step. checks.py's stability_spring has the rules.
+case_stability_spring() {
+    load_methods
+    run_to stability.csv stability spring --config "$SCENARIOS/spring-5kg.toml"
+    assert_rc 0
+    check_table "$OUT/stability.csv" "scene,method,theory,theory_dt_max_s,measured_dt_max_s,criterion,horizon_s,note" "${#METHODS[@]}"
+    mkdir "$OUT/regions" || fail "cannot create $OUT/regions"
+    local m
+    for m in "${METHODS[@]}"; do
+        run stability --region "$m" --re -1:0:2 --im 0:4:401 -o "$OUT/regions/$m.csv"
+        if [[ "$RC" != 0 ]]; then
+            assert_rc 2
+            assert_contains "$OUT/stderr" "no stability function R(z)"
+            continue
+        fi
+        run stability --region "$m" --re -1:0:2 --im 0:1e8:2000 -o "$OUT/regions/$m-far.csv"
+        assert_rc 0
+    done
+    py stability_spring "$OUT/stability.csv" "$METHODS_CSV" "$OUT/regions"
+}
+
+case_stability_region() {
+    run stability --region rk4 --re -3:1:5 --im -3:3:7
+    assert_rc 0
+    check_table "$OUT/stdout" "method,re,im,abs_r" 35
+    py stability_region_rk4 "$OUT/stdout"
+}
+
+harness_main "$@"
