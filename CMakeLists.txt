@@ -62,18 +62,19 @@ add_library(odesim_core STATIC
   src/io/progress.cpp
   src/io/summary.cpp
   src/cli/validators.cpp
-  src/cli/run_options.cpp
   src/cli/scene_setup.cpp
-  src/cli/cannon_command.cpp
-  src/cli/spring_command.cpp
-  src/cli/methods_command.cpp
+  src/cli/cannon_setup.cpp
+  src/cli/spring_setup.cpp
+  src/cli/run_options.cpp
+  src/cli/study.cpp
   src/cli/config_file.cpp
-  src/cli/study_options.cpp
+  src/cli/commands.cpp
   src/cli/sweep_command.cpp
   src/cli/order_command.cpp
   src/cli/timing_command.cpp
   src/cli/stability_command.cpp
   src/cli/aim_command.cpp
+  src/cli/methods_command.cpp
   src/cli/version.cpp
   src/cli/app.cpp
 )

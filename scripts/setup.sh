@@ -6,9 +6,10 @@ odesim_build="$odesim_root/build"                   # Release, g++: what users r
 odesim_build_sanitized="$odesim_root/build-sanitize" # clang, ASan + UBSan, and the libFuzzer target
 odesim_build_coverage="$odesim_root/build-coverage"  # g++ --coverage, for gcovr
 # Compiler, libraries, the benchmark (Google Benchmark), the sanitized build and fuzzer (clang and its
-# runtime), scripts/sweep and its test (GNU parallel), the CLI tests (python3, standard library only).
+# runtime), scripts/sweep and its test (GNU parallel), the CLI tests (python3, standard library only),
+# scripts/build-times (GNU time).
 odesim_packages=(g++ cmake make libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev
-                 libbenchmark-dev clang libclang-rt-dev parallel python3)
+                 libbenchmark-dev clang libclang-rt-dev parallel python3 time)
 
 odesim_install_missing() {
     local missing=()

@@ -15,9 +15,15 @@
 
 namespace odesim::test {
 
-/// Every method, for typed tests.
-using AllMethods =
-    ::testing::Types<Euler, SymplecticEuler, Midpoint, Heun, Rk4, Verlet, BackwardEuler, Trapezoid>;
+template <class Variant>
+struct TypesOf;
+template <class... M>
+struct TypesOf<std::variant<M...>> {
+    using type = ::testing::Types<M...>;
+};
+
+/// Every method of the registry, for typed tests: a method added there is tested here.
+using AllMethods = TypesOf<AnyMethod>::type;
 
 /// Largest position error over a cannon flight to ground impact.
 template <Method M>

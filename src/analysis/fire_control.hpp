@@ -4,7 +4,7 @@
 
 #include "core/ground_impact.hpp"
 #include "core/integrate.hpp"
-#include "methods/method.hpp"
+#include "core/method.hpp"
 #include "scenes/cannon.hpp"
 
 #include <boost/math/tools/minima.hpp>

@@ -4,7 +4,7 @@
 
 #include "analysis/comparison.hpp"
 #include "core/integrate.hpp"
-#include "methods/method.hpp"
+#include "core/method.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -135,7 +135,7 @@ struct StabilityMeasurement {
 /// The largest dt whose run of `horizon_steps` steps stays bounded: steps double from 10⁻³·τ until a run
 /// is not bounded (or 10⁴·τ is reached: capped), then bisection to 0.1 %; the result is the largest
 /// bounded step found, so it lies at most 0.1 % below the boundary.
-template <Method M, Scene S>
+template <Method M, AffineScene S>
 StabilityMeasurement measured_limit(const S& scene, double tau_s, const StabilityCriterion& c) {
     auto bounded = [&](double h) {
         Horizon horizon;

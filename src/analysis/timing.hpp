@@ -8,6 +8,9 @@
 
 namespace odesim {
 
+/// Where timed runs leave a result, so that the compiler must compute it.
+inline volatile double timing_sink = 0.0;
+
 /// Times `run_once` (a callable that integrates once, without output, and returns its step count).
 /// Runs are grouped into batches of at least min_total_s / 20 (within [0.1 ms, 1 ms]; the batch size is
 /// found during the warm-up), and batches are repeated until at least `min_total_s` has been measured

@@ -1,10 +1,11 @@
 // `odesim aim`: the elevation (or the powder) that lands a shot on --target, solved on the simulated flight
 // of the chosen method and step, with the closed form's answer beside it.
 #include "analysis/fire_control.hpp"
+#include "cli/cannon_setup.hpp"
 #include "cli/commands.hpp"
+#include "cli/run_options.hpp"
+#include "cli/study.hpp"
 #include "cli/validators.hpp"
-#include "io/output_file.hpp"
-#include "methods/registry.hpp"
 
 #include <fmt/format.h>
 
@@ -19,6 +20,16 @@ constexpr double deg_per_rad = 180.0 / std::numbers::pi;
 /// Elevations are searched in [min_elevation_deg, 90]: at 0 the shot never leaves the ground.
 constexpr double min_elevation_deg = 1e-6;
 
+struct AimOptions {
+    CannonSetup::Flags scene;
+    std::string solve = "elevation";
+    std::string arc = "low";
+    AnyMethod method = Rk4{};
+    double dt_s = 0.01;
+    std::string output_path = "-";
+    std::int64_t max_steps = 1'000'000'000;
+};
+
 struct Solution {
     std::string arc;
     double elevation_deg;
@@ -29,9 +40,9 @@ struct Solution {
 
 template <Method M>
 int run_aim(const AimOptions& opt) {
-    const std::array<double, 2> target = *parse_point_xz(opt.scene.target_xz);
+    const PointXz target = *opt.scene.target; // a required flag
     const double target_m = std::hypot(target[0], target[1]);
-    CannonParams base = opt.scene.params;
+    CannonParams base = opt.scene;
     base.azimuth_deg = target_m > 0.0 ? std::atan2(target[1], target[0]) * deg_per_rad : 0.0;
 
     // range as a function of the solved-for parameter, simulated and closed-form
@@ -116,10 +127,8 @@ int run_aim(const AimOptions& opt) {
         row.add("impact_x_m", l.x_m);
         row.add("impact_z_m", l.z_m);
         row.add("miss_m", std::hypot(l.x_m - target[0], l.z_m - target[1]));
-        s.exact_elevation_deg ? row.add("exact_elevation_deg", *s.exact_elevation_deg)
-                              : row.add("exact_elevation_deg", SummaryValue{});
-        s.exact_powder_kg ? row.add("exact_powder_kg", *s.exact_powder_kg)
-                          : row.add("exact_powder_kg", SummaryValue{});
+        row.add("exact_elevation_deg", s.exact_elevation_deg);
+        row.add("exact_powder_kg", s.exact_powder_kg);
         rows.push_back(std::move(row));
     }
     write_table(rows, opt.output_path);
@@ -128,29 +137,29 @@ int run_aim(const AimOptions& opt) {
 
 } // namespace
 
-void setup_aim(CLI::App& app, AimOptions& opt) {
-    add_cannon_flags(app, opt.scene);
+Runner setup_aim(CLI::App& app) {
+    auto opt = std::make_shared<AimOptions>();
+    add_scene_flags<CannonSetup>(app, opt->scene);
     app.get_option("--target")->required();
-    app.add_option("--solve", opt.solve, "what to solve for")
+    app.add_option("--solve", opt->solve, "what to solve for")
         ->check(CLI::IsMember({"elevation", "powder"}))
         ->capture_default_str();
-    app.add_option("--arc", opt.arc, "which solutions of an elevation solve")
+    app.add_option("--arc", opt->arc, "which solutions of an elevation solve")
         ->check(CLI::IsMember({"low", "high", "both"}))
         ->capture_default_str();
-    app.add_option("--method", opt.method, "integration method of the simulated flight")
-        ->check(method_name())
-        ->capture_default_str();
-    app.add_option("--dt", opt.dt_s, "time step (s)")->check(number_in(step_s))->capture_default_str();
-    app.add_option("-o,--output", opt.output_path, "CSV path; - is stdout")->capture_default_str();
-    app.add_option("--max-steps", opt.max_steps, "refuse flights longer than this many steps")
+    add_method_option(app, opt->method, "integration method of the simulated flight");
+    app.add_option("--dt", opt->dt_s, "time step (s)")->check(number_in(step_s))->capture_default_str();
+    app.add_option("-o,--output", opt->output_path, "CSV path; - is stdout")->capture_default_str();
+    app.add_option("--max-steps", opt->max_steps, "refuse flights longer than this many steps")
         ->check(integer_at_least(1))
         ->capture_default_str();
-}
-
-int run_aim(const AimOptions& opt) {
-    const CannonSetup setup(opt.scene);
-    check_steps(setup, {opt.dt_s}, opt.max_steps);
-    return std::visit([&]<Method M>(M) { return run_aim<M>(opt); }, *method_by_name(opt.method));
+    return {[] { return CannonSetup::name; },
+            [opt](const RunBounds& bounds) {
+                opt->max_steps = std::min(opt->max_steps, bounds.max_steps);
+                const CannonSetup setup(opt->scene);
+                check_steps(setup, {opt->dt_s}, opt->max_steps);
+                return std::visit([&]<Method M>(M) { return run_aim<M>(*opt); }, opt->method);
+            }};
 }
 
 } // namespace odesim::cli

@@ -2,9 +2,10 @@
 // its exit code.
 #include "cli/app.hpp"
 
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
 #include "cli/config_file.hpp"
-#include "cli/validators.hpp"
+#include "cli/errors.hpp"
+#include "cli/scenes.hpp"
 #include "io/output_file.hpp"
 
 #include <CLI/CLI.hpp>
@@ -14,17 +15,30 @@
 #include <array>
 #include <cstdio>
 #include <exception>
+#include <map>
+#include <span>
+#include <stdexcept>
 #include <string_view>
 
 namespace odesim::cli {
 
 namespace {
 
-constexpr const char* footer_help =
-    "--config FILE (anywhere on the line) reads a scenario: a TOML file with a [cannon] or [spring]\n"
-    "section of flag = value lines, e.g. scenarios/cannon-drag-free.toml; flags on the command line override "
-    "it.\n"
-    "Exit codes: 0 success, 1 I/O failure, 2 usage or invalid input, 3 diverged, 4 unreachable target.";
+/// --config, and the exit codes, under every level's help.
+std::string footer_help() {
+    std::string sections;
+    [&]<SceneSetup... S>(SceneList<S...>) {
+        std::size_t i = 0;
+        ((sections += fmt::format("{}[{}]", i++ == 0 ? "" : " or ", S::name)), ...);
+    }
+    (Scenes{});
+    return fmt::format(
+        "--config FILE (anywhere on the line) reads a scenario: a TOML file with a {}\n"
+        "section of flag = value lines, e.g. scenarios/cannon-drag-free.toml; flags on the command line "
+        "override it.\n"
+        "Exit codes: 0 success, 1 I/O failure, 2 usage or invalid input, 3 diverged, 4 unreachable target.",
+        sections);
+}
 
 /// One line on stderr: "odesim: error: <what>", control characters (from a file or an argument) shown as '?'.
 int fail(int code, const std::string& what) {
@@ -43,51 +57,9 @@ CLI::App* leaf(CLI::App* app) {
     return parsed.empty() ? app : leaf(parsed.front());
 }
 
-/// Lowers the step ceilings to the caller's bounds; refuses studies with more points than allowed.
-void apply_bounds(const RunBounds& b, CannonOptions& cannon, SpringOptions& spring,
-                  std::initializer_list<StudyOptions*> studies, TimingOptions& timing,
-                  const RegionOptions& region, AimOptions& aim) {
-    auto lower = [&](std::int64_t& max_steps) { max_steps = std::min(max_steps, b.max_steps); };
-    lower(cannon.run.max_steps);
-    lower(spring.run.max_steps);
-    lower(aim.max_steps);
-    timing.min_time_ms = std::min(timing.min_time_ms, b.max_min_time_ms);
-    auto limit = [&](std::size_t n, const char* flag) {
-        if (n > b.max_points) {
-            throw UsageError(
-                fmt::format("{}: {} points; allowed: at most {} in this bounded run", flag, n, b.max_points));
-        }
-    };
-    for (StudyOptions* study : studies) {
-        lower(study->max_steps);
-        limit(study->steps({}).size(), "--dt");
-    }
-    if (!region.method.empty()) {
-        limit(parse_linear_grid(region.re).size(), "--re");
-        limit(parse_linear_grid(region.im).size(), "--im");
-    }
-}
-
-/// The subcommands, in --help's order. Every run declares them all (for --help and the error messages),
-/// but only the one being run gets its flags.
-struct Subcommand {
-    const char* name;
-    const char* description;
-};
-constexpr std::array<Subcommand, 8> subcommands{{
-    {"cannon", "fire a projectile from the origin (Y up) until it lands"},
-    {"spring", "release a mass on a vertical spring (y up from the unstretched length)"},
-    {"sweep", "error and cost for every (method, dt)"},
-    {"order", "convergence order of each method"},
-    {"timing", "time for N steps of each method"},
-    {"stability", "largest stable step of each method"},
-    {"aim", "find the elevation (or powder) that hits --target"},
-    {"methods", "list the integration methods as CSV"},
-}};
-
 bool is_subcommand(std::string_view name) {
-    return std::any_of(subcommands.begin(), subcommands.end(),
-                       [&](const Subcommand& s) { return name == s.name; });
+    const std::span<const Command> all = commands();
+    return std::any_of(all.begin(), all.end(), [&](const Command& c) { return name == c.name; });
 }
 
 /// The subcommand the arguments name, as CLI11 will find it: the first argument that is neither an
@@ -116,8 +88,8 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
     const std::string_view first = argc > 1 ? argv[1] : "";
     if (!first.empty() && first[0] != '-' && !is_subcommand(first)) {
         std::string allowed;
-        for (const Subcommand& s : subcommands) {
-            allowed += allowed.empty() ? s.name : fmt::format(", {}", s.name);
+        for (const Command& c : commands()) {
+            allowed += allowed.empty() ? std::string(c.name) : fmt::format(", {}", c.name);
         }
         return fail(exit_usage,
                     fmt::format("'{}' is not a subcommand; allowed: {} (see odesim --help)", first, allowed));
@@ -126,35 +98,19 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
     // subcommand is unknown (CLI11 reports it), everything is declared, as the tests' Declare::all does.
     const std::string_view named = named_subcommand(argc, argv);
     const bool declare_all = declare == Declare::all || (!named.empty() && !is_subcommand(named));
-    for (const Subcommand& s : subcommands) {
-        add_version_flag(*app.add_subcommand(s.name, s.description));
-    }
-    auto declare_flags = [&](const char* name, auto&& setup) {
-        if (declare_all || named == name) {
-            setup(*app.get_subcommand(name));
+    std::map<std::string_view, Runner> runners;
+    for (const Command& c : commands()) {
+        CLI::App* sub = app.add_subcommand(std::string(c.name), std::string(c.description));
+        add_version_flag(*sub);
+        if (declare_all || named == c.name) {
+            runners.emplace(c.name, c.setup(*sub));
         }
-    };
-
-    CannonOptions cannon;
-    SpringOptions spring;
-    StudyOptions sweep;
-    StudyOptions order;
-    StudyOptions timing;
-    TimingOptions timing_flags;
-    StudyOptions stability;
-    RegionOptions region;
-    AimOptions aim;
-    declare_flags("cannon", [&](CLI::App& sub) { setup_cannon(sub, cannon); });
-    declare_flags("spring", [&](CLI::App& sub) { setup_spring(sub, spring); });
-    declare_flags("sweep", [&](CLI::App& sub) { setup_sweep(sub, sweep); });
-    declare_flags("order", [&](CLI::App& sub) { setup_order(sub, order); });
-    declare_flags("timing", [&](CLI::App& sub) { setup_timing(sub, timing, timing_flags); });
-    declare_flags("stability", [&](CLI::App& sub) { setup_stability(sub, stability, region); });
-    declare_flags("aim", [&](CLI::App& sub) { setup_aim(sub, aim); });
+    }
     // Every level: the footer, and --config passed up to the top from wherever it is written.
+    const std::string footer = footer_help();
     std::vector<CLI::App*> all{&app};
     for (std::size_t i = 0; i < all.size(); ++i) {
-        all[i]->footer(footer_help);
+        all[i]->footer(footer);
         all[i]->fallthrough();
         for (CLI::App* sub : all[i]->get_subcommands({})) {
             all.push_back(sub);
@@ -174,44 +130,21 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
     }
 
     try {
-        CLI::App* command = leaf(&app);
+        const auto runner = runners.find(app.get_subcommands().front()->get_name());
+        if (runner == runners.end()) {
+            throw std::logic_error("the subcommand parsed was not declared");
+        }
         if (!config_path.empty()) {
-            const std::string scene = command->get_name();
-            const std::string scene_of = scene == "aim" ? "cannon" : scene;
-            if (scene_of != "cannon" && scene_of != "spring") {
-                throw UsageError(
-                    fmt::format("--config: '{}' is a scene's scenario; allowed: with a cannon or "
-                                "spring command only",
-                                config_path));
+            const std::string_view section = runner->second.scenario_section();
+            if (section.empty()) {
+                throw UsageError(fmt::format("--config: '{}' is a scene's scenario; allowed: with a {} "
+                                             "command only",
+                                             config_path, scene_names(" or ")));
             }
-            apply_config(*command, scene_of, config_path);
+            apply_config(*leaf(&app), section, config_path);
         }
         // After the scenario file, which may set the same flags.
-        apply_bounds(bounds, cannon, spring, {&sweep, &order, &timing, &stability}, timing_flags, region,
-                     aim);
-        const std::string name = app.get_subcommands().front()->get_name();
-        if (name == "cannon") {
-            return run_cannon(cannon);
-        }
-        if (name == "spring") {
-            return run_spring(spring);
-        }
-        if (name == "sweep") {
-            return run_sweep(sweep);
-        }
-        if (name == "order") {
-            return run_order(order);
-        }
-        if (name == "timing") {
-            return run_timing(timing, timing_flags);
-        }
-        if (name == "stability") {
-            return run_stability(stability, region);
-        }
-        if (name == "aim") {
-            return run_aim(aim);
-        }
-        return run_methods();
+        return runner->second.run(bounds);
     } catch (const UsageError& e) {
         return fail(exit_usage, e.what());
     } catch (const odesim::IoError& e) {

@@ -1,7 +1,7 @@
 // Scenario files applied to the command being run.
 #include "cli/config_file.hpp"
 
-#include "cli/run_options.hpp"
+#include "cli/errors.hpp"
 
 #include <fmt/format.h>
 

@@ -1,5 +1,6 @@
 // `odesim methods`: the registry as CSV.
 #include "cli/commands.hpp"
+#include "cli/errors.hpp"
 #include "methods/registry.hpp"
 
 #include <fmt/format.h>
@@ -8,12 +9,16 @@
 
 namespace odesim::cli {
 
-int run_methods() {
-    fmt::print("name,order,stages,implicit,symplectic,description\n");
-    for (const MethodInfo& m : method_infos) {
-        fmt::print("{},{},{},{},{},\"{}\"\n", m.name, m.order, m.stages, m.implicit, m.symplectic, m.summary);
-    }
-    return exit_ok;
+Runner setup_methods(CLI::App& /*app*/) {
+    return {[] { return std::string_view{}; },
+            [](const RunBounds&) {
+                fmt::print("name,order,stages,implicit,symplectic,description\n");
+                for (const MethodInfo& m : method_infos) {
+                    fmt::print("{},{},{},{},{},\"{}\"\n", m.name, m.order, m.stages, m.implicit, m.symplectic,
+                               m.summary);
+                }
+                return int{exit_ok};
+            }};
 }
 
 } // namespace odesim::cli

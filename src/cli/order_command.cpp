@@ -4,10 +4,7 @@
 #include "analysis/stability.hpp"
 #include "cli/commands.hpp"
 #include "cli/measure.hpp"
-#include "cli/study_options.hpp"
-#include "methods/registry.hpp"
-
-#include <fmt/format.h>
+#include "cli/study.hpp"
 
 #include <cmath>
 
@@ -21,7 +18,7 @@ constexpr double ceiling_rel = 0.1;
 
 /// 12 steps halving from τ/2, τ the scene's characteristic time (or the run's span, when that is
 /// shorter: a step never exceeds the run).
-template <class Setup>
+template <SceneSetup Setup>
 std::vector<double> default_steps(const Setup& setup) {
     const double tau = characteristic_time_s(setup.scene.linearisation(), setup.span_s() / 10);
     const double top = std::min(tau, setup.span_s());
@@ -32,68 +29,63 @@ std::vector<double> default_steps(const Setup& setup) {
     return steps;
 }
 
-Summary order_row(std::string_view scene, const MethodInfo& info, const char* norm, const OrderEstimate& e) {
+Summary order_row(std::string_view scene, const MethodInfo& info, std::string_view norm,
+                  const OrderEstimate& e) {
     Summary row;
     row.add("scene", std::string(scene));
     row.add("method", std::string(info.name));
-    row.add("norm", norm);
+    row.add("norm", std::string(norm));
     row.add("declared_order", std::int64_t{info.order});
-    e.order ? row.add("estimated_order", *e.order) : row.add("estimated_order", SummaryValue{});
-    e.order ? row.add("dt_lo_s", e.dt_lo_s) : row.add("dt_lo_s", SummaryValue{});
-    e.order ? row.add("dt_hi_s", e.dt_hi_s) : row.add("dt_hi_s", SummaryValue{});
-    e.order ? row.add("r2", e.r2) : row.add("r2", SummaryValue{});
+    row.add("estimated_order", e.order);
+    row.add("dt_lo_s", only_if(e.order.has_value(), e.dt_lo_s));
+    row.add("dt_hi_s", only_if(e.order.has_value(), e.dt_hi_s));
+    row.add("r2", only_if(e.order.has_value(), e.r2));
     row.add("points", std::int64_t{e.points});
     row.add("note", e.note);
     return row;
 }
 
 /// A summary's number, or NaN where it has none.
-double number(const Summary& s, const char* key) {
+double number(const Summary& s, std::string_view key) {
     const SummaryValue* v = s.find(key);
     return v != nullptr && std::holds_alternative<double>(*v) ? std::get<double>(*v) : NAN;
 }
 
-template <class Setup>
+template <SceneSetup Setup>
 int run_order(const Setup& setup, const StudyOptions& opt) {
     using S = typename Setup::SceneType;
-    const std::vector<double> steps = opt.steps(default_steps(setup));
+    const std::vector<double> steps = opt.steps_or(default_steps(setup));
     check_steps(setup, steps, opt.max_steps);
+    const std::optional<ExtraNorm> extra = setup.extra_norm();
     std::vector<Summary> rows;
-    for (const std::string& name : opt.method_names()) {
-        std::visit(
-            [&]<Method M>(M) {
-                std::vector<double> max_abs;
-                std::vector<double> impact;
-                double scale_m = 0.0;
-                for (double dt : steps) {
-                    // the same errors a run's summary reports, untimed
-                    Comparison<S> c(setup.scene);
-                    NullObserver none;
-                    const Measured m = measure<M>(setup, dt, opt.max_steps, c, none, 0.0);
-                    const bool ok = m.outcome.status != Status::diverged;
-                    max_abs.push_back(ok ? number(m.summary, "max_abs_error_m") : NAN);
-                    scale_m = std::max(scale_m, c.max_exact_norm_m());
-                    if constexpr (std::is_same_v<S, Cannon>) {
-                        impact.push_back(ok ? number(m.summary, "impact_error_m") : NAN);
-                    }
-                }
-                const MethodInfo& info = method_infos[AnyMethod(M{}).index()];
-                rows.push_back(
-                    order_row(Setup::name, info, "max_abs",
-                              estimate_order(steps, max_abs, floor_rel * scale_m, ceiling_rel * scale_m)));
-                if constexpr (std::is_same_v<S, Cannon>) {
-                    const State<3> exact = setup.scene.exact(setup.flight_s);
-                    const double range_m = std::hypot(exact.x(0), exact.x(2));
-                    OrderEstimate e;
-                    if (range_m > 0.0) {
-                        e = estimate_order(steps, impact, floor_rel * range_m, ceiling_rel * range_m);
-                    } else {
-                        e.note = "no impact norm: the exact shot lands at the gun";
-                    }
-                    rows.push_back(order_row(Setup::name, info, "impact", e));
-                }
-            },
-            *method_by_name(name));
+    for (const AnyMethod& method : opt.methods) {
+        std::vector<double> max_abs;
+        std::vector<double> extra_errors;
+        double scale_m = 0.0;
+        for (double dt : steps) {
+            // the same errors a run's summary reports, untimed
+            Comparison<S> c(setup.scene);
+            RunOutput<S> none;
+            const Measured m = measure(setup, method, dt, opt.max_steps, c, none, 0.0);
+            const bool ok = m.outcome.status != Status::diverged;
+            max_abs.push_back(ok ? number(m.summary, "max_abs_error_m") : NAN);
+            scale_m = std::max(scale_m, c.max_exact_norm_m());
+            if (extra) {
+                extra_errors.push_back(ok ? number(m.summary, extra->key) : NAN);
+            }
+        }
+        rows.push_back(order_row(Setup::name, info(method), "max_abs",
+                                 estimate_order(steps, max_abs, floor_rel * scale_m, ceiling_rel * scale_m)));
+        if (extra) {
+            OrderEstimate e;
+            if (extra->scale_m) {
+                e = estimate_order(steps, extra_errors, floor_rel * *extra->scale_m,
+                                   ceiling_rel * *extra->scale_m);
+            } else {
+                e.note = std::string(extra->no_scale_note);
+            }
+            rows.push_back(order_row(Setup::name, info(method), extra->name, e));
+        }
     }
     write_table(rows, opt.output_path);
     return exit_ok;
@@ -101,12 +93,12 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
 
 } // namespace
 
-void setup_order(CLI::App& app, StudyOptions& opt) {
-    add_study(app, opt, {});
-}
-
-int run_order(const StudyOptions& opt) {
-    return with_scene(opt, "order", [&](const auto& setup) { return run_order(setup, opt); });
+Runner setup_order(CLI::App& app) {
+    auto opt = std::make_shared<StudyOptions>();
+    add_study(app, *opt, {});
+    return study_runner(opt, [opt](const RunBounds&) {
+        return with_scene(*opt, "order", [&](const auto& setup) { return run_order(setup, *opt); });
+    });
 }
 
 } // namespace odesim::cli

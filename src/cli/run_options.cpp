@@ -1,29 +1,19 @@
-// Flags every scene subcommand shares.
+// Flags every scene's run subcommand shares.
 #include "cli/run_options.hpp"
 
 #include "cli/validators.hpp"
-#include "methods/registry.hpp"
-
-#include <fmt/format.h>
-
-#include <cmath>
 
 namespace odesim::cli {
 
-void check_step_count(double span_s, const std::string& what, double dt_s, std::int64_t max_steps) {
-    const double steps = std::ceil(span_s / dt_s);
-    if (steps > static_cast<double>(max_steps)) {
-        throw UsageError(
-            fmt::format("--dt: {} s needs {} steps for {}; allowed: at most --max-steps {} steps "
-                        "(a longer step, or a larger --max-steps)",
-                        dt_s, steps, what, max_steps));
-    }
+void add_method_option(CLI::App& app, AnyMethod& method, const std::string& help) {
+    app.add_option("--method", CLI::callback_t{}, help)
+        ->type_name("TEXT")
+        ->check(method_name(method))
+        ->default_str(std::string(info(method).name));
 }
 
 void add_run_options(CLI::App& app, RunOptions& opt) {
-    app.add_option("--method", opt.method, "integration method (odesim methods lists them)")
-        ->check(method_name())
-        ->capture_default_str();
+    add_method_option(app, opt.method, "integration method (odesim methods lists them)");
     app.add_option("--dt", opt.dt_s, "time step (s)")->check(number_in(step_s))->capture_default_str();
     app.add_option("-o,--output", opt.output_path, "trajectory CSV path; - is stdout")->capture_default_str();
     app.add_flag("--exact", opt.exact, "append the closed-form positions and the error to each row");

@@ -1,16 +1,16 @@
-// Scene setups: a scene's flags, and what every command needs to run it and report on it.
+// What every command needs of a scene: the SceneSetup concept, which each scene's setup file meets, and
+// the checks all of them share.
 #pragma once
 
 #include "analysis/comparison.hpp"
-#include "core/ground_impact.hpp"
+#include "cli/errors.hpp"
+#include "cli/scene_flags.hpp"
 #include "core/integrate.hpp"
 #include "io/summary.hpp"
-#include "scenes/cannon.hpp"
-#include "scenes/spring.hpp"
 
 #include <CLI/CLI.hpp>
 
-#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -18,75 +18,72 @@
 
 namespace odesim::cli {
 
-/// The flags of `odesim cannon` (and of every study of the cannon).
-struct CannonFlags {
-    CannonParams params;
-    std::string target_xz;     ///< "X,Z" in metres; empty: none
-    double hit_radius_m = 1.0; ///< a landing this close to the target is a hit
-};
-void add_cannon_flags(CLI::App& app, CannonFlags& flags);
-
-/// The flags of `odesim spring` (and of every study of the spring).
-struct SpringFlags {
-    SpringParams params;
-    double duration_s = 20.0;
-};
-void add_spring_flags(CLI::App& app, SpringFlags& flags);
-
-/// A shot, with what the commands need of it: the horizon (to ground impact), its event, and its
-/// summary fields. Built once, outside every loop.
-struct CannonSetup {
-    static constexpr std::string_view name = "cannon";
-    using SceneType = Cannon;
-    using EventType = GroundImpact;
-
-    explicit CannonSetup(const CannonFlags& flags);
-
-    Cannon scene;
-    double flight_s; ///< exact flight time
-    std::optional<std::array<double, 2>> target;
-    double hit_radius_m;
-
-    /// The time a run must cover (s), for step-count checks.
-    double span_s() const { return flight_s; }
-    std::string span_text() const;
-    Horizon horizon(std::int64_t max_steps) const;
-    EventType event() const { return {}; }
-    /// Mean over n ≥ 1 of |p_n - p(t_n)| / |p(t_n)|, in percent.
-    double mean_rel_error_pct(const Comparison<Cannon>& c) const { return 100.0 * c.mean_relative_error(); }
-    /// muzzle_speed_mps, impact_*, range_m, apex_m, exact_impact_*, impact_error_m, miss_m and hit.
-    void add_fields(Summary& s, const Outcome& outcome, const Comparison<Cannon>& c) const;
-    /// The parameters as columns (for sweeps that concatenate).
-    void add_params(Summary& s) const;
+/// An error norm a study reports besides the trajectory's: its name, the summary key that holds it, and
+/// the scale it is measured against (m), or why there is none.
+struct ExtraNorm {
+    std::string_view name;
+    std::string_view key;
+    std::optional<double> scale_m;
+    std::string_view no_scale_note;
 };
 
-/// A release of the spring, to t = duration.
-struct SpringSetup {
-    static constexpr std::string_view name = "spring";
-    using SceneType = Spring;
-    using EventType = NoEvent;
-
-    explicit SpringSetup(const SpringFlags& flags);
-
-    Spring scene;
-    double duration_s;
-
-    double span_s() const { return duration_s; }
-    std::string span_text() const;
-    Horizon horizon(std::int64_t max_steps) const;
-    EventType event() const { return {}; }
-    /// The displacement passes through 0: mean over n ≥ 1 of |y_n - y(t_n)| / max_n |y(t_n)|, in percent.
-    double mean_rel_error_pct(const Comparison<Spring>& c) const {
-        return 100.0 * c.mean_error_m() / c.max_exact_norm_m();
-    }
-    /// energy_error_rel, period_s.
-    void add_fields(Summary& s, const Outcome& outcome, const Comparison<Spring>& c) const;
-    void add_params(Summary& s) const;
+/// A scene as the commands see it, built once from its flags, outside every loop. Its setup file gives:
+///   name, description    the scene's subcommand and the [section] of its scenario files;
+///   Flags, flags()       the values of its flags and its flag table (cli/scene_flags.hpp);
+///   SceneType, EventType the scene (an AffineScene: every study uses its linearisation) and what ends a run;
+///   span_s, span_text    the time a run must cover, for step checks, and how messages name it;
+///   horizon, event       what the time loop is given;
+///   mean_rel_error_pct   the scene's relative error;
+///   add_fields           the summary keys of the scene, after the common ones;
+///   sweep_key            the one scene key a sweep row carries;
+///   extra_norm           the order study's second norm, if the scene has one.
+template <class T>
+concept SceneSetup = requires(const T& setup, const typename T::Flags& flags, Summary& s, const Outcome& o,
+                              const Comparison<typename T::SceneType>& c, std::int64_t n) {
+    { T::name } -> std::convertible_to<std::string_view>;
+    { T::description } -> std::convertible_to<std::string_view>;
+    { T::sweep_key } -> std::convertible_to<std::string_view>;
+    { T::flags() } -> std::convertible_to<std::span<const SceneFlag<typename T::Flags>>>;
+    requires AffineScene<typename T::SceneType>;
+    T(flags);
+    { setup.scene } -> std::convertible_to<const typename T::SceneType&>;
+    { setup.flags_given } -> std::convertible_to<const typename T::Flags&>;
+    { setup.span_s() } -> std::same_as<double>;
+    { setup.span_text() } -> std::same_as<std::string>;
+    { setup.horizon(n) } -> std::same_as<Horizon>;
+    { setup.event() } -> std::same_as<typename T::EventType>;
+    { setup.mean_rel_error_pct(c) } -> std::same_as<double>;
+    setup.add_fields(s, o, c);
+    { setup.extra_norm() } -> std::same_as<std::optional<ExtraNorm>>;
 };
+
+/// Declares the scene's flags on a (sub)command.
+template <SceneSetup Setup>
+void add_scene_flags(CLI::App& app, typename Setup::Flags& flags) {
+    add_scene_flags<typename Setup::Flags>(app, flags, Setup::flags());
+}
+
+/// The scene's parameters as columns (for sweeps that concatenate rows).
+template <SceneSetup Setup>
+void add_parameter_columns(Summary& s, const Setup& setup) {
+    add_parameter_columns<typename Setup::Flags>(s, setup.flags_given, Setup::flags());
+}
+
+/// Throws UsageError when covering span_s (described as `what`) at step dt_s takes more than max_steps steps.
+void check_step_count(double span_s, const std::string& what, double dt_s, std::int64_t max_steps);
 
 /// Refuses steps the scene cannot take: longer than the run (the flight, the duration), or more than
 /// --max-steps of them.
-template <class Setup>
-void check_steps(const Setup& setup, const std::vector<double>& steps, std::int64_t max_steps);
+template <SceneSetup Setup>
+void check_steps(const Setup& setup, const std::vector<double>& steps, std::int64_t max_steps) {
+    for (double dt : steps) {
+        if (dt > setup.span_s()) {
+            throw UsageError(
+                fmt::format("--dt: {} s is longer than {}; allowed: a step no longer than the run", dt,
+                            setup.span_text()));
+        }
+        check_step_count(setup.span_s(), setup.span_text(), dt, max_steps);
+    }
+}
 
 } // namespace odesim::cli

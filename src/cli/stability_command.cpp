@@ -3,9 +3,8 @@
 // `odesim stability --region METHOD`: |R(z)| on a grid of the complex plane.
 #include "analysis/stability.hpp"
 #include "cli/commands.hpp"
-#include "cli/study_options.hpp"
+#include "cli/study.hpp"
 #include "cli/validators.hpp"
-#include "methods/registry.hpp"
 
 #include <fmt/format.h>
 
@@ -13,7 +12,18 @@ namespace odesim::cli {
 
 namespace {
 
-template <class Setup>
+/// The grid of --region, by default wide enough for backward Euler's circle |z - 1| = 1.
+constexpr const char* default_re = "-5:3:161";
+constexpr const char* default_im = "-4:4:161";
+
+struct RegionOptions {
+    std::optional<AnyMethod> method; ///< none: no region
+    std::vector<double> re = linear_grid_values(default_re);
+    std::vector<double> im = linear_grid_values(default_im);
+    std::string output_path = "-";
+};
+
+template <SceneSetup Setup>
 int run_stability(const Setup& setup, const StudyOptions& opt) {
     using S = typename Setup::SceneType;
     const Linearisation<S::dim> lin = setup.scene.linearisation();
@@ -23,7 +33,7 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
         fmt::format("max_n |p_n - p(t_n)| <= {} x max(max_n |p(t_n)|, 1 m) over {} steps",
                     criterion.error_factor, criterion.horizon_steps);
     std::vector<Summary> rows;
-    for (const std::string& name : opt.method_names()) {
+    for (const AnyMethod& method : opt.methods) {
         std::visit(
             [&]<Method M>(M) {
                 const StabilityTheory theory = theory_limit<M>(lin, tau);
@@ -32,8 +42,7 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
                 row.add("scene", std::string(Setup::name));
                 row.add("method", std::string(M::name));
                 row.add("theory", to_string(theory.kind));
-                theory.kind == StabilityKind::finite ? row.add("theory_dt_max_s", theory.dt_max_s)
-                                                     : row.add("theory_dt_max_s", SummaryValue{});
+                row.add("theory_dt_max_s", only_if(theory.kind == StabilityKind::finite, theory.dt_max_s));
                 row.add("measured_dt_max_s", measured.dt_max_s);
                 row.add("criterion", criterion_text);
                 row.add("horizon_s", measured.dt_max_s * static_cast<double>(criterion.horizon_steps));
@@ -50,64 +59,75 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
                 row.add("note", note);
                 rows.push_back(std::move(row));
             },
-            *method_by_name(name));
+            method);
     }
     write_table(rows, opt.output_path);
     return exit_ok;
 }
 
-} // namespace
-
-void setup_stability(CLI::App& app, StudyOptions& opt, RegionOptions& region) {
-    // the methods list, but no steps: the steps are what the study finds
-    add_study(app, opt, {true, false}, {});
-    app.add_option("--region", region.method, "print |R(z)| on a grid for this Runge-Kutta method")
-        ->check(method_with_stability_function());
-    app.add_option("--re", region.re, "real axis of the grid, LO:HI:N")
-        ->check(linear_grid())
-        ->capture_default_str();
-    app.add_option("--im", region.im, "imaginary axis of the grid, LO:HI:N")
-        ->check(linear_grid())
-        ->capture_default_str();
-    app.add_option("-o,--output", region.output_path, "CSV path for --region; - is stdout")
-        ->capture_default_str();
-}
-
-int run_stability(const StudyOptions& opt, const RegionOptions& region) {
-    if (!region.method.empty()) {
-        if (opt.cannon_app->parsed() || opt.spring_app->parsed()) {
-            throw UsageError(
-                "--region: a region is of a method, not a scene; allowed: odesim stability --region "
-                "METHOD, or odesim stability cannon|spring");
-        }
-        const std::vector<double> re = parse_linear_grid(region.re);
-        const std::vector<double> im = parse_linear_grid(region.im);
-        std::vector<Summary> rows;
-        std::visit(
-            [&]<Method M>(M) {
-                if constexpr (HasStabilityFunction<M>) {
-                    for (double y : im) {
-                        for (double x : re) {
-                            Summary row;
-                            row.add("method", std::string(M::name));
-                            row.add("re", x);
-                            row.add("im", y);
-                            row.add("abs_r", std::abs(M::stability({x, y})));
-                            rows.push_back(std::move(row));
-                        }
+/// |R(z)| of the region's method on its grid.
+int run_region(const RegionOptions& region) {
+    std::vector<Summary> rows;
+    std::visit(
+        [&]<Method M>(M) {
+            if constexpr (HasStabilityFunction<M>) {
+                for (double y : region.im) {
+                    for (double x : region.re) {
+                        Summary row;
+                        row.add("method", std::string(M::name));
+                        row.add("re", x);
+                        row.add("im", y);
+                        row.add("abs_r", std::abs(M::stability({x, y})));
+                        rows.push_back(std::move(row));
                     }
                 }
-            },
-            *method_by_name(region.method));
-        write_table(rows, region.output_path);
-        return exit_ok;
-    }
-    if (!opt.cannon_app->parsed() && !opt.spring_app->parsed()) {
-        throw UsageError(
-            "stability: a scene or --region is required; allowed: odesim stability cannon|spring, or "
-            "odesim stability --region METHOD");
-    }
-    return with_scene(opt, "stability", [&](const auto& setup) { return run_stability(setup, opt); });
+            }
+        },
+        *region.method);
+    write_table(rows, region.output_path);
+    return exit_ok;
+}
+
+} // namespace
+
+Runner setup_stability(CLI::App& app) {
+    auto opt = std::make_shared<StudyOptions>();
+    auto region = std::make_shared<RegionOptions>();
+    // the methods list, but no steps: the steps are what the study finds
+    add_study(app, *opt, {true, false}, {});
+    app.add_option("--region", CLI::callback_t{}, "print |R(z)| on a grid for this Runge-Kutta method")
+        ->type_name("TEXT")
+        ->check(method_with_stability_function(region->method));
+    app.add_option("--re", CLI::callback_t{}, "real axis of the grid, LO:HI:N")
+        ->type_name("TEXT")
+        ->check(linear_grid(region->re))
+        ->default_str(default_re);
+    app.add_option("--im", CLI::callback_t{}, "imaginary axis of the grid, LO:HI:N")
+        ->type_name("TEXT")
+        ->check(linear_grid(region->im))
+        ->default_str(default_im);
+    app.add_option("-o,--output", region->output_path, "CSV path for --region; - is stdout")
+        ->capture_default_str();
+    return study_runner(opt, [opt, region](const RunBounds& bounds) {
+        if (region->method) {
+            check_points(region->re.size(), "--re", bounds);
+            check_points(region->im.size(), "--im", bounds);
+            if (!opt->scene.given().empty()) {
+                throw UsageError(
+                    fmt::format("--region: a region is of a method, not a scene; allowed: odesim "
+                                "stability --region METHOD, or odesim stability {}",
+                                scene_names("|")));
+            }
+            return run_region(*region);
+        }
+        if (opt->scene.given().empty()) {
+            throw UsageError(
+                fmt::format("stability: a scene or --region is required; allowed: odesim stability "
+                            "{}, or odesim stability --region METHOD",
+                            scene_names("|")));
+        }
+        return with_scene(*opt, "stability", [&](const auto& setup) { return run_stability(setup, *opt); });
+    });
 }
 
 } // namespace odesim::cli

@@ -2,8 +2,7 @@
 // the data of a work-precision diagram.
 #include "cli/commands.hpp"
 #include "cli/measure.hpp"
-#include "cli/study_options.hpp"
-#include "methods/registry.hpp"
+#include "cli/study.hpp"
 
 namespace odesim::cli {
 
@@ -15,39 +14,34 @@ const std::vector<double> seed_steps{0.01, 0.05, 0.1};
 /// Timing per row: at least this long (s), so a sweep of the seed's cases stays well under a second.
 constexpr double sweep_timing_s = 0.005;
 
-template <class Setup>
+template <SceneSetup Setup>
 int run_sweep(const Setup& setup, const StudyOptions& opt) {
-    const std::vector<double> steps = opt.steps(seed_steps);
+    using S = typename Setup::SceneType;
+    const std::vector<double>& steps = opt.steps_or(seed_steps);
     check_steps(setup, steps, opt.max_steps);
     std::vector<Summary> rows;
-    for (const std::string& name : opt.method_names()) {
-        std::visit(
-            [&]<Method M>(M) {
-                for (double dt : steps) {
-                    Comparison<typename Setup::SceneType> comparison(setup.scene);
-                    NullObserver none;
-                    const Measured m = measure<M>(setup, dt, opt.max_steps, comparison, none, sweep_timing_s);
-                    Summary row;
-                    for (const char* key :
-                         {"scene", "method", "dt_s", "steps", "rhs_evals", "status", "mean_rel_error_pct",
-                          "max_abs_error_m", "rms_error_m", "final_error_m", "ns_per_step"}) {
-                        copy_field(row, m.summary, key);
-                    }
-                    // cost of one simulated second: the run's time over the time it covered
-                    const SummaryValue* ns = m.summary.find("ns_per_step");
-                    if (std::holds_alternative<double>(*ns) && m.outcome.t_end_s > 0.0) {
-                        row.add("ns_per_sim_s", std::get<double>(*ns) * static_cast<double>(m.outcome.steps) /
-                                                    m.outcome.t_end_s);
-                    } else {
-                        row.add("ns_per_sim_s", SummaryValue{});
-                    }
-                    copy_field(row, m.summary,
-                               Setup::name == "cannon" ? "impact_error_m" : "energy_error_rel");
-                    setup.add_params(row);
-                    rows.push_back(std::move(row));
-                }
-            },
-            *method_by_name(name));
+    for (const AnyMethod& method : opt.methods) {
+        for (double dt : steps) {
+            Comparison<S> comparison(setup.scene);
+            RunOutput<S> none;
+            const Measured m = measure(setup, method, dt, opt.max_steps, comparison, none, sweep_timing_s);
+            Summary row;
+            for (const char* key :
+                 {"scene", "method", "dt_s", "steps", "rhs_evals", "status", "mean_rel_error_pct",
+                  "max_abs_error_m", "rms_error_m", "final_error_m", "ns_per_step"}) {
+                copy_field(row, m.summary, key);
+            }
+            // cost of one simulated second: the run's time over the time it covered
+            const SummaryValue* ns = m.summary.find("ns_per_step");
+            const bool timed = std::holds_alternative<double>(*ns) && m.outcome.t_end_s > 0.0;
+            row.add("ns_per_sim_s",
+                    only_if(timed, timed ? std::get<double>(*ns) * static_cast<double>(m.outcome.steps) /
+                                               m.outcome.t_end_s
+                                         : 0.0));
+            copy_field(row, m.summary, Setup::sweep_key);
+            add_parameter_columns(row, setup);
+            rows.push_back(std::move(row));
+        }
     }
     write_table(rows, opt.output_path);
     return exit_ok;
@@ -55,12 +49,12 @@ int run_sweep(const Setup& setup, const StudyOptions& opt) {
 
 } // namespace
 
-void setup_sweep(CLI::App& app, StudyOptions& opt) {
-    add_study(app, opt, {});
-}
-
-int run_sweep(const StudyOptions& opt) {
-    return with_scene(opt, "sweep", [&](const auto& setup) { return run_sweep(setup, opt); });
+Runner setup_sweep(CLI::App& app) {
+    auto opt = std::make_shared<StudyOptions>();
+    add_study(app, *opt, {});
+    return study_runner(opt, [opt](const RunBounds&) {
+        return with_scene(*opt, "sweep", [&](const auto& setup) { return run_sweep(setup, *opt); });
+    });
 }
 
 } // namespace odesim::cli

@@ -1,10 +1,10 @@
 // `odesim timing cannon|spring`: the seed report's efficiency protocol — the time N steps take, for every
 // method and step — with the spread over repeats.
+#include "analysis/timing.hpp"
 #include "cli/commands.hpp"
-#include "cli/measure.hpp"
-#include "cli/study_options.hpp"
+#include "cli/study.hpp"
 #include "cli/validators.hpp"
-#include "methods/registry.hpp"
+#include "core/observers.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -17,12 +17,17 @@ namespace {
 /// The seed report's efficiency steps.
 const std::vector<double> seed_steps{0.02, 0.05, 0.5};
 
-template <class Setup>
+struct TimingOptions {
+    std::int64_t steps = 500;  ///< the seed's protocol: time for 500 steps
+    double min_time_ms = 20.0; ///< per (method, dt)
+};
+
+template <SceneSetup Setup>
 int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps, double min_time_s) {
     using S = typename Setup::SceneType;
-    const std::vector<double> steps = opt.steps(seed_steps);
+    const std::vector<double>& steps = opt.steps_or(seed_steps);
     std::vector<Summary> rows;
-    for (const std::string& name : opt.method_names()) {
+    for (const AnyMethod& method : opt.methods) {
         std::visit(
             [&]<Method M>(M) {
                 for (double dt : steps) {
@@ -72,7 +77,7 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
                     rows.push_back(std::move(row));
                 }
             },
-            *method_by_name(name));
+            method);
     }
     write_table(rows, opt.output_path);
     return exit_ok;
@@ -80,25 +85,27 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
 
 } // namespace
 
-void setup_timing(CLI::App& study, StudyOptions& opt, TimingOptions& timing) {
-    add_study(study, opt, {}, [&](CLI::App& app) {
-        app.add_option("--steps", timing.steps, "steps per timed run")
+Runner setup_timing(CLI::App& study) {
+    auto opt = std::make_shared<StudyOptions>();
+    auto timing = std::make_shared<TimingOptions>();
+    add_study(study, *opt, {}, [timing](CLI::App& app) {
+        app.add_option("--steps", timing->steps, "steps per timed run")
             ->check(integer_at_least(1, 100'000'000))
             ->capture_default_str();
-        app.add_option("--min-time-ms", timing.min_time_ms,
+        app.add_option("--min-time-ms", timing->min_time_ms,
                        "measure each (method, dt) for at least this long")
             ->check(number_in(between(0.0, 60'000.0, true)))
             ->capture_default_str();
     });
-}
-
-int run_timing(const StudyOptions& opt, const TimingOptions& timing) {
-    if (timing.steps > opt.max_steps) {
-        throw UsageError(
-            fmt::format("--steps: {}; allowed: at most --max-steps {}", timing.steps, opt.max_steps));
-    }
-    return with_scene(opt, "timing", [&](const auto& setup) {
-        return run_timing(setup, opt, timing.steps, timing.min_time_ms * 1e-3);
+    return study_runner(opt, [opt, timing](const RunBounds& bounds) {
+        timing->min_time_ms = std::min(timing->min_time_ms, bounds.max_min_time_ms);
+        if (timing->steps > opt->max_steps) {
+            throw UsageError(
+                fmt::format("--steps: {}; allowed: at most --max-steps {}", timing->steps, opt->max_steps));
+        }
+        return with_scene(*opt, "timing", [&](const auto& setup) {
+            return run_timing(setup, *opt, timing->steps, timing->min_time_ms * 1e-3);
+        });
     });
 }
 

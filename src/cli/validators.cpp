@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -26,7 +27,8 @@ std::string shown(std::string_view text) {
 }
 
 /// A validator from a function that returns the text's problem ("" when there is none): the message is
-/// "'TEXT' <problem>; allowed: <allowed>", which CLI11 prefixes with the flag's name.
+/// "'TEXT' <problem>; allowed: <allowed>", which CLI11 prefixes with the flag's name. The typed flags'
+/// problem functions store the value they parsed when there is no problem.
 CLI::Validator checked(std::function<std::string(std::string_view)> problem, std::string allowed,
                        std::string description) {
     return CLI::Validator(
@@ -159,28 +161,36 @@ CLI::Validator integer_at_least(long long min, long long max) {
         allowed, allowed);
 }
 
-CLI::Validator method_name() {
+CLI::Validator method_name(AnyMethod& into) {
     return checked(
-        [](std::string_view text) -> std::string { return method_by_name(text) ? "" : "is not a method"; },
-        method_names(), "one of: " + method_names());
-}
-
-CLI::Validator method_with_stability_function() {
-    return checked(
-        [](std::string_view text) -> std::string {
+        [&into](std::string_view text) -> std::string {
             const std::optional<AnyMethod> m = method_by_name(text);
             if (!m) {
                 return "is not a method";
             }
-            const bool has_r = std::visit([]<Method M>(M) { return HasStabilityFunction<M>; }, *m);
-            return has_r ? ""
-                         : "has no stability function R(z) (a partitioned method: its stability is a 2x2 "
-                           "matrix)";
+            into = *m;
+            return {};
         },
-        "euler, midpoint, heun, rk4, backward-euler, trapezoid", "METHOD");
+        method_names(), "one of: " + method_names());
 }
 
-std::optional<std::array<double, 2>> parse_point_xz(std::string_view text) {
+CLI::Validator method_with_stability_function(std::optional<AnyMethod>& into) {
+    return checked(
+        [&into](std::string_view text) -> std::string {
+            const std::optional<AnyMethod> m = method_by_name(text);
+            if (!m) {
+                return "is not a method";
+            }
+            if (!info(*m).has_stability_function) {
+                return "has no stability function R(z) (a partitioned method: its stability is a 2x2 matrix)";
+            }
+            into = *m;
+            return {};
+        },
+        method_names([](const MethodInfo& m) { return m.has_stability_function; }), "METHOD");
+}
+
+std::optional<PointXz> parse_point_xz(std::string_view text) {
     const std::vector<std::string_view> parts = split(text, ',');
     if (parts.size() != 2) {
         return std::nullopt;
@@ -190,89 +200,87 @@ std::optional<std::array<double, 2>> parse_point_xz(std::string_view text) {
     if (!x || !z || std::abs(*x) > max_point_m || std::abs(*z) > max_point_m) {
         return std::nullopt;
     }
-    return std::array<double, 2>{*x, *z};
+    return PointXz{*x, *z};
 }
 
-CLI::Validator point_xz() {
+CLI::Validator point_xz(std::optional<PointXz>& into) {
     return checked(
-        [](std::string_view text) -> std::string { return parse_point_xz(text) ? "" : "is not a point"; },
+        [&into](std::string_view text) -> std::string {
+            into = parse_point_xz(text);
+            return into ? "" : "is not a point";
+        },
         fmt::format("X,Z as two numbers in [-{0}, {0}] metres, e.g. 120,-35", max_point_m), "X,Z (m)");
 }
 
-CLI::Validator method_list() {
+CLI::Validator method_list(std::vector<AnyMethod>& into) {
     return checked(
-        [](std::string_view text) -> std::string {
+        [&into](std::string_view text) -> std::string {
             if (text == "all") {
+                into = all_methods();
                 return {};
             }
-            const std::vector<std::string_view> names = split(text, ',');
-            for (std::size_t i = 0; i < names.size(); ++i) {
-                if (!method_by_name(names[i])) {
-                    return fmt::format("names {}, which is not a method", shown(names[i]));
+            std::vector<AnyMethod> methods;
+            for (std::string_view name : split(text, ',')) {
+                const std::optional<AnyMethod> m = method_by_name(name);
+                if (!m) {
+                    return fmt::format("names {}, which is not a method", shown(name));
                 }
-                if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), names[i]) !=
-                    names.begin() + static_cast<std::ptrdiff_t>(i)) {
-                    return fmt::format("names {} twice", shown(names[i]));
+                if (std::any_of(methods.begin(), methods.end(),
+                                [&](const AnyMethod& seen) { return seen.index() == m->index(); })) {
+                    return fmt::format("names {} twice", shown(name));
                 }
+                methods.push_back(*m);
             }
+            into = std::move(methods);
             return {};
         },
         "all, or distinct names from: " + method_names(), "all|NAME,NAME,...");
 }
 
-std::vector<std::string> parse_method_list(std::string_view text) {
-    std::vector<std::string> out;
-    if (text == "all") {
-        for (const MethodInfo& m : method_infos) {
-            out.emplace_back(m.name);
-        }
-        return out;
-    }
-    for (std::string_view name : split(text, ',')) {
-        out.emplace_back(name);
-    }
-    return out;
-}
-
-CLI::Validator dt_list() {
+CLI::Validator dt_list(std::vector<double>& into) {
     return checked(
-        [](std::string_view text) -> std::string {
-            std::optional<double> previous;
+        [&into](std::string_view text) -> std::string {
+            std::vector<double> steps;
             for (std::string_view item : split(text, ',')) {
                 const std::optional<double> v = parse_finite(item);
                 if (!v || *v <= 0.0 || *v > max_step_s) {
                     return fmt::format("has {}, which is not a step in (0, {}] s", shown(item), max_step_s);
                 }
-                if (previous && *v == *previous) {
+                if (!steps.empty() && *v == steps.back()) {
                     return fmt::format("lists {} twice", shown(item));
                 }
-                if (previous && *v < *previous) {
+                if (!steps.empty() && *v < steps.back()) {
                     return fmt::format("has {} after a longer step", shown(item));
                 }
-                previous = v;
+                steps.push_back(*v);
             }
+            into = std::move(steps);
             return {};
         },
         fmt::format("steps in (0, {}] s in increasing order, e.g. 0.01,0.05,0.1", max_step_s), "DT,DT,...");
 }
 
-std::vector<double> parse_dt_list(std::string_view text) {
-    std::vector<double> out;
-    for (std::string_view item : split(text, ',')) {
-        out.push_back(*parse_finite(item));
-    }
-    return out;
-}
-
-CLI::Validator dt_range() {
+CLI::Validator dt_range(std::vector<double>& into) {
     return checked(
-        [](std::string_view text) -> std::string {
+        [&into](std::string_view text) -> std::string {
             Grid g;
             const std::string problem = grid_problem(text, max_dt_range, &g);
-            return !problem.empty()    ? problem
-                   : g.lo <= 0.0       ? "needs 0 < LO"
-                   : g.hi > max_step_s ? fmt::format("needs HI <= {} s", max_step_s)
-                                       : "";
+            if (!problem.empty()) {
+                return problem;
+            }
+            if (g.lo <= 0.0) {
+                return "needs 0 < LO";
+            }
+            if (g.hi > max_step_s) {
+                return fmt::format("needs HI <= {} s", max_step_s);
+            }
+            into.clear();
+            for (long long i = 0; i < g.n; ++i) {
+                // dt_i = LO·(HI/LO)^(i/(N-1)), ends exact
+                const double f = static_cast<double>(i) / static_cast<double>(g.n - 1);
+                into.push_back(i == 0 ? g.lo : i == g.n - 1 ? g.hi : g.lo * std::pow(g.hi / g.lo, f));
+            }
+            return {};
         },
         fmt::format("LO:HI:N, N in [2, {}] steps log-spaced from LO to HI, 0 < LO < HI <= {} s, e.g. "
                     "1e-4:0.1:13",
@@ -280,32 +288,32 @@ CLI::Validator dt_range() {
         "LO:HI:N");
 }
 
-std::vector<double> parse_dt_range(std::string_view text) {
+namespace {
+/// Problem of a linear grid's text; without one, its values are stored in `into`.
+std::string linear_grid_problem(std::string_view text, std::vector<double>& into) {
     Grid g;
-    grid_problem(text, max_dt_range, &g);
-    std::vector<double> out;
-    for (long long i = 0; i < g.n; ++i) {
-        // dt_i = LO·(HI/LO)^(i/(N-1)), ends exact
-        const double f = static_cast<double>(i) / static_cast<double>(g.n - 1);
-        out.push_back(i == 0 ? g.lo : i == g.n - 1 ? g.hi : g.lo * std::pow(g.hi / g.lo, f));
+    std::string problem = grid_problem(text, max_linear_grid, &g);
+    if (problem.empty()) {
+        into.clear();
+        for (long long i = 0; i < g.n; ++i) {
+            into.push_back(g.lo + (g.hi - g.lo) * static_cast<double>(i) / static_cast<double>(g.n - 1));
+        }
     }
-    return out;
+    return problem;
 }
+} // namespace
 
-CLI::Validator linear_grid() {
-    return checked([](std::string_view text) { return grid_problem(text, max_linear_grid); },
+CLI::Validator linear_grid(std::vector<double>& into) {
+    return checked([&into](std::string_view text) { return linear_grid_problem(text, into); },
                    fmt::format("LO:HI:N, N in [2, {}] values from LO to HI, e.g. -5:1:121", max_linear_grid),
                    "LO:HI:N");
 }
 
-std::vector<double> parse_linear_grid(std::string_view text) {
-    Grid g;
-    grid_problem(text, max_linear_grid, &g);
-    std::vector<double> out;
-    for (long long i = 0; i < g.n; ++i) {
-        out.push_back(g.lo + (g.hi - g.lo) * static_cast<double>(i) / static_cast<double>(g.n - 1));
-    }
-    return out;
+std::vector<double> linear_grid_values(std::string_view text) {
+    std::vector<double> values;
+    [[maybe_unused]] const std::string problem = linear_grid_problem(text, values);
+    assert(problem.empty());
+    return values;
 }
 
 CLI::Validator summary_path() {

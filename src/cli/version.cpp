@@ -1,5 +1,5 @@
 // The version string every level of the CLI reports (from the CMake project version).
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
 
 namespace odesim::cli {
 

@@ -1,9 +1,9 @@
 // The one time loop: every method and scene is stepped here; output and metrics are observers.
 #pragma once
 
+#include "core/method.hpp"
 #include "core/observers.hpp"
 #include "core/scene.hpp"
-#include "methods/method.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -86,6 +86,7 @@ struct NoEvent {
 /// The loop is kept out of line (one call per run) so that each instantiation is compiled on its own,
 /// with the method's step inlined into it, whatever the size of the function that runs it.
 template <Method M, Scene S, class Event, class Observer>
+requires MethodFor<M, S>
 [[gnu::noinline]] Outcome integrate(const S& scene, double dt_s, const Horizon& horizon, const Event& event,
                                     Observer& observer) {
     using St = typename S::StateType;

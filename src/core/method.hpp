@@ -30,6 +30,13 @@ concept Method = requires {
     { M::symplectic } -> std::convertible_to<bool>;
 };
 
+/// A method that can step scene S: its step() accepts it (the affine-only methods refuse a Scene that is
+/// not an AffineScene).
+template <class M, class S>
+concept MethodFor = Method<M> && Scene<S> && requires(const S& scene, typename S::StateType& s, double h) {
+    M::step(scene, s, h);
+};
+
 /// Methods whose stability on y' = λ·y is a scalar function R(z).
 template <class M>
 concept HasStabilityFunction = Method<M> && requires(std::complex<double> z) {

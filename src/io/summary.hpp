@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -22,6 +23,11 @@ public:
     void add(std::string key, std::int64_t value) { add(std::move(key), SummaryValue(value)); }
     void add(std::string key, bool value) { add(std::move(key), SummaryValue(value)); }
     void add(std::string key, const char* value) { add(std::move(key), SummaryValue(std::string(value))); }
+    /// A value that may not exist for this run: missing when empty.
+    template <class T>
+    void add(std::string key, const std::optional<T>& value) {
+        value ? add(std::move(key), *value) : add(std::move(key), SummaryValue{});
+    }
 
     const std::vector<std::pair<std::string, SummaryValue>>& fields() const { return fields_; }
     const SummaryValue* find(std::string_view key) const;
@@ -29,6 +35,12 @@ public:
 private:
     std::vector<std::pair<std::string, SummaryValue>> fields_;
 };
+
+/// `value` when `exists`, else nothing: for Summary::add of a value that only some runs have.
+template <class T>
+std::optional<T> only_if(bool exists, T value) {
+    return exists ? std::optional<T>(std::move(value)) : std::nullopt;
+}
 
 /// One JSON object, one key per line.
 std::string to_json(const Summary& s);

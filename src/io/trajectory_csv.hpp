@@ -1,7 +1,7 @@
 // Trajectory CSV: an observer that writes one row per kept step, buffered, shortest round-trip numbers.
 #pragma once
 
-#include "analysis/comparison.hpp"
+#include "core/scene.hpp"
 #include "io/output_file.hpp"
 
 #include <fmt/format.h>
@@ -11,15 +11,24 @@
 
 namespace odesim {
 
-/// Columns: t_s, the scene's position and velocity names, and with a Comparison the closed form's
+/// A reference for the trajectory's exact columns: an observer that runs before the CSV and holds, for
+/// the state it saw last, the closed-form state and the error (analysis/comparison.hpp's Comparison).
+template <class R, class St>
+concept ExactReference = requires(const R& r) {
+    { r.exact() } -> std::convertible_to<const St&>;
+    { r.error_m() } -> std::convertible_to<double>;
+};
+
+/// Columns: t_s, the scene's position and velocity names, and with a reference the closed form's
 /// positions (<name>_exact) and the error err_m. Every `every`-th step is kept, the first and the
 /// last rows always. Values use fmt's shortest representation that round-trips.
-template <Scene S>
+template <Scene S, ExactReference<typename S::StateType> Reference>
 class TrajectoryCsv {
 public:
     using St = typename S::StateType;
 
-    TrajectoryCsv(OutputFile& out, std::int64_t every, const Comparison<S>* exact)
+    /// exact: the reference whose columns are appended, or nullptr for none.
+    TrajectoryCsv(OutputFile& out, std::int64_t every, const Reference* exact)
         : out_(out), every_(every), exact_(exact) {
         auto it = std::back_inserter(buffer_);
         fmt::format_to(it, "t_s");
@@ -85,7 +94,7 @@ private:
 
     OutputFile& out_;
     std::int64_t every_;
-    const Comparison<S>* exact_;
+    const Reference* exact_;
     std::int64_t last_written_ = -1;
     fmt::memory_buffer buffer_;
 };

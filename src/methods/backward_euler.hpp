@@ -1,7 +1,7 @@
 // Implicit (backward) Euler: first order, A-stable (L-stable); one evaluation and one solve per step.
 #pragma once
 
-#include "methods/method.hpp"
+#include "core/method.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -23,7 +23,7 @@ struct BackwardEuler {
     /// The scene is linear, a(x, v) = Ax·x + Av·v + a0, so substituting x_{n+1} leaves one D×D system
     ///   (I - h·Av - h²·Ax)·v_{n+1} = v_n + h·a(x_n, 0),
     /// solved directly: no iteration.
-    template <Scene S>
+    template <AffineScene S>
     ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
         constexpr int d = S::dim;
         const Linearisation<d> lin = scene.linearisation();

@@ -1,7 +1,7 @@
 // Explicit (forward) Euler: first order, one evaluation per step.
 #pragma once
 
-#include "methods/method.hpp"
+#include "core/method.hpp"
 
 namespace odesim {
 

@@ -1,7 +1,7 @@
 // Heun's method (explicit trapezoid): second order, two evaluations per step.
 #pragma once
 
-#include "methods/method.hpp"
+#include "core/method.hpp"
 
 namespace odesim {
 

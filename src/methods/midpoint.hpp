@@ -1,7 +1,7 @@
 // Explicit midpoint rule (RK2): second order, two evaluations per step.
 #pragma once
 
-#include "methods/method.hpp"
+#include "core/method.hpp"
 
 namespace odesim {
 

@@ -1,4 +1,5 @@
-// The explicit list of methods, and the one place where a method name becomes a type.
+// The explicit list of methods, and the one place where a method name becomes a type. Everything else that
+// lists methods (odesim methods, --help, the error messages, the typed tests) derives from AnyMethod.
 #pragma once
 
 #include "methods/backward_euler.hpp"
@@ -15,19 +16,12 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 namespace odesim {
 
 /// Every method, in the order `odesim methods` lists them.
 using AnyMethod = std::variant<Euler, SymplecticEuler, Midpoint, Heun, Rk4, Verlet, BackwardEuler, Trapezoid>;
-
-namespace detail {
-template <class... M>
-constexpr bool all_methods(std::variant<M...>*) {
-    return (Method<M> && ...);
-}
-} // namespace detail
-static_assert(detail::all_methods(static_cast<AnyMethod*>(nullptr)), "every alternative is a Method");
 
 /// What the CLI and the reports show of a method.
 struct MethodInfo {
@@ -37,42 +31,55 @@ struct MethodInfo {
     int stages;
     bool implicit;
     bool symplectic;
+    bool has_stability_function; ///< a scalar R(z); the partitioned methods have a 2×2 matrix instead
 };
 
 namespace detail {
-template <std::size_t... I>
-constexpr auto method_infos(std::index_sequence<I...>) {
-    return std::array<MethodInfo, sizeof...(I)>{MethodInfo{
-        std::variant_alternative_t<I, AnyMethod>::name, std::variant_alternative_t<I, AnyMethod>::summary,
-        std::variant_alternative_t<I, AnyMethod>::order, std::variant_alternative_t<I, AnyMethod>::stages,
-        std::variant_alternative_t<I, AnyMethod>::implicit,
-        std::variant_alternative_t<I, AnyMethod>::symplectic}...};
+template <Method M>
+constexpr MethodInfo info_of() {
+    return {M::name, M::summary, M::order, M::stages, M::implicit, M::symplectic, HasStabilityFunction<M>};
 }
-
-template <std::size_t... I>
-std::optional<AnyMethod> method_by_name(std::string_view name, std::index_sequence<I...>) {
-    std::optional<AnyMethod> found;
-    ((std::variant_alternative_t<I, AnyMethod>::name == name ? (void)found.emplace(std::in_place_index<I>)
-                                                             : (void)0),
-     ...);
-    return found;
+template <Method... M>
+constexpr std::array<MethodInfo, sizeof...(M)> method_infos(std::variant<M...>*) {
+    return {info_of<M>()...};
 }
 } // namespace detail
 
-inline constexpr auto method_infos =
-    detail::method_infos(std::make_index_sequence<std::variant_size_v<AnyMethod>>{});
+/// The registry's methods, in its order.
+inline constexpr auto method_infos = detail::method_infos(static_cast<AnyMethod*>(nullptr));
+
+/// What is known of a method chosen at run time.
+constexpr const MethodInfo& info(const AnyMethod& m) {
+    return method_infos[m.index()];
+}
 
 /// The method of that name, or nothing.
 inline std::optional<AnyMethod> method_by_name(std::string_view name) {
-    return detail::method_by_name(name, std::make_index_sequence<std::variant_size_v<AnyMethod>>{});
+    return [&]<std::size_t... I>(std::index_sequence<I...>) {
+        std::optional<AnyMethod> found;
+        ((method_infos[I].name == name ? (void)found.emplace(std::in_place_index<I>) : (void)0), ...);
+        return found;
+    }
+    (std::make_index_sequence<std::variant_size_v<AnyMethod>>{});
 }
 
-/// "euler, symplectic-euler, ..." for error messages and --help.
-inline std::string method_names() {
+/// Every method, in registry order.
+inline std::vector<AnyMethod> all_methods() {
+    return [&]<std::size_t... I>(std::index_sequence<I...>) {
+        return std::vector<AnyMethod>{AnyMethod(std::in_place_index<I>)...};
+    }
+    (std::make_index_sequence<std::variant_size_v<AnyMethod>>{});
+}
+
+/// "euler, symplectic-euler, ..." for error messages and --help: every method, or those `keep` keeps.
+template <class Keep = bool (*)(const MethodInfo&)>
+std::string method_names(Keep keep = [](const MethodInfo&) { return true; }) {
     std::string out;
     for (const MethodInfo& m : method_infos) {
-        out += out.empty() ? "" : ", ";
-        out += m.name;
+        if (keep(m)) {
+            out += out.empty() ? "" : ", ";
+            out += m.name;
+        }
     }
     return out;
 }

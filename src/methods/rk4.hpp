@@ -1,7 +1,7 @@
 // Classical fourth-order Runge–Kutta: four evaluations per step.
 #pragma once
 
-#include "methods/method.hpp"
+#include "core/method.hpp"
 
 namespace odesim {
 

@@ -2,7 +2,7 @@
 // The seed report calls it "Back Euler". First order, one evaluation per step.
 #pragma once
 
-#include "methods/method.hpp"
+#include "core/method.hpp"
 
 #include <Eigen/Core>
 

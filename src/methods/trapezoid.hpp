@@ -1,7 +1,7 @@
 // Implicit trapezoidal rule (Crank–Nicolson): second order, A-stable; two evaluations and one solve per step.
 #pragma once
 
-#include "methods/method.hpp"
+#include "core/method.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -25,7 +25,7 @@ struct Trapezoid {
     /// With a(x, v) = Ax·x + Av·v + a0, substituting x_{n+1} leaves one D×D system
     ///   (I - h/2·Av - h²/4·Ax)·v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_n + h/2·v_n, 0)),
     /// solved directly: no iteration.
-    template <Scene S>
+    template <AffineScene S>
     ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
         constexpr int d = S::dim;
         const Linearisation<d> lin = scene.linearisation();

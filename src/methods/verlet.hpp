@@ -1,7 +1,7 @@
 // Velocity Verlet: second order, time-reversible and symplectic without drag; two evaluations per step.
 #pragma once
 
-#include "methods/method.hpp"
+#include "core/method.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -36,7 +36,7 @@ struct Verlet {
     /// acceleration is affine in v, a(x, v) = a(x, 0) + Av·v, so the update is solved exactly,
     ///   (I - h/2·Av)·v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_{n+1}, 0)),
     /// which keeps second order; the usual explicit fallback (a evaluated at v_n) would drop to first.
-    template <Scene S>
+    template <AffineScene S>
     ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
         constexpr int d = S::dim;
         const Vec<d> a = scene.acceleration(s.x, s.v);

@@ -3,6 +3,7 @@
 #include "ratio_table.hpp"
 #include "references.hpp"
 
+#include "analysis/comparison.hpp"
 #include "core/integrate.hpp"
 #include "core/observers.hpp"
 #include "io/output_file.hpp"
@@ -159,7 +160,7 @@ void bm_reference(benchmark::State& state, const Fixture& f, Driver driver, Coun
 /// The real writer (every row kept, no exact columns) into /dev/null.
 void bm_trajectory_csv(benchmark::State& state, const Fixture& f) {
     OutputFile out(discard_path);
-    TrajectoryCsv<Cannon> csv(out, 1, nullptr);
+    TrajectoryCsv<Cannon, Comparison<Cannon>> csv(out, 1, nullptr);
     std::int64_t n = 0;
     for (auto _ : state) {
         for (const Row& r : f.rows) {
@@ -244,7 +245,7 @@ bool same_work(const Fixture& f) {
         std::filesystem::temp_directory_path() / fmt::format("odesim_bench_{}.csv", ::getpid());
     {
         OutputFile out(path.string());
-        TrajectoryCsv<Cannon> csv(out, 1, nullptr);
+        TrajectoryCsv<Cannon, Comparison<Cannon>> csv(out, 1, nullptr);
         for (std::size_t n = 0; n < f.rows.size(); ++n) {
             csv(static_cast<std::int64_t>(n), f.rows[n].t_s, f.rows[n].state);
         }

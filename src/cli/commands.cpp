@@ -1,0 +1,45 @@
+// The one table of subcommands: a run subcommand per scene of the scene list, then one row per command.
+#include "cli/command.hpp"
+
+#include "cli/commands.hpp"
+#include "cli/run_command.hpp"
+#include "cli/scenes.hpp"
+
+#include <array>
+
+namespace odesim::cli {
+
+namespace {
+template <SceneSetup... S>
+constexpr std::array<Command, sizeof...(S)> run_commands(SceneList<S...>) {
+    return {Command{S::name, S::description, &setup_run<S>}...};
+}
+
+constexpr std::array<Command, 6> other_commands{{
+    {"sweep", "error and cost for every (method, dt)", &setup_sweep},
+    {"order", "convergence order of each method", &setup_order},
+    {"timing", "time for N steps of each method", &setup_timing},
+    {"stability", "largest stable step of each method", &setup_stability},
+    {"aim", "find the elevation (or powder) that hits --target", &setup_aim},
+    {"methods", "list the integration methods as CSV", &setup_methods},
+}};
+
+constexpr auto table = [] {
+    constexpr auto runs = run_commands(Scenes{});
+    std::array<Command, runs.size() + other_commands.size()> all{};
+    std::size_t i = 0;
+    for (const Command& c : runs) {
+        all[i++] = c;
+    }
+    for (const Command& c : other_commands) {
+        all[i++] = c;
+    }
+    return all;
+}();
+} // namespace
+
+std::span<const Command> commands() {
+    return table;
+}
+
+} // namespace odesim::cli

@@ -1,0 +1,58 @@
+// The definition of measure(): the run loops of every method on one scene. Included only by the scene's
+// setup file, which instantiates it once for its scene, so that these loops are compiled in one place.
+#pragma once
+
+#include "analysis/timing.hpp"
+#include "cli/measure.hpp"
+
+#include <string>
+
+namespace odesim::cli {
+
+template <class Setup>
+Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
+                 Comparison<typename Setup::SceneType>& comparison,
+                 RunOutput<typename Setup::SceneType>& output, double timing_s) {
+    using S = typename Setup::SceneType;
+    const Horizon horizon = setup.horizon(max_steps);
+    Tee<Comparison<S>, RunOutput<S>> observers{comparison, output};
+    Measured m;
+    m.outcome = std::visit(
+        [&]<Method M>(M) { return integrate<M>(setup.scene, dt_s, horizon, setup.event(), observers); },
+        method);
+    const Outcome& out = m.outcome;
+    std::optional<double> ns_per_step;
+    if (timing_s > 0.0 && out.status != Status::diverged) {
+        ns_per_step = std::visit(
+            [&]<Method M>(M) {
+                return median_ns_per_step(
+                    [&] {
+                        FinalState<typename S::StateType> last;
+                        const std::int64_t steps =
+                            integrate<M>(setup.scene, dt_s, horizon, setup.event(), last).steps;
+                        timing_sink = last.state.x(0);
+                        return steps;
+                    },
+                    timing_s);
+            },
+            method);
+    }
+    Summary& s = m.summary;
+    s.add("scene", std::string(Setup::name));
+    s.add("method", std::string(info(method).name));
+    s.add("dt_s", dt_s);
+    s.add("steps", out.steps);
+    s.add("rhs_evals", out.rhs_evals);
+    s.add("status", to_string(out.status));
+    s.add("t_end_s", out.t_end_s);
+    const bool compared = comparison.count() > 0;
+    s.add("mean_rel_error_pct", only_if(compared, setup.mean_rel_error_pct(comparison)));
+    s.add("max_abs_error_m", only_if(compared, comparison.max_error_m()));
+    s.add("rms_error_m", only_if(compared, comparison.rms_error_m()));
+    s.add("final_error_m", only_if(compared, comparison.error_m()));
+    s.add("ns_per_step", ns_per_step);
+    setup.add_fields(s, out, comparison);
+    return m;
+}
+
+} // namespace odesim::cli

@@ -1,0 +1,86 @@
+// `odesim cannon|spring`: one run of a scene — its trajectory CSV, then its summary. The subcommand of
+// every scene of the scene list; the run loops themselves are compiled in the scene's setup file.
+#pragma once
+
+#include "cli/command.hpp"
+#include "cli/measure.hpp"
+#include "cli/run_options.hpp"
+#include "cli/scene_setup.hpp"
+#include "io/output_file.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+namespace odesim::cli {
+
+/// How long a run's ns_per_step is measured for, at least (s): short, so that a default run takes a few
+/// milliseconds from start to exit (`odesim timing` measures longer).
+inline constexpr double summary_timing_s = 0.001;
+
+template <SceneSetup Setup>
+struct RunCommandOptions {
+    typename Setup::Flags scene;
+    RunOptions run;
+};
+
+/// Integrates the setup's scene as `opt` says and writes the trajectory; then, unless the summary would
+/// be shown nowhere, times the integration alone and writes the summary. Returns the exit code.
+template <SceneSetup Setup>
+int run_scene(const Setup& setup, const RunOptions& opt) {
+    using S = typename Setup::SceneType;
+    check_steps(setup, {opt.dt_s}, opt.max_steps);
+    OutputFile out(opt.output_path);
+    Comparison<S> comparison(setup.scene);
+    TrajectoryCsv<S, Comparison<S>> csv(out, opt.every, opt.exact ? &comparison : nullptr);
+    Progress progress(setup.span_s(), Progress::stderr_if_terminal());
+    RunOutput<S> output{&csv, &progress};
+    const bool wanted = !opt.quiet || !opt.summary_path.empty();
+    const Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output,
+                               wanted ? summary_timing_s : 0.0);
+
+    std::optional<OutputFile> summary_file;
+    if (!opt.quiet) {
+        fmt::print(stderr, "{} · {} · dt {} s\n{}", Setup::name, info(opt.method).name, opt.dt_s,
+                   to_text(m.summary));
+    }
+    if (!opt.summary_path.empty()) {
+        summary_file.emplace(opt.summary_path);
+        const std::string text = format_for_path(m.summary, opt.summary_path);
+        summary_file->write(text.data(), text.size());
+    }
+    // Both files appear only once everything has been written.
+    out.commit();
+    if (summary_file) {
+        summary_file->commit();
+    }
+    if (m.outcome.status == Status::diverged) {
+        if (m.outcome.out_of_steps) {
+            fmt::print(stderr, "odesim: diverged: no ground impact within --max-steps {} steps (t = {} s)\n",
+                       opt.max_steps, m.outcome.t_end_s);
+        } else {
+            fmt::print(stderr, "odesim: diverged at step {} (t = {} s): the state left every bound\n",
+                       m.outcome.steps, m.outcome.t_end_s);
+        }
+        return exit_diverged;
+    }
+    return exit_ok;
+}
+
+/// The scene's flags, then the run's.
+template <SceneSetup Setup>
+Runner setup_run(CLI::App& app) {
+    auto opt = std::make_shared<RunCommandOptions<Setup>>();
+    add_scene_flags<Setup>(app, opt->scene);
+    add_run_options(app, opt->run);
+    return {[] { return Setup::name; },
+            [opt](const RunBounds& bounds) {
+                opt->run.max_steps = std::min(opt->run.max_steps, bounds.max_steps);
+                return run_scene(Setup(opt->scene), opt->run);
+            }};
+}
+
+} // namespace odesim::cli

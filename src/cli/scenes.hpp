@@ -1,0 +1,66 @@
+// The scene list: the one place that names the scenes. Their run subcommands, the studies' scene
+// subcommands, scenario sections and messages all come from it.
+#pragma once
+
+#include "cli/cannon_setup.hpp"
+#include "cli/spring_setup.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <tuple>
+
+namespace odesim::cli {
+
+template <SceneSetup... S>
+struct SceneList {};
+
+/// Every scene, in --help's order.
+using Scenes = SceneList<CannonSetup, SpringSetup>;
+
+/// The scenes' names joined by `separator`: "cannon|spring", "cannon or spring".
+std::string scene_names(std::string_view separator);
+
+template <class List>
+class SceneChoiceOf;
+
+/// The flags of every scene for a command that takes a scene as its subcommand (the studies), and which
+/// one was given.
+template <SceneSetup... S>
+class SceneChoiceOf<SceneList<S...>> {
+public:
+    /// Gives `parent` a subcommand per scene ("<parent's description> of the <scene>"), each with the
+    /// scene's flags and then what `configure` adds.
+    void add_subcommands(CLI::App& parent, const std::function<void(CLI::App&)>& configure);
+
+    /// The name of the scene whose subcommand was given, or "" for none.
+    std::string_view given() const {
+        std::string_view name;
+        std::size_t i = 0;
+        ((apps_[i++]->parsed() ? (void)(name = S::name) : (void)0), ...);
+        return name;
+    }
+
+    /// run(setup) with the setup of the scene given, or nothing when none was.
+    template <class Run>
+    std::optional<int> visit(Run&& run) const {
+        std::optional<int> code;
+        std::size_t i = 0;
+        ((!code && apps_[i++]->parsed() ? (void)(code = run(S(std::get<typename S::Flags>(flags_))))
+                                        : (void)0),
+         ...);
+        return code;
+    }
+
+private:
+    std::tuple<typename S::Flags...> flags_;
+    std::array<CLI::App*, sizeof...(S)> apps_{};
+};
+
+using SceneChoice = SceneChoiceOf<Scenes>;
+
+} // namespace odesim::cli

@@ -1,0 +1,101 @@
+// What the studies share, and the scene list's subcommands.
+#include "cli/study.hpp"
+
+#include "cli/validators.hpp"
+#include "io/output_file.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace odesim::cli {
+
+std::string scene_names(std::string_view separator) {
+    std::string out;
+    [&]<SceneSetup... S>(SceneList<S...>) {
+        ((out += out.empty() ? std::string(S::name) : fmt::format("{}{}", separator, S::name)), ...);
+    }
+    (Scenes{});
+    return out;
+}
+
+template <SceneSetup... S>
+void SceneChoiceOf<SceneList<S...>>::add_subcommands(CLI::App& parent,
+                                                     const std::function<void(CLI::App&)>& configure) {
+    std::size_t i = 0;
+    auto add = [&]<SceneSetup Setup>(std::type_identity<Setup>) {
+        CLI::App* app = parent.add_subcommand(
+            std::string(Setup::name), fmt::format("{} of the {}", parent.get_description(), Setup::name));
+        add_version_flag(*app);
+        app->fallthrough();
+        add_scene_flags<Setup>(*app, std::get<typename Setup::Flags>(flags_));
+        configure(*app);
+        apps_[i++] = app;
+    };
+    (add(std::type_identity<S>{}), ...);
+}
+template class SceneChoiceOf<Scenes>;
+
+void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
+               const std::function<void(CLI::App&)>& configure) {
+    study.require_subcommand(0, 1); // which scene: checked by the study, with a message naming it
+    opt.scene.add_subcommands(study, [&](CLI::App& app) {
+        if (flags.methods) {
+            app.add_option("--methods", CLI::callback_t{}, "all, or a comma-separated list of methods")
+                ->type_name("TEXT")
+                ->check(method_list(opt.methods))
+                ->default_str("all");
+        }
+        if (flags.dt) {
+            CLI::Option* list = app.add_option("--dt", CLI::callback_t{}, "comma-separated steps (s)")
+                                    ->type_name("TEXT")
+                                    ->check(dt_list(opt.steps));
+            CLI::Option* range =
+                app.add_option("--dt-range", CLI::callback_t{}, "LO:HI:N, N steps log-spaced (s)")
+                    ->type_name("TEXT")
+                    ->check(dt_range(opt.steps));
+            list->excludes(range);
+        }
+        app.add_option("-o,--output", opt.output_path, "CSV path; - is stdout")->capture_default_str();
+        app.add_option("--max-steps", opt.max_steps, "refuse runs longer than this many steps")
+            ->check(integer_at_least(1))
+            ->capture_default_str();
+        if (configure) {
+            configure(app);
+        }
+    });
+}
+
+void check_points(std::size_t n, const char* flag, const RunBounds& bounds) {
+    if (n > bounds.max_points) {
+        throw UsageError(fmt::format("{}: {} points; allowed: at most {} in this bounded run", flag, n,
+                                     bounds.max_points));
+    }
+}
+
+void apply_bounds(StudyOptions& opt, const RunBounds& bounds) {
+    opt.max_steps = std::min(opt.max_steps, bounds.max_steps);
+    check_points(opt.steps.size(), "--dt", bounds);
+}
+
+Runner study_runner(std::shared_ptr<StudyOptions> opt, std::function<int(const RunBounds&)> run) {
+    return {[opt] { return opt->scene.given(); },
+            [opt, run = std::move(run)](const RunBounds& bounds) {
+                apply_bounds(*opt, bounds);
+                return run(bounds);
+            }};
+}
+
+void write_table(const std::vector<Summary>& rows, const std::string& output_path) {
+    OutputFile out(output_path);
+    const std::string text = to_csv_table(rows);
+    out.write(text.data(), text.size());
+    out.commit();
+}
+
+void copy_field(Summary& to, const Summary& from, std::string_view key) {
+    const SummaryValue* v = from.find(key);
+    to.add(std::string(key), v != nullptr ? *v : SummaryValue{});
+}
+
+} // namespace odesim::cli

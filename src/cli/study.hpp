@@ -1,0 +1,70 @@
+// What the studies (sweep, order, timing, stability) share: a subcommand per scene, each with the scene's
+// flags, the method list, the steps, the output; their bounds; and the table they write.
+#pragma once
+
+#include "cli/command.hpp"
+#include "cli/scenes.hpp"
+#include "io/summary.hpp"
+#include "methods/registry.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace odesim::cli {
+
+struct StudyOptions {
+    SceneChoice scene;
+    std::vector<AnyMethod> methods = all_methods();
+    std::vector<double> steps; ///< of --dt or --dt-range; empty: not given (each study has its default)
+    std::string output_path = "-";
+    std::int64_t max_steps = 1'000'000'000;
+
+    /// The steps given, or `fallback` when none were.
+    const std::vector<double>& steps_or(const std::vector<double>& fallback) const {
+        return steps.empty() ? fallback : steps;
+    }
+};
+
+/// What a study declares besides the shared flags.
+struct StudyFlags {
+    bool methods = true; ///< --methods
+    bool dt = true;      ///< --dt and --dt-range (mutually exclusive)
+};
+
+/// Gives the study subcommand `study` a subcommand per scene, carrying the scene's flags, -o,
+/// --max-steps and what `flags` asks for. `configure` may add study-specific flags to each.
+void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
+               const std::function<void(CLI::App&)>& configure = {});
+
+/// Lowers the study's step ceiling to the caller's; refuses more steps than the caller allows.
+void apply_bounds(StudyOptions& opt, const RunBounds& bounds);
+
+/// Refuses a list of more than the caller's points, naming the flag.
+void check_points(std::size_t n, const char* flag, const RunBounds& bounds);
+
+/// Runs `run(setup)` with the setup of the scene subcommand given; without one, a usage error naming the
+/// study.
+template <class Run>
+int with_scene(const StudyOptions& opt, const char* study, Run&& run) {
+    if (const std::optional<int> code = opt.scene.visit(run)) {
+        return *code;
+    }
+    throw UsageError(fmt::format("{}: a scene is required; allowed: odesim {} {} [flags]", study, study,
+                                 scene_names("|")));
+}
+
+/// The study's Runner: the scenario section is the scene given; `run` runs under the bounds applied.
+Runner study_runner(std::shared_ptr<StudyOptions> opt, std::function<int(const RunBounds&)> run);
+
+/// Writes the rows as one CSV table to -o (atomically for a file).
+void write_table(const std::vector<Summary>& rows, const std::string& output_path);
+
+/// Copies `key` of `from` into `to`.
+void copy_field(Summary& to, const Summary& from, std::string_view key);
+
+} // namespace odesim::cli
