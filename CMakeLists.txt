@@ -13,13 +13,13 @@ option(ODESIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBeha
 option(ODESIM_FUZZ "Build the libFuzzer target tests/fuzz (clang only; implies ODESIM_SANITIZE)" OFF)
 option(ODESIM_COVERAGE "Build with gcov instrumentation (scripts/coverage)" OFF)
 # A static PIE starts without the dynamic loader, which was half of a default run's instructions (and
-# fmt is then used header-only: Debian ships no static libfmt). The sanitizers need dynamic linking.
+# fmt's core is then compiled into it: Debian ships no static libfmt). The sanitizers need dynamic linking.
 if(ODESIM_SANITIZE OR ODESIM_FUZZ OR ODESIM_COVERAGE)
   set(odesim_static_default OFF)
 else()
   set(odesim_static_default ON)
 endif()
-option(ODESIM_STATIC "Link the odesim executable as a static PIE (fmt header-only)" ${odesim_static_default})
+option(ODESIM_STATIC "Link the odesim executable as a static PIE (fmt compiled in)" ${odesim_static_default})
 if(ODESIM_STATIC AND (ODESIM_SANITIZE OR ODESIM_FUZZ OR ODESIM_COVERAGE))
   message(FATAL_ERROR "ODESIM_STATIC cannot be combined with ODESIM_SANITIZE, ODESIM_FUZZ or ODESIM_COVERAGE")
 endif()
@@ -58,10 +58,12 @@ add_library(odesim_core STATIC
   src/scenes/cannon.cpp
   src/scenes/spring.cpp
   src/analysis/convergence.cpp
+  src/analysis/stability.cpp
   src/io/output_file.cpp
   src/io/progress.cpp
   src/io/summary.cpp
   src/cli/validators.cpp
+  src/cli/flags.cpp
   src/cli/scene_setup.cpp
   src/cli/cannon_setup.cpp
   src/cli/spring_setup.cpp
@@ -79,8 +81,17 @@ add_library(odesim_core STATIC
   src/cli/app.cpp
 )
 target_include_directories(odesim_core PUBLIC src)
+# Headers nearly every translation unit parses (fmt, Eigen, the standard library's), parsed once into a
+# precompiled header. Not CLI11: its header defines objects that every includer must compile, so a
+# translation unit that does not declare flags must not include it.
+set(ODESIM_HEAVY_HEADERS <fmt/format.h> <Eigen/Core> <Eigen/LU> <functional> <optional> <string>
+                         <variant> <vector>)
+target_precompile_headers(odesim_core PRIVATE ${ODESIM_HEAVY_HEADERS})
 if(ODESIM_STATIC)
-  set(ODESIM_FMT fmt::fmt-header-only)
+  # Debian's libfmt is shared only: the static executable compiles fmt's core once, in its own object.
+  target_sources(odesim_core PRIVATE src/io/fmt_compiled.cpp)
+  target_include_directories(odesim_core SYSTEM PUBLIC $<TARGET_PROPERTY:fmt::fmt,INTERFACE_INCLUDE_DIRECTORIES>)
+  set(ODESIM_FMT "")
 else()
   set(ODESIM_FMT fmt::fmt)
 endif()

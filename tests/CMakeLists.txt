@@ -16,10 +16,12 @@ add_executable(odesim_tests
   methods/convergence_test.cpp
   methods/stability_test.cpp
   scenes/cannon_test.cpp
+  scenes/pendulum_test.cpp
   scenes/spring_test.cpp
 )
 target_include_directories(odesim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(odesim_tests PRIVATE odesim_core odesim_warnings GTest::gtest_main)
+target_precompile_headers(odesim_tests PRIVATE ${ODESIM_HEAVY_HEADERS} <gtest/gtest.h>)
 gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(cli)
 add_subdirectory(corpus)

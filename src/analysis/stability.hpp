@@ -6,7 +6,7 @@
 #include "core/integrate.hpp"
 #include "core/method.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
@@ -23,15 +23,20 @@ constexpr const char* to_string(StabilityKind k) {
                                                : "none";
 }
 
+/// The eigenvalues of a square matrix (compiled once, in stability.cpp: Eigen's solver is heavy).
+std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& m);
+
+/// The largest |eigenvalue| of a 2×2 matrix.
+double spectral_radius(const Eigen::Matrix2d& m);
+
 /// Eigenvalues λ (1/s) of the scene's first-order system y' = J·y + c, y = (x, v), J = [[0, I], [Ax, Av]].
 template <int D>
 std::vector<std::complex<double>> eigenvalues(const Linearisation<D>& lin) {
-    Eigen::Matrix<double, 2 * D, 2 * D> j = Eigen::Matrix<double, 2 * D, 2 * D>::Zero();
-    j.template topRightCorner<D, D>() = Mat<D>::Identity();
-    j.template bottomLeftCorner<D, D>() = lin.dadx;
-    j.template bottomRightCorner<D, D>() = lin.dadv;
-    const auto values = j.eigenvalues();
-    return {values.data(), values.data() + values.size()};
+    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(2 * D, 2 * D);
+    j.topRightCorner(D, D) = Mat<D>::Identity();
+    j.bottomLeftCorner(D, D) = lin.dadx;
+    j.bottomRightCorner(D, D) = lin.dadv;
+    return eigenvalues(j);
 }
 
 /// The characteristic time of a scene (s): 1/max|λ|, or `fallback_s` when every λ is 0.
@@ -58,7 +63,7 @@ double amplification_radius(const Linearisation<D>& lin, double h) {
     } else {
         const double omega2 = -lin.dadx(0, 0);
         const double gamma = -lin.dadv(0, 0);
-        return M::stability_matrix(h, omega2, gamma).eigenvalues().cwiseAbs().maxCoeff();
+        return spectral_radius(M::stability_matrix(h, omega2, gamma));
     }
 }
 

@@ -5,7 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/run_options.hpp"
 #include "cli/study.hpp"
-#include "cli/validators.hpp"
+#include "cli/flags.hpp"
 
 #include <fmt/format.h>
 
@@ -140,19 +140,13 @@ int run_aim(const AimOptions& opt) {
 Runner setup_aim(CLI::App& app) {
     auto opt = std::make_shared<AimOptions>();
     add_scene_flags<CannonSetup>(app, opt->scene);
-    app.get_option("--target")->required();
-    app.add_option("--solve", opt->solve, "what to solve for")
-        ->check(CLI::IsMember({"elevation", "powder"}))
-        ->capture_default_str();
-    app.add_option("--arc", opt->arc, "which solutions of an elevation solve")
-        ->check(CLI::IsMember({"low", "high", "both"}))
-        ->capture_default_str();
-    add_method_option(app, opt->method, "integration method of the simulated flight");
-    app.add_option("--dt", opt->dt_s, "time step (s)")->check(number_in(step_s))->capture_default_str();
-    app.add_option("-o,--output", opt->output_path, "CSV path; - is stdout")->capture_default_str();
-    app.add_option("--max-steps", opt->max_steps, "refuse flights longer than this many steps")
-        ->check(integer_at_least(1))
-        ->capture_default_str();
+    require(app, "--target");
+    add_choice(app, "--solve", opt->solve, "what to solve for", {"elevation", "powder"});
+    add_choice(app, "--arc", opt->arc, "which solutions of an elevation solve", {"low", "high", "both"});
+    add_method(app, opt->method, "integration method of the simulated flight");
+    add_number(app, "--dt", opt->dt_s, "time step (s)", step_s);
+    add_path(app, "-o,--output", opt->output_path, "CSV path; - is stdout");
+    add_whole(app, "--max-steps", opt->max_steps, "refuse flights longer than this many steps", 1);
     return {[] { return CannonSetup::name; },
             [opt](const RunBounds& bounds) {
                 opt->max_steps = std::min(opt->max_steps, bounds.max_steps);

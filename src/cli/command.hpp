@@ -2,14 +2,17 @@
 // declares its flags on its CLI11 subcommand and leaves what to run once the command line is parsed.
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <span>
+#include <string>
 #include <string_view>
+
+namespace CLI {
+class App;
+}
 
 namespace odesim::cli {
 
@@ -41,8 +44,5 @@ std::span<const Command> commands();
 
 /// The version every level of the CLI reports.
 std::string version_text();
-
-/// Adds --version to a (sub)command.
-void add_version_flag(CLI::App& app);
 
 } // namespace odesim::cli

@@ -2,9 +2,8 @@
 #pragma once
 
 #include "cli/errors.hpp"
+#include "cli/flags.hpp"
 #include "methods/registry.hpp"
-
-#include <CLI/CLI.hpp>
 
 #include <cstdint>
 #include <string>
@@ -25,8 +24,5 @@ struct RunOptions {
 /// Adds --method, --dt, -o, --exact, --every, --summary, --quiet and --max-steps to a scene
 /// subcommand, with their validators.
 void add_run_options(CLI::App& app, RunOptions& opt);
-
-/// --method: a method of the registry, stored in `method` (its initial value is the default).
-void add_method_option(CLI::App& app, AnyMethod& method, const std::string& help);
 
 } // namespace odesim::cli

@@ -2,10 +2,9 @@
 // --help, the validation and the parameter columns of summaries and sweeps all come from it.
 #pragma once
 
-#include "cli/validators.hpp"
+#include "cli/flags.hpp"
 #include "io/summary.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <optional>
@@ -35,13 +34,9 @@ void add_scene_flags(CLI::App& app, Flags& flags, std::span<const SceneFlag<Flag
                                  : f.help.empty() ? fmt::format("({})", f.unit)
                                                   : fmt::format("{} ({})", f.help, f.unit);
         if (const auto* number = std::get_if<double Flags::*>(&f.member)) {
-            app.add_option(std::string(f.name), flags.**number, help)
-                ->check(number_in(f.allowed))
-                ->capture_default_str();
+            add_number(app, f.name, flags.**number, help, f.allowed);
         } else {
-            app.add_option(std::string(f.name), CLI::callback_t{}, help)
-                ->type_name("TEXT")
-                ->check(point_xz(flags.*std::get<std::optional<PointXz> Flags::*>(f.member)));
+            add_point(app, f.name, flags.*std::get<std::optional<PointXz> Flags::*>(f.member), help);
         }
     }
 }

@@ -8,7 +8,7 @@
 #include "core/integrate.hpp"
 #include "io/summary.hpp"
 
-#include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include <cstdint>
 #include <optional>

@@ -3,9 +3,8 @@
 #pragma once
 
 #include "cli/cannon_setup.hpp"
+#include "cli/flags.hpp"
 #include "cli/spring_setup.hpp"
-
-#include <CLI/CLI.hpp>
 
 #include <array>
 #include <functional>
@@ -41,7 +40,7 @@ public:
     std::string_view given() const {
         std::string_view name;
         std::size_t i = 0;
-        ((apps_[i++]->parsed() ? (void)(name = S::name) : (void)0), ...);
+        ((cli::given(*apps_[i++]) ? (void)(name = S::name) : (void)0), ...);
         return name;
     }
 
@@ -50,7 +49,7 @@ public:
     std::optional<int> visit(Run&& run) const {
         std::optional<int> code;
         std::size_t i = 0;
-        ((!code && apps_[i++]->parsed() ? (void)(code = run(S(std::get<typename S::Flags>(flags_))))
+        ((!code && cli::given(*apps_[i++]) ? (void)(code = run(S(std::get<typename S::Flags>(flags_))))
                                         : (void)0),
          ...);
         return code;

@@ -4,7 +4,7 @@
 #include "analysis/stability.hpp"
 #include "cli/commands.hpp"
 #include "cli/study.hpp"
-#include "cli/validators.hpp"
+#include "cli/flags.hpp"
 
 #include <fmt/format.h>
 
@@ -95,19 +95,11 @@ Runner setup_stability(CLI::App& app) {
     auto region = std::make_shared<RegionOptions>();
     // the methods list, but no steps: the steps are what the study finds
     add_study(app, *opt, {true, false}, {});
-    app.add_option("--region", CLI::callback_t{}, "print |R(z)| on a grid for this Runge-Kutta method")
-        ->type_name("TEXT")
-        ->check(method_with_stability_function(region->method));
-    app.add_option("--re", CLI::callback_t{}, "real axis of the grid, LO:HI:N")
-        ->type_name("TEXT")
-        ->check(linear_grid(region->re))
-        ->default_str(default_re);
-    app.add_option("--im", CLI::callback_t{}, "imaginary axis of the grid, LO:HI:N")
-        ->type_name("TEXT")
-        ->check(linear_grid(region->im))
-        ->default_str(default_im);
-    app.add_option("-o,--output", region->output_path, "CSV path for --region; - is stdout")
-        ->capture_default_str();
+    add_method_with_stability_function(app, "--region", region->method,
+                                       "print |R(z)| on a grid for this Runge-Kutta method");
+    add_grid(app, "--re", region->re, "real axis of the grid, LO:HI:N", default_re);
+    add_grid(app, "--im", region->im, "imaginary axis of the grid, LO:HI:N", default_im);
+    add_path(app, "-o,--output", region->output_path, "CSV path for --region; - is stdout");
     return study_runner(opt, [opt, region](const RunBounds& bounds) {
         if (region->method) {
             check_points(region->re.size(), "--re", bounds);

@@ -1,7 +1,7 @@
 // What the studies share, and the scene list's subcommands.
 #include "cli/study.hpp"
 
-#include "cli/validators.hpp"
+#include "cli/flags.hpp"
 #include "io/output_file.hpp"
 
 #include <fmt/format.h>
@@ -24,13 +24,11 @@ void SceneChoiceOf<SceneList<S...>>::add_subcommands(CLI::App& parent,
                                                      const std::function<void(CLI::App&)>& configure) {
     std::size_t i = 0;
     auto add = [&]<SceneSetup Setup>(std::type_identity<Setup>) {
-        CLI::App* app = parent.add_subcommand(
-            std::string(Setup::name), fmt::format("{} of the {}", parent.get_description(), Setup::name));
-        add_version_flag(*app);
-        app->fallthrough();
-        add_scene_flags<Setup>(*app, std::get<typename Setup::Flags>(flags_));
-        configure(*app);
-        apps_[i++] = app;
+        CLI::App& app =
+            add_subcommand(parent, Setup::name, fmt::format("{} of the {}", description(parent), Setup::name));
+        add_scene_flags<Setup>(app, std::get<typename Setup::Flags>(flags_));
+        configure(app);
+        apps_[i++] = &app;
     };
     (add(std::type_identity<S>{}), ...);
 }
@@ -38,28 +36,16 @@ template class SceneChoiceOf<Scenes>;
 
 void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
                const std::function<void(CLI::App&)>& configure) {
-    study.require_subcommand(0, 1); // which scene: checked by the study, with a message naming it
+    at_most_one_subcommand(study); // which scene: checked by the study, with a message naming it
     opt.scene.add_subcommands(study, [&](CLI::App& app) {
         if (flags.methods) {
-            app.add_option("--methods", CLI::callback_t{}, "all, or a comma-separated list of methods")
-                ->type_name("TEXT")
-                ->check(method_list(opt.methods))
-                ->default_str("all");
+            add_methods(app, opt.methods);
         }
         if (flags.dt) {
-            CLI::Option* list = app.add_option("--dt", CLI::callback_t{}, "comma-separated steps (s)")
-                                    ->type_name("TEXT")
-                                    ->check(dt_list(opt.steps));
-            CLI::Option* range =
-                app.add_option("--dt-range", CLI::callback_t{}, "LO:HI:N, N steps log-spaced (s)")
-                    ->type_name("TEXT")
-                    ->check(dt_range(opt.steps));
-            list->excludes(range);
+            add_steps(app, opt.steps);
         }
-        app.add_option("-o,--output", opt.output_path, "CSV path; - is stdout")->capture_default_str();
-        app.add_option("--max-steps", opt.max_steps, "refuse runs longer than this many steps")
-            ->check(integer_at_least(1))
-            ->capture_default_str();
+        add_path(app, "-o,--output", opt.output_path, "CSV path; - is stdout");
+        add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
         if (configure) {
             configure(app);
         }

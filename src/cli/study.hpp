@@ -7,7 +7,6 @@
 #include "io/summary.hpp"
 #include "methods/registry.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <cstdint>

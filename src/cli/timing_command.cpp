@@ -3,7 +3,7 @@
 #include "analysis/timing.hpp"
 #include "cli/commands.hpp"
 #include "cli/study.hpp"
-#include "cli/validators.hpp"
+#include "cli/flags.hpp"
 #include "core/observers.hpp"
 
 #include <algorithm>
@@ -89,13 +89,9 @@ Runner setup_timing(CLI::App& study) {
     auto opt = std::make_shared<StudyOptions>();
     auto timing = std::make_shared<TimingOptions>();
     add_study(study, *opt, {}, [timing](CLI::App& app) {
-        app.add_option("--steps", timing->steps, "steps per timed run")
-            ->check(integer_at_least(1, 100'000'000))
-            ->capture_default_str();
-        app.add_option("--min-time-ms", timing->min_time_ms,
-                       "measure each (method, dt) for at least this long")
-            ->check(number_in(between(0.0, 60'000.0, true)))
-            ->capture_default_str();
+        add_whole(app, "--steps", timing->steps, "steps per timed run", 1, 100'000'000);
+        add_number(app, "--min-time-ms", timing->min_time_ms, "measure each (method, dt) for at least this long",
+                   between(0.0, 60'000.0, true));
     });
     return study_runner(opt, [opt, timing](const RunBounds& bounds) {
         timing->min_time_ms = std::min(timing->min_time_ms, bounds.max_min_time_ms);

@@ -1,4 +1,4 @@
-// Flag validators: each finds the problem with a flag's text, and says what is allowed.
+// Flag checks: each finds the problem with a flag's text, and says what is allowed.
 #include "cli/validators.hpp"
 
 #include "io/summary.hpp"
@@ -29,14 +29,12 @@ std::string shown(std::string_view text) {
 /// A validator from a function that returns the text's problem ("" when there is none): the message is
 /// "'TEXT' <problem>; allowed: <allowed>", which CLI11 prefixes with the flag's name. The typed flags'
 /// problem functions store the value they parsed when there is no problem.
-CLI::Validator checked(std::function<std::string(std::string_view)> problem, std::string allowed,
-                       std::string description) {
-    return CLI::Validator(
-        [problem = std::move(problem), allowed = std::move(allowed)](std::string& text) -> std::string {
-            const std::string p = problem(text);
-            return p.empty() ? p : fmt::format("{} {}; allowed: {}", shown(text), p, allowed);
-        },
-        std::move(description));
+Check checked(std::function<std::string(std::string_view)> problem, std::string allowed, std::string description) {
+    return Check{[problem = std::move(problem), allowed = std::move(allowed)](std::string& text) -> std::string {
+                     const std::string p = problem(text);
+                     return p.empty() ? p : fmt::format("{} {}; allowed: {}", shown(text), p, allowed);
+                 },
+                 std::move(description)};
 }
 
 /// Splits on `sep`, keeping empty fields (so "a,,b" and "a," are visibly malformed).
@@ -131,7 +129,7 @@ std::optional<double> parse_finite(std::string_view text) {
     return value;
 }
 
-CLI::Validator number_in(Interval allowed) {
+Check number_in(Interval allowed) {
     return checked(
         [allowed](std::string_view text) -> std::string {
             const std::optional<double> v = parse_finite(text);
@@ -145,7 +143,7 @@ CLI::Validator number_in(Interval allowed) {
         describe(allowed), describe(allowed));
 }
 
-CLI::Validator integer_at_least(long long min, long long max) {
+Check integer_at_least(long long min, long long max) {
     const std::string allowed = max == std::numeric_limits<long long>::max()
                                     ? fmt::format("a whole number >= {}", min)
                                     : fmt::format("a whole number in [{}, {}]", min, max);
@@ -161,7 +159,7 @@ CLI::Validator integer_at_least(long long min, long long max) {
         allowed, allowed);
 }
 
-CLI::Validator method_name(AnyMethod& into) {
+Check method_name(AnyMethod& into) {
     return checked(
         [&into](std::string_view text) -> std::string {
             const std::optional<AnyMethod> m = method_by_name(text);
@@ -174,7 +172,7 @@ CLI::Validator method_name(AnyMethod& into) {
         method_names(), "one of: " + method_names());
 }
 
-CLI::Validator method_with_stability_function(std::optional<AnyMethod>& into) {
+Check method_with_stability_function(std::optional<AnyMethod>& into) {
     return checked(
         [&into](std::string_view text) -> std::string {
             const std::optional<AnyMethod> m = method_by_name(text);
@@ -203,7 +201,7 @@ std::optional<PointXz> parse_point_xz(std::string_view text) {
     return PointXz{*x, *z};
 }
 
-CLI::Validator point_xz(std::optional<PointXz>& into) {
+Check point_xz(std::optional<PointXz>& into) {
     return checked(
         [&into](std::string_view text) -> std::string {
             into = parse_point_xz(text);
@@ -212,7 +210,7 @@ CLI::Validator point_xz(std::optional<PointXz>& into) {
         fmt::format("X,Z as two numbers in [-{0}, {0}] metres, e.g. 120,-35", max_point_m), "X,Z (m)");
 }
 
-CLI::Validator method_list(std::vector<AnyMethod>& into) {
+Check method_list(std::vector<AnyMethod>& into) {
     return checked(
         [&into](std::string_view text) -> std::string {
             if (text == "all") {
@@ -237,7 +235,7 @@ CLI::Validator method_list(std::vector<AnyMethod>& into) {
         "all, or distinct names from: " + method_names(), "all|NAME,NAME,...");
 }
 
-CLI::Validator dt_list(std::vector<double>& into) {
+Check dt_list(std::vector<double>& into) {
     return checked(
         [&into](std::string_view text) -> std::string {
             std::vector<double> steps;
@@ -260,7 +258,7 @@ CLI::Validator dt_list(std::vector<double>& into) {
         fmt::format("steps in (0, {}] s in increasing order, e.g. 0.01,0.05,0.1", max_step_s), "DT,DT,...");
 }
 
-CLI::Validator dt_range(std::vector<double>& into) {
+Check dt_range(std::vector<double>& into) {
     return checked(
         [&into](std::string_view text) -> std::string {
             Grid g;
@@ -303,7 +301,7 @@ std::string linear_grid_problem(std::string_view text, std::vector<double>& into
 }
 } // namespace
 
-CLI::Validator linear_grid(std::vector<double>& into) {
+Check linear_grid(std::vector<double>& into) {
     return checked([&into](std::string_view text) { return linear_grid_problem(text, into); },
                    fmt::format("LO:HI:N, N in [2, {}] values from LO to HI, e.g. -5:1:121", max_linear_grid),
                    "LO:HI:N");
@@ -316,7 +314,7 @@ std::vector<double> linear_grid_values(std::string_view text) {
     return values;
 }
 
-CLI::Validator summary_path() {
+Check summary_path() {
     return checked(
         [](std::string_view text) -> std::string {
             return is_summary_path(text) ? "" : "has no known format";

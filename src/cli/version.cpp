@@ -7,8 +7,4 @@ std::string version_text() {
     return "odesim " ODESIM_VERSION;
 }
 
-void add_version_flag(CLI::App& app) {
-    app.set_version_flag("--version", version_text());
-}
-
 } // namespace odesim::cli

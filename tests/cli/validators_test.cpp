@@ -6,8 +6,8 @@
 namespace odesim::cli {
 namespace {
 
-std::string check(const CLI::Validator& v, std::string text) {
-    return v(text);
+std::string check(const Check& v, std::string text) {
+    return v(std::move(text));
 }
 
 // One-sided intervals (every flag now has both bounds, but Interval and describe() take either alone).
@@ -25,7 +25,7 @@ TEST(ParseFinite, AcceptsPlainNumbersOnly) {
 }
 
 TEST(NumberIn, ChecksTheIntervalAndItsOpenEnds) {
-    const CLI::Validator elevation = number_in({0.0, 90.0, true, false});
+    const Check elevation = number_in({0.0, 90.0, true, false});
     EXPECT_EQ(check(elevation, "90"), "");
     EXPECT_EQ(check(elevation, "1e-9"), "");
     EXPECT_NE(check(elevation, "0"), "");
@@ -42,7 +42,7 @@ TEST(NumberIn, MessageQuotesTheValueAndWhatIsAllowed) {
 }
 
 TEST(IntegerAtLeast, WholeNumbersOnly) {
-    const CLI::Validator every = integer_at_least(1);
+    const Check every = integer_at_least(1);
     EXPECT_EQ(check(every, "1"), "");
     EXPECT_EQ(check(every, "1000"), "");
     for (const char* bad : {"0", "-1", "1.5", "1e3", "", "ten", "99999999999999999999999"}) {
