@@ -1,4 +1,4 @@
-// Eigenvalues for the stability analysis, compiled once.
+// The stability analysis' eigenvalues and searches, compiled once.
 #include "analysis/stability.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -18,6 +18,48 @@ double spectral_radius(const Eigen::Matrix2d& m) {
         r = std::max(r, std::abs(l));
     }
     return r;
+}
+
+StabilityTheory largest_stable_step(const std::function<double(double)>& radius, double tau_s) {
+    constexpr double tol = 1e-10;
+    auto stable = [&](double h) { return radius(h) <= 1.0 + tol; };
+    double lo = 1e-6 * tau_s;
+    if (!stable(lo)) {
+        return {StabilityKind::none, 0.0};
+    }
+    double hi = lo;
+    while (stable(hi)) {
+        lo = hi;
+        hi *= 1.1;
+        if (hi > 1e8 * tau_s) {
+            return {StabilityKind::unconditional, 0.0};
+        }
+    }
+    while (hi - lo > 1e-13 * hi) {
+        const double mid = 0.5 * (lo + hi);
+        (stable(mid) ? lo : hi) = mid;
+    }
+    return {StabilityKind::finite, lo};
+}
+
+StabilityMeasurement largest_bounded_step(const std::function<bool(double)>& bounded, double tau_s) {
+    double lo = 1e-3 * tau_s;
+    if (!bounded(lo)) {
+        return {lo, false};
+    }
+    double hi = lo;
+    while (bounded(hi)) {
+        lo = hi;
+        hi *= 2.0;
+        if (hi > 1e4 * tau_s) {
+            return {lo, true};
+        }
+    }
+    while (hi - lo > 1e-3 * lo) {
+        const double mid = 0.5 * (lo + hi);
+        (bounded(mid) ? lo : hi) = mid;
+    }
+    return {lo, false};
 }
 
 } // namespace odesim

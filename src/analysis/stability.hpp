@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <vector>
 
 namespace odesim {
@@ -72,13 +73,17 @@ struct StabilityTheory {
     double dt_max_s = 0.0; ///< when finite
 };
 
-/// The largest dt with spectral radius ≤ 1 (+1e-10 for round-off on marginal eigenvalues: λ = 0, or
-/// a symplectic method's unit circle). `none` when a nonzero eigenvalue on the imaginary axis grows at
-/// every small step (|R(iy)|² - 1 > 0 as y → 0, judged where its leading term dominates, y = 0.05);
-/// `unconditional` when no step up to 10⁸·τ is unstable. τ is the characteristic time.
+/// The largest dt with spectral radius(dt) ≤ 1 (+1e-10 for round-off on marginal eigenvalues: λ = 0, or
+/// a symplectic method's unit circle), from 10⁻⁶·τ up by factors of 1.1, then by bisection to 10⁻¹³;
+/// `none` when even 10⁻⁶·τ is unstable; `unconditional` when no step up to 10⁸·τ is. (Compiled once,
+/// in stability.cpp.)
+StabilityTheory largest_stable_step(const std::function<double(double)>& radius, double tau_s);
+
+/// The largest dt with spectral radius ≤ 1, as largest_stable_step finds it. `none` when a nonzero
+/// eigenvalue on the imaginary axis grows at every small step (|R(iy)|² - 1 > 0 as y → 0, judged where
+/// its leading term dominates, y = 0.05). τ is the characteristic time.
 template <Method M, int D>
 StabilityTheory theory_limit(const Linearisation<D>& lin, double tau_s) {
-    constexpr double tol = 1e-10;
     if constexpr (HasStabilityFunction<M>) {
         for (std::complex<double> l : eigenvalues(lin)) {
             if (std::abs(l) > 0.0 && std::abs(l.real()) <= 1e-12 * std::abs(l)) {
@@ -89,24 +94,7 @@ StabilityTheory theory_limit(const Linearisation<D>& lin, double tau_s) {
             }
         }
     }
-    auto stable = [&](double h) { return amplification_radius<M>(lin, h) <= 1.0 + tol; };
-    double lo = 1e-6 * tau_s;
-    if (!stable(lo)) {
-        return {StabilityKind::none, 0.0};
-    }
-    double hi = lo;
-    while (stable(hi)) {
-        lo = hi;
-        hi *= 1.1;
-        if (hi > 1e8 * tau_s) {
-            return {StabilityKind::unconditional, 0.0};
-        }
-    }
-    while (hi - lo > 1e-13 * hi) {
-        const double mid = 0.5 * (lo + hi);
-        (stable(mid) ? lo : hi) = mid;
-    }
-    return {StabilityKind::finite, lo};
+    return largest_stable_step([&](double h) { return amplification_radius<M>(lin, h); }, tau_s);
 }
 
 /// Is a run bounded: the largest error against the closed form stays within `factor` times the largest
@@ -117,7 +105,8 @@ struct BoundedRun {
     double factor;
     double max_error_m = 0.0;
     double max_exact_m = 0.0;
-    void operator()(std::int64_t /*n*/, double t_s, const typename S::StateType& s) {
+    /// Out of line: the closed form is most of a step's code, and one copy serves every method's loop.
+    [[gnu::noinline]] void operator()(std::int64_t /*n*/, double t_s, const typename S::StateType& s) {
         const typename S::StateType e = scene.exact(t_s);
         max_error_m = std::max(max_error_m, (s.x - e.x).norm());
         max_exact_m = std::max(max_exact_m, e.x.norm());
@@ -137,36 +126,24 @@ struct StabilityMeasurement {
     bool capped = false; ///< bounded at every step tried, up to dt_max_s
 };
 
-/// The largest dt whose run of `horizon_steps` steps stays bounded: steps double from 10⁻³·τ until a run
-/// is not bounded (or 10⁴·τ is reached: capped), then bisection to 0.1 %; the result is the largest
-/// bounded step found, so it lies at most 0.1 % below the boundary.
+/// The largest dt for which bounded(dt) holds: steps double from 10⁻³·τ until a run is not bounded (or
+/// 10⁴·τ is reached: capped), then bisection to 0.1 %; the result is the largest bounded step found, so
+/// it lies at most 0.1 % below the boundary. (Compiled once, in stability.cpp.)
+StabilityMeasurement largest_bounded_step(const std::function<bool(double)>& bounded, double tau_s);
+
+/// The largest dt whose run of `horizon_steps` steps stays bounded, as largest_bounded_step finds it.
 template <Method M, AffineScene S>
 StabilityMeasurement measured_limit(const S& scene, double tau_s, const StabilityCriterion& c) {
-    auto bounded = [&](double h) {
-        Horizon horizon;
-        horizon.t_end_s = static_cast<double>(c.horizon_steps) * h;
-        horizon.max_steps = c.horizon_steps;
-        BoundedRun<S> check{scene, c.error_factor};
-        const Outcome out = integrate<M>(scene, h, horizon, NoEvent{}, check);
-        return out.status != Status::diverged && check.bounded();
-    };
-    double lo = 1e-3 * tau_s;
-    if (!bounded(lo)) {
-        return {lo, false};
-    }
-    double hi = lo;
-    while (bounded(hi)) {
-        lo = hi;
-        hi *= 2.0;
-        if (hi > 1e4 * tau_s) {
-            return {lo, true};
-        }
-    }
-    while (hi - lo > 1e-3 * lo) {
-        const double mid = 0.5 * (lo + hi);
-        (bounded(mid) ? lo : hi) = mid;
-    }
-    return {lo, false};
+    return largest_bounded_step(
+        [&](double h) {
+            Horizon horizon;
+            horizon.t_end_s = static_cast<double>(c.horizon_steps) * h;
+            horizon.max_steps = c.horizon_steps;
+            BoundedRun<S> check{scene, c.error_factor};
+            const Outcome out = integrate<M>(scene, h, horizon, NoEvent{}, check);
+            return out.status != Status::diverged && check.bounded();
+        },
+        tau_s);
 }
 
 } // namespace odesim

@@ -38,7 +38,12 @@ struct Solution {
     std::optional<double> exact_powder_kg;
 };
 
-template <Method M>
+/// Where the simulated flight of `method` at dt_s lands (its loop is the only part of the solve that
+/// depends on the method).
+Landing landing(const AnyMethod& method, const CannonParams& p, double dt_s, std::int64_t max_steps) {
+    return std::visit([&]<Method M>(M) { return simulated_landing<M>(p, dt_s, max_steps); }, method);
+}
+
 int run_aim(const AimOptions& opt) {
     const PointXz target = *opt.scene.target; // a required flag
     const double target_m = std::hypot(target[0], target[1]);
@@ -52,7 +57,7 @@ int run_aim(const AimOptions& opt) {
         return p;
     };
     const RangeOf simulated = [&](double v) {
-        const Landing l = simulated_landing<M>(with(v), opt.dt_s, opt.max_steps);
+        const Landing l = landing(opt.method, with(v), opt.dt_s, opt.max_steps);
         return l.landed ? l.range_m() : 0.0;
     };
     const RangeOf exact = [&](double v) { return exact_landing(with(v)).range_m(); };
@@ -117,7 +122,7 @@ int run_aim(const AimOptions& opt) {
         CannonParams p = base;
         p.elevation_deg = s.elevation_deg;
         p.powder_kg = s.powder_kg;
-        const Landing l = simulated_landing<M>(p, opt.dt_s, opt.max_steps);
+        const Landing l = landing(opt.method, p, opt.dt_s, opt.max_steps);
         Summary row;
         row.add("arc", s.arc);
         row.add("azimuth_deg", base.azimuth_deg);
@@ -152,7 +157,7 @@ Runner setup_aim(CLI::App& app) {
                 opt->max_steps = std::min(opt->max_steps, bounds.max_steps);
                 const CannonSetup setup(opt->scene);
                 check_steps(setup, {opt->dt_s}, opt->max_steps);
-                return std::visit([&]<Method M>(M) { return run_aim<M>(*opt); }, opt->method);
+                return run_aim(*opt);
             }};
 }
 

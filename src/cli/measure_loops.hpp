@@ -9,13 +9,27 @@
 
 namespace odesim::cli {
 
+/// The observers of a measured run, called out of line: one copy per scene instead of one inlined into
+/// each method's loop (the comparison's closed form and the CSV's formatting are most of a loop's code,
+/// and a call per step is nothing beside them).
+template <Scene S>
+struct Observed {
+    Tee<Comparison<S>, RunOutput<S>> observers;
+    [[gnu::noinline]] void operator()(std::int64_t n, double t_s, const typename S::StateType& s) {
+        observers(n, t_s, s);
+    }
+    [[gnu::noinline]] void finish(std::int64_t n, double t_s, const typename S::StateType& s) {
+        observers.finish(n, t_s, s);
+    }
+};
+
 template <class Setup>
 Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
                  Comparison<typename Setup::SceneType>& comparison,
                  RunOutput<typename Setup::SceneType>& output, double timing_s) {
     using S = typename Setup::SceneType;
     const Horizon horizon = setup.horizon(max_steps);
-    Tee<Comparison<S>, RunOutput<S>> observers{comparison, output};
+    Observed<S> observers{{comparison, output}};
     Measured m;
     m.outcome = std::visit(
         [&]<Method M>(M) { return integrate<M>(setup.scene, dt_s, horizon, setup.event(), observers); },

@@ -22,62 +22,65 @@ struct TimingOptions {
     double min_time_ms = 20.0; ///< per (method, dt)
 };
 
+/// The row of one (method, dt): `once` runs the integration once and says how it ended.
+Summary timing_row(std::string_view scene, const MethodInfo& method, double dt,
+                   const std::function<Outcome()>& once, double min_time_s) {
+    for (int i = 0; i < 3; ++i) {
+        once(); // warm-up
+    }
+    using clock = std::chrono::steady_clock;
+    std::vector<double> us;
+    double total_s = 0.0;
+    Outcome out;
+    while (total_s < min_time_s || us.size() < 10) {
+        const auto start = clock::now();
+        out = once();
+        // whole nanoseconds to microseconds: 2155 ns prints as 2.155, not 2.1550000000000002
+        const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - start);
+        total_s += static_cast<double>(ns.count()) * 1e-9;
+        us.push_back(static_cast<double>(ns.count()) / 1e3);
+    }
+    std::sort(us.begin(), us.end());
+    const double median_us = us[us.size() / 2];
+    Summary row;
+    row.add("scene", std::string(scene));
+    row.add("method", std::string(method.name));
+    row.add("dt_s", dt);
+    row.add("steps", out.steps);
+    row.add("rhs_evals_per_step", std::int64_t{method.stages});
+    row.add("repeats", static_cast<std::int64_t>(us.size()));
+    row.add("min_us", us.front());
+    row.add("median_us", median_us);
+    row.add("max_us", us.back());
+    row.add("ns_per_step", out.steps > 0 ? median_us * 1e3 / static_cast<double>(out.steps) : 0.0);
+    row.add("status", out.status == Status::diverged ? "diverged" : "completed");
+    return row;
+}
+
 template <SceneSetup Setup>
 int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps, double min_time_s) {
     using S = typename Setup::SceneType;
     const std::vector<double>& steps = opt.steps_or(seed_steps);
     std::vector<Summary> rows;
     for (const AnyMethod& method : opt.methods) {
-        std::visit(
-            [&]<Method M>(M) {
-                for (double dt : steps) {
-                    // Exactly n_steps steps, through the ground for a flight; only a non-finite state stops
-                    // it.
-                    Horizon horizon;
-                    horizon.t_end_s = static_cast<double>(n_steps) * dt;
-                    horizon.max_steps = n_steps;
-                    horizon.divergence_limit = std::numeric_limits<double>::infinity();
-                    auto once = [&] {
+        for (double dt : steps) {
+            // Exactly n_steps steps, through the ground for a flight; only a non-finite state stops it.
+            Horizon horizon;
+            horizon.t_end_s = static_cast<double>(n_steps) * dt;
+            horizon.max_steps = n_steps;
+            horizon.divergence_limit = std::numeric_limits<double>::infinity();
+            const std::function<Outcome()> once = std::visit(
+                [&]<Method M>(M) -> std::function<Outcome()> {
+                    return [&] {
                         FinalState<typename S::StateType> last;
                         const Outcome out = integrate<M>(setup.scene, dt, horizon, NoEvent{}, last);
                         timing_sink = last.state.x(0);
                         return out;
                     };
-                    for (int i = 0; i < 3; ++i) {
-                        once(); // warm-up
-                    }
-                    using clock = std::chrono::steady_clock;
-                    std::vector<double> us;
-                    double total_s = 0.0;
-                    Outcome out;
-                    while (total_s < min_time_s || us.size() < 10) {
-                        const auto start = clock::now();
-                        out = once();
-                        // whole nanoseconds to microseconds: 2155 ns prints as 2.155, not 2.1550000000000002
-                        const auto ns =
-                            std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - start);
-                        total_s += static_cast<double>(ns.count()) * 1e-9;
-                        us.push_back(static_cast<double>(ns.count()) / 1e3);
-                    }
-                    std::sort(us.begin(), us.end());
-                    const double median_us = us[us.size() / 2];
-                    Summary row;
-                    row.add("scene", std::string(Setup::name));
-                    row.add("method", std::string(M::name));
-                    row.add("dt_s", dt);
-                    row.add("steps", out.steps);
-                    row.add("rhs_evals_per_step", std::int64_t{M::stages});
-                    row.add("repeats", static_cast<std::int64_t>(us.size()));
-                    row.add("min_us", us.front());
-                    row.add("median_us", median_us);
-                    row.add("max_us", us.back());
-                    row.add("ns_per_step",
-                            out.steps > 0 ? median_us * 1e3 / static_cast<double>(out.steps) : 0.0);
-                    row.add("status", out.status == Status::diverged ? "diverged" : "completed");
-                    rows.push_back(std::move(row));
-                }
-            },
-            method);
+                },
+                method);
+            rows.push_back(timing_row(Setup::name, info(method), dt, once, min_time_s));
+        }
     }
     write_table(rows, opt.output_path);
     return exit_ok;
