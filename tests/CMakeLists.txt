@@ -6,7 +6,10 @@ add_executable(odesim_tests
   analysis/convergence_test.cpp
   analysis/fire_control_test.cpp
   analysis/stability_test.cpp
+  analysis/timing_test.cpp
   cli/app_test.cpp
+  cli/commands_test.cpp
+  cli/scene_flags_test.cpp
   cli/validators_test.cpp
   core/ground_impact_test.cpp
   core/integrate_test.cpp

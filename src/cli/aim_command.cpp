@@ -2,10 +2,10 @@
 // of the chosen method and step, with the closed form's answer beside it.
 #include "analysis/fire_control.hpp"
 #include "cli/cannon_setup.hpp"
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
+#include "cli/flags.hpp"
 #include "cli/run_options.hpp"
 #include "cli/study.hpp"
-#include "cli/flags.hpp"
 
 #include <fmt/format.h>
 

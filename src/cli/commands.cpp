@@ -1,13 +1,20 @@
 // The one table of subcommands: a run subcommand per scene of the scene list, then one row per command.
 #include "cli/command.hpp"
 
-#include "cli/commands.hpp"
 #include "cli/run_command.hpp"
 #include "cli/scenes.hpp"
 
 #include <array>
 
 namespace odesim::cli {
+
+// Each defined in its own file, cli/<name>_command.cpp.
+Runner setup_sweep(CLI::App& app);
+Runner setup_order(CLI::App& app);
+Runner setup_timing(CLI::App& app);
+Runner setup_stability(CLI::App& app);
+Runner setup_aim(CLI::App& app);
+Runner setup_methods(CLI::App& app);
 
 namespace {
 template <SceneSetup... S>

@@ -38,13 +38,18 @@ void add_version_flag(CLI::App& app) {
     app.set_version_flag("--version", version_text());
 }
 
-void add_number(CLI::App& app, std::string_view name, double& into, const std::string& help, Interval allowed) {
-    app.add_option(std::string(name), into, help)->check(validator(number_in(allowed)))->capture_default_str();
+void add_number(CLI::App& app, std::string_view name, double& into, const std::string& help,
+                Interval allowed) {
+    app.add_option(std::string(name), into, help)
+        ->check(validator(number_in(allowed)))
+        ->capture_default_str();
 }
 
 void add_whole(CLI::App& app, std::string_view name, std::int64_t& into, const std::string& help,
                long long min, long long max) {
-    app.add_option(std::string(name), into, help)->check(validator(integer_at_least(min, max)))->capture_default_str();
+    app.add_option(std::string(name), into, help)
+        ->check(validator(integer_at_least(min, max)))
+        ->capture_default_str();
 }
 
 void add_path(CLI::App& app, std::string_view names, std::string& into, const std::string& help) {

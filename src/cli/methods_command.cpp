@@ -1,5 +1,5 @@
 // `odesim methods`: the registry as CSV.
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
 #include "cli/errors.hpp"
 #include "methods/registry.hpp"
 

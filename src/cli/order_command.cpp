@@ -2,7 +2,7 @@
 // steps, next to its declared order.
 #include "analysis/convergence.hpp"
 #include "analysis/stability.hpp"
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
 #include "cli/measure.hpp"
 #include "cli/study.hpp"
 

@@ -50,7 +50,7 @@ public:
         std::optional<int> code;
         std::size_t i = 0;
         ((!code && cli::given(*apps_[i++]) ? (void)(code = run(S(std::get<typename S::Flags>(flags_))))
-                                        : (void)0),
+                                           : (void)0),
          ...);
         return code;
     }

@@ -2,9 +2,9 @@
 // function on the scene's eigenvalues) and measured (bisection on bounded runs), side by side;
 // `odesim stability --region METHOD`: |R(z)| on a grid of the complex plane.
 #include "analysis/stability.hpp"
-#include "cli/commands.hpp"
-#include "cli/study.hpp"
+#include "cli/command.hpp"
 #include "cli/flags.hpp"
+#include "cli/study.hpp"
 
 #include <fmt/format.h>
 

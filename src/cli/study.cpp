@@ -24,8 +24,8 @@ void SceneChoiceOf<SceneList<S...>>::add_subcommands(CLI::App& parent,
                                                      const std::function<void(CLI::App&)>& configure) {
     std::size_t i = 0;
     auto add = [&]<SceneSetup Setup>(std::type_identity<Setup>) {
-        CLI::App& app =
-            add_subcommand(parent, Setup::name, fmt::format("{} of the {}", description(parent), Setup::name));
+        CLI::App& app = add_subcommand(parent, Setup::name,
+                                       fmt::format("{} of the {}", description(parent), Setup::name));
         add_scene_flags<Setup>(app, std::get<typename Setup::Flags>(flags_));
         configure(app);
         apps_[i++] = &app;

@@ -1,6 +1,6 @@
 // `odesim sweep cannon|spring`: one tidy row per (method, dt): error, cost and the scene's parameters,
 // the data of a work-precision diagram.
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
 #include "cli/measure.hpp"
 #include "cli/study.hpp"
 

@@ -1,9 +1,9 @@
 // `odesim timing cannon|spring`: the seed report's efficiency protocol — the time N steps take, for every
 // method and step — with the spread over repeats.
 #include "analysis/timing.hpp"
-#include "cli/commands.hpp"
-#include "cli/study.hpp"
+#include "cli/command.hpp"
 #include "cli/flags.hpp"
+#include "cli/study.hpp"
 #include "core/observers.hpp"
 
 #include <algorithm>
@@ -93,8 +93,8 @@ Runner setup_timing(CLI::App& study) {
     auto timing = std::make_shared<TimingOptions>();
     add_study(study, *opt, {}, [timing](CLI::App& app) {
         add_whole(app, "--steps", timing->steps, "steps per timed run", 1, 100'000'000);
-        add_number(app, "--min-time-ms", timing->min_time_ms, "measure each (method, dt) for at least this long",
-                   between(0.0, 60'000.0, true));
+        add_number(app, "--min-time-ms", timing->min_time_ms,
+                   "measure each (method, dt) for at least this long", between(0.0, 60'000.0, true));
     });
     return study_runner(opt, [opt, timing](const RunBounds& bounds) {
         timing->min_time_ms = std::min(timing->min_time_ms, bounds.max_min_time_ms);

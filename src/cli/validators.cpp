@@ -29,12 +29,14 @@ std::string shown(std::string_view text) {
 /// A validator from a function that returns the text's problem ("" when there is none): the message is
 /// "'TEXT' <problem>; allowed: <allowed>", which CLI11 prefixes with the flag's name. The typed flags'
 /// problem functions store the value they parsed when there is no problem.
-Check checked(std::function<std::string(std::string_view)> problem, std::string allowed, std::string description) {
-    return Check{[problem = std::move(problem), allowed = std::move(allowed)](std::string& text) -> std::string {
-                     const std::string p = problem(text);
-                     return p.empty() ? p : fmt::format("{} {}; allowed: {}", shown(text), p, allowed);
-                 },
-                 std::move(description)};
+Check checked(std::function<std::string(std::string_view)> problem, std::string allowed,
+              std::string description) {
+    return Check{
+        [problem = std::move(problem), allowed = std::move(allowed)](std::string& text) -> std::string {
+            const std::string p = problem(text);
+            return p.empty() ? p : fmt::format("{} {}; allowed: {}", shown(text), p, allowed);
+        },
+        std::move(description)};
 }
 
 /// Splits on `sep`, keeping empty fields (so "a,,b" and "a," are visibly malformed).

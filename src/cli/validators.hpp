@@ -6,8 +6,8 @@
 #include "cli/flags.hpp"
 #include "methods/registry.hpp"
 
-#include <functional>
 #include <array>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>

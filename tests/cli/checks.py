@@ -592,6 +592,66 @@ def cannon_hit_radius(path):
 # ---------------------------------------------------------------------------------------------------------
 
 
+# ---------------------------------------------------------------------------------------------------------
+# The README's flag tables against --help
+
+
+_SUPERSCRIPT = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
+
+
+def _readme_number(text):
+    """A number as the README writes it: 10⁻⁶, −360, 0.002, 10⁹."""
+    text = text.strip().replace("−", "-")
+    if text.lstrip("-").startswith("10") and any(c in text for c in "⁰¹²³⁴⁵⁶⁷⁸⁹"):
+        sign = -1.0 if text.startswith("-") else 1.0
+        return sign * 10.0 ** int(text.lstrip("-")[2:].translate(_SUPERSCRIPT))
+    return float(text)
+
+
+@cli_check
+def readme_flags(readme, section, help_path):
+    """The README's table under `### SECTION` lists exactly the scene flags of `odesim SCENE --help`
+    (those not in the run flags' table), each with --help's default and interval."""
+    import re
+    text = open(readme, encoding="utf-8").read()
+
+    def table(heading):
+        start = text.index(f"\n### {heading}\n")
+        rows = []
+        for line in text[start:].split("\n")[2:]:
+            if line.startswith("### ") or line.startswith("## "):
+                break
+            m = re.match(r"\| `(-[^` ]+)[^`]*` \|", line)
+            if m and not line.startswith("| flag"):
+                rows.append((m.group(1).split(",")[0], [c.strip() for c in line.strip("|").split("|")]))
+        return rows
+
+    run_flags = {f.lstrip("-").split()[0] for f, _ in table("Flags of both scenes")}
+    rows = dict(table(section))
+    check(rows, f"no flag table under ### {section}")
+    helps = {}
+    for line in open(help_path, encoding="utf-8"):
+        m = re.match(r"\s+(?:-\w,)?(--[a-z0-9-]+)( \S.*)?$", line.rstrip())
+        if m:
+            helps[m.group(1)] = (m.group(2) or "").strip()
+    scene_flags = {f for f in helps if f.lstrip("-") not in run_flags | {"help", "version", "o", "output"}}
+    check(set(rows) == scene_flags,
+          f"README ### {section} lists {sorted(rows)}; --help has {sorted(scene_flags)}")
+    for flag, cells in rows.items():
+        shown = helps[flag]
+        m = re.match(r"FLOAT:a finite number in ([\[(])(\S+), (\S+)\]=(\S+)", shown)
+        if not m:
+            continue  # a point or text flag: no interval to compare
+        default = cells[2]
+        check(float(default) == float(m.group(4)), f"{flag}: README default {default}, --help {m.group(4)}")
+        interval = re.search(r"in ([\[(])([^,\]]+), ([^\]]+)\]", cells[3])
+        check(interval, f"{flag}: the README gives no interval in '{cells[3]}'")
+        check(interval.group(1) == m.group(1), f"{flag}: README interval opens with {interval.group(1)}")
+        for readme_end, help_end in ((interval.group(2), m.group(2)), (interval.group(3), m.group(3))):
+            check(math.isclose(_readme_number(readme_end), float(help_end), rel_tol=1e-12),
+                  f"{flag}: README bound {readme_end}, --help {help_end}")
+
+
 def main(argv):
     if not argv or argv[0] not in CHECKS:
         print(f"usage: checks.py CHECK ARGS...; CHECK one of: {', '.join(sorted(CHECKS))}", file=sys.stderr)

@@ -87,4 +87,19 @@ case_methods_csv() {
         fail "first line is not the exact header"
 }
 
+# ---------------------------------------------------------------------------------------------------------
+# The README's flag tables say what --help says: the same scene flags, defaults and intervals.
+
+case_readme_flags_cannon() {
+    run cannon --help
+    assert_rc 0
+    py readme_flags "$SCENARIOS/../README.md" "Cannon flags" "$OUT/stdout"
+}
+
+case_readme_flags_spring() {
+    run spring --help
+    assert_rc 0
+    py readme_flags "$SCENARIOS/../README.md" "Spring flags" "$OUT/stdout"
+}
+
 harness_main "$@"
