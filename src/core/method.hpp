@@ -37,6 +37,19 @@ concept MethodFor = Method<M> && Scene<S> && requires(const S& scene, typename S
     M::step(scene, s, h);
 };
 
+/// R(z) of an explicit Runge–Kutta method of order p with p stages (p ≤ 4): the Taylor polynomial of e^z,
+///   R(z) = Σ_{k=0..p} z^k/k! = 1 + z·(1 + z·(1/2! + … + z·(1/(p-1)! + z/p!))),  by Horner's rule.
+template <int P>
+std::complex<double> taylor_stability(std::complex<double> z) {
+    static_assert(P >= 1 && P <= 4, "an explicit method of order > 4 needs more stages than its order");
+    constexpr double factorial[] = {1.0, 1.0, 2.0, 6.0, 24.0};
+    std::complex<double> r = 1.0 / factorial[P - 1] + z / factorial[P];
+    for (int k = P - 2; k >= 0; --k) {
+        r = 1.0 / factorial[k] + z * r;
+    }
+    return r;
+}
+
 /// Methods whose stability on y' = λ·y is a scalar function R(z).
 template <class M>
 concept HasStabilityFunction = Method<M> && requires(std::complex<double> z) {

@@ -14,7 +14,7 @@ struct Euler {
     static constexpr bool symplectic = false;
 
     /// R(z) = 1 + z.
-    static std::complex<double> stability(std::complex<double> z) { return 1.0 + z; }
+    static std::complex<double> stability(std::complex<double> z) { return taylor_stability<order>(z); }
 
     /// x_{n+1} = x_n + h·v_n,  v_{n+1} = v_n + h·a(x_n, v_n).
     template <Scene S>

@@ -14,7 +14,7 @@ struct Heun {
     static constexpr bool symplectic = false;
 
     /// R(z) = 1 + z + z²/2.
-    static std::complex<double> stability(std::complex<double> z) { return 1.0 + z * (1.0 + 0.5 * z); }
+    static std::complex<double> stability(std::complex<double> z) { return taylor_stability<order>(z); }
 
     /// Euler predictor (x_p, v_p), then the mean of the slopes at both ends:
     ///   x_{n+1} = x + h/2·(v + v_p),  v_{n+1} = v + h/2·(a(x, v) + a(x_p, v_p)).

@@ -14,7 +14,7 @@ struct Midpoint {
     static constexpr bool symplectic = false;
 
     /// R(z) = 1 + z + z²/2.
-    static std::complex<double> stability(std::complex<double> z) { return 1.0 + z * (1.0 + 0.5 * z); }
+    static std::complex<double> stability(std::complex<double> z) { return taylor_stability<order>(z); }
 
     /// Half an Euler step to t + h/2, then the full step with the slope found there:
     ///   x_m = x + h/2·v,  v_m = v + h/2·a(x, v),  x_{n+1} = x + h·v_m,  v_{n+1} = v + h·a(x_m, v_m).

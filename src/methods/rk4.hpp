@@ -14,9 +14,7 @@ struct Rk4 {
     static constexpr bool symplectic = false;
 
     /// R(z) = 1 + z + z²/2 + z³/6 + z⁴/24.
-    static std::complex<double> stability(std::complex<double> z) {
-        return 1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0)));
-    }
+    static std::complex<double> stability(std::complex<double> z) { return taylor_stability<order>(z); }
 
     /// On y = (x, v), y' = (v, a(x, v)):
     ///   k1 = f(y), k2 = f(y + h/2·k1), k3 = f(y + h/2·k2), k4 = f(y + h·k3),
