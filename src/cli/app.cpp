@@ -5,6 +5,7 @@
 #include "cli/command.hpp"
 #include "cli/config_file.hpp"
 #include "cli/errors.hpp"
+#include "cli/flags.hpp"
 #include "cli/scenes.hpp"
 #include "io/output_file.hpp"
 
@@ -100,10 +101,9 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
     const bool declare_all = declare == Declare::all || (!named.empty() && !is_subcommand(named));
     std::map<std::string_view, Runner> runners;
     for (const Command& c : commands()) {
-        CLI::App* sub = app.add_subcommand(std::string(c.name), std::string(c.description));
-        add_version_flag(*sub);
+        CLI::App& sub = add_subcommand(app, c.name, c.description);
         if (declare_all || named == c.name) {
-            runners.emplace(c.name, c.setup(*sub));
+            runners.emplace(c.name, c.setup(sub));
         }
     }
     // Every level: the footer, and --config passed up to the top from wherever it is written.
