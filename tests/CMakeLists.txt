@@ -9,7 +9,9 @@ add_executable(odesim_tests
   analysis/timing_test.cpp
   cli/app_test.cpp
   cli/commands_test.cpp
+  cli/flags_test.cpp
   cli/scene_flags_test.cpp
+  cli/study_test.cpp
   cli/validators_test.cpp
   core/ground_impact_test.cpp
   core/integrate_test.cpp
