@@ -27,12 +27,7 @@ namespace {
 
 /// --config, and the exit codes, under every level's help.
 std::string footer_help() {
-    std::string sections;
-    [&]<SceneSetup... S>(SceneList<S...>) {
-        std::size_t i = 0;
-        ((sections += fmt::format("{}[{}]", i++ == 0 ? "" : " or ", S::name)), ...);
-    }
-    (Scenes{});
+    const std::string sections = scene_names(" or ", "[{}]");
     return fmt::format(
         "--config FILE (anywhere on the line) reads a scenario: a TOML file with a {}\n"
         "section of flag = value lines, e.g. scenarios/cannon-drag-free.toml; flags on the command line "

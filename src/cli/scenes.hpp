@@ -21,8 +21,9 @@ struct SceneList {};
 /// Every scene, in --help's order.
 using Scenes = SceneList<CannonSetup, SpringSetup>;
 
-/// The scenes' names joined by `separator`: "cannon|spring", "cannon or spring".
-std::string scene_names(std::string_view separator);
+/// The scenes' names, each written as `each` says ("{}" is the name), joined by `separator`:
+/// "cannon|spring", "cannon or spring", "[cannon] or [spring]".
+std::string scene_names(std::string_view separator, std::string_view each = "{}");
 
 template <class List>
 class SceneChoiceOf;

@@ -10,10 +10,12 @@
 
 namespace odesim::cli {
 
-std::string scene_names(std::string_view separator) {
+std::string scene_names(std::string_view separator, std::string_view each) {
     std::string out;
     [&]<SceneSetup... S>(SceneList<S...>) {
-        ((out += out.empty() ? std::string(S::name) : fmt::format("{}{}", separator, S::name)), ...);
+        ((out += fmt::format("{}{}", out.empty() ? std::string_view{} : separator,
+                             fmt::format(fmt::runtime(each), S::name))),
+         ...);
     }
     (Scenes{});
     return out;

@@ -37,6 +37,7 @@ TEST(Commands, ARunSubcommandPerSceneThenTheRestEachOnce) {
 TEST(Scenes, NamesJoinInListOrder) {
     EXPECT_EQ(scene_names("|"), "cannon|spring");
     EXPECT_EQ(scene_names(" or "), "cannon or spring");
+    EXPECT_EQ(scene_names(" or ", "[{}]"), "[cannon] or [spring]");
 }
 
 } // namespace
