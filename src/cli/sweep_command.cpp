@@ -33,11 +33,12 @@ int run_sweep(const Setup& setup, const StudyOptions& opt) {
             }
             // cost of one simulated second: the run's time over the time it covered
             const SummaryValue* ns = m.summary.find("ns_per_step");
-            const bool timed = std::holds_alternative<double>(*ns) && m.outcome.t_end_s > 0.0;
-            row.add("ns_per_sim_s",
-                    only_if(timed, timed ? std::get<double>(*ns) * static_cast<double>(m.outcome.steps) /
-                                               m.outcome.t_end_s
-                                         : 0.0));
+            std::optional<double> ns_per_sim_s;
+            if (std::holds_alternative<double>(*ns) && m.outcome.t_end_s > 0.0) {
+                ns_per_sim_s =
+                    std::get<double>(*ns) * static_cast<double>(m.outcome.steps) / m.outcome.t_end_s;
+            }
+            row.add("ns_per_sim_s", ns_per_sim_s);
             copy_field(row, m.summary, Setup::sweep_key);
             add_parameter_columns(row, setup);
             rows.push_back(std::move(row));
