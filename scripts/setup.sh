@@ -2,12 +2,12 @@
 # not run): install missing Debian packages, configure a build folder once, rebuild incrementally.
 
 odesim_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-odesim_build="$odesim_root/build"                   # Release, g++: what users run
+odesim_build="$odesim_root/build"                   # Release, clang: what users run
 odesim_build_sanitized="$odesim_root/build-sanitize" # clang, ASan + UBSan, and the libFuzzer target
 odesim_build_coverage="$odesim_root/build-coverage"  # g++ --coverage, for gcovr
-# Compiler, libraries, the benchmark (Google Benchmark), the sanitized build and fuzzer (clang and its
-# runtime), scripts/sweep and its test (GNU parallel), the CLI tests (python3, standard library only),
-# scripts/build-times (GNU time).
+# Compilers (clang for build/ and build-sanitize/, whose runtime the sanitizers and the fuzzer need;
+# g++ for gcov's coverage), libraries, the benchmark (Google Benchmark), scripts/sweep and its test
+# (GNU parallel), the CLI tests (python3, standard library only), scripts/build-times (GNU time).
 odesim_packages=(g++ cmake make libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev
                  libbenchmark-dev clang libclang-rt-dev parallel python3 time)
 
@@ -29,14 +29,14 @@ odesim_install_missing() {
     apt-get install -y -qq "${missing[@]}" >&2
 }
 
-# odesim_configure_and_build DIR CMAKE-ARGS...: configure DIR once (again when ODESIM_WERROR changed), then
-# rebuild it.
+# odesim_configure_and_build DIR CXX CMAKE-ARGS...: configure DIR with the C++ compiler CXX once (afresh
+# when it was configured with another compiler; again when ODESIM_WERROR changed), then rebuild it.
 odesim_configure_and_build() {
-    local dir=$1
-    shift
+    local dir=$1 cxx=$2
+    shift 2
     local werror=${ODESIM_WERROR:-OFF}
-    if [ ! -f "$dir/CMakeCache.txt" ]; then
-        cmake -S "$odesim_root" -B "$dir" -DODESIM_WERROR="$werror" "$@" >&2
+    if [ ! -f "$dir/CMakeCache.txt" ] || ! grep -q "^CMAKE_CXX_COMPILER:[A-Z]*=.*/$cxx\$" "$dir/CMakeCache.txt"; then
+        cmake --fresh -S "$odesim_root" -B "$dir" -DCMAKE_CXX_COMPILER="$cxx" -DODESIM_WERROR="$werror" "$@" >&2
     elif ! grep -q "^ODESIM_WERROR:BOOL=$werror\$" "$dir/CMakeCache.txt"; then
         cmake "$dir" -DODESIM_WERROR="$werror" >&2
     fi
@@ -50,13 +50,13 @@ odesim_build_all() {
         odesim_build_all >"$odesim_build/build.log" 2>&1 || { cat "$odesim_build/build.log" >&2; return 1; }
         return 0
     fi
-    odesim_configure_and_build "$odesim_build" -DCMAKE_BUILD_TYPE=Release
+    odesim_configure_and_build "$odesim_build" clang++ -DCMAKE_BUILD_TYPE=Release
 }
 
 # build-sanitize/: everything under AddressSanitizer and UndefinedBehaviorSanitizer, built with clang so
 # that the libFuzzer target can be built with it.
 odesim_build_sanitized_all() {
-    odesim_configure_and_build "$odesim_build_sanitized" -DCMAKE_CXX_COMPILER=clang++ -DODESIM_FUZZ=ON \
+    odesim_configure_and_build "$odesim_build_sanitized" clang++ -DODESIM_FUZZ=ON \
         -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
 }
 
