@@ -29,16 +29,16 @@ odesim_install_missing() {
     apt-get install -y -qq "${missing[@]}" >&2
 }
 
-# odesim_configure_and_build DIR CXX CMAKE-ARGS...: configure DIR with the C++ compiler CXX once (afresh
-# when it was configured with another compiler; again when ODESIM_WERROR changed), then rebuild it.
+# odesim_configure_and_build DIR CXX CMAKE-ARGS...: configure DIR with the C++ compiler CXX and those
+# arguments once (afresh whenever they or ODESIM_WERROR change), then rebuild it.
 odesim_configure_and_build() {
     local dir=$1 cxx=$2
     shift 2
     local werror=${ODESIM_WERROR:-OFF}
-    if [ ! -f "$dir/CMakeCache.txt" ] || ! grep -q "^CMAKE_CXX_COMPILER:[A-Z]*=.*/$cxx\$" "$dir/CMakeCache.txt"; then
+    local configured="$cxx -DODESIM_WERROR=$werror $*"
+    if [ ! -f "$dir/CMakeCache.txt" ] || [ "$(cat "$dir/odesim-configured" 2>/dev/null)" != "$configured" ]; then
         cmake --fresh -S "$odesim_root" -B "$dir" -DCMAKE_CXX_COMPILER="$cxx" -DODESIM_WERROR="$werror" "$@" >&2
-    elif ! grep -q "^ODESIM_WERROR:BOOL=$werror\$" "$dir/CMakeCache.txt"; then
-        cmake "$dir" -DODESIM_WERROR="$werror" >&2
+        echo "$configured" >"$dir/odesim-configured"
     fi
     cmake --build "$dir" --parallel "$(nproc)" -- --no-print-directory >&2
 }
@@ -54,10 +54,11 @@ odesim_build_all() {
 }
 
 # build-sanitize/: everything under AddressSanitizer and UndefinedBehaviorSanitizer, built with clang so
-# that the libFuzzer target can be built with it.
+# that the libFuzzer target can be built with it. -O2 compiles no slower than -O1 here and runs the
+# studies about 20 % faster; line tables alone give the reports their file:line at less cost than -g.
 odesim_build_sanitized_all() {
     odesim_configure_and_build "$odesim_build_sanitized" clang++ -DODESIM_FUZZ=ON \
-        -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g"
+        -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O2 -gline-tables-only"
 }
 
 # Any sanitizer report aborts the process: the test (or the fuzzer) that triggered it fails.

@@ -27,6 +27,10 @@ add_executable(odesim_tests
 target_include_directories(odesim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(odesim_tests PRIVATE odesim_core odesim_warnings GTest::gtest_main)
 target_precompile_headers(odesim_tests PRIVATE ${ODESIM_HEAVY_HEADERS} <gtest/gtest.h>)
+# The tests that call CLI11 are compiled as one translation unit, as its includers in src/ are.
+set_target_properties(odesim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(cli/flags_test.cpp cli/scene_flags_test.cpp cli/study_test.cpp
+                            PROPERTIES UNITY_GROUP cli11)
 gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(cli)
 add_subdirectory(corpus)

@@ -2,8 +2,8 @@
 // its step() does on the linear test oscillator; the known stability limits follow from it.
 #include "support.hpp"
 
-#include <Eigen/Eigenvalues>
-
+#include <algorithm>
+#include <array>
 #include <complex>
 
 namespace odesim::test {
@@ -40,10 +40,18 @@ std::array<std::complex<double>, 2> eigenvalues(double omega2, double gamma) {
     return {(-gamma + disc) / 2.0, (-gamma - disc) / 2.0};
 }
 
+/// The eigenvalues of a 2×2 matrix, roots of μ² - tr·μ + det = 0 (no general eigensolver compiled here).
+std::array<std::complex<double>, 2> eigenvalues(const Eigen::Matrix2d& m) {
+    const double half_trace = 0.5 * m.trace();
+    const std::complex<double> disc =
+        std::sqrt(std::complex<double>(half_trace * half_trace - m.determinant()));
+    return {half_trace + disc, half_trace - disc};
+}
+
 template <Method M>
 double spectral_radius(double h, double omega2, double gamma) {
-    const Eigen::Matrix2d m = measured_amplification<M>(oscillator(omega2, gamma), h);
-    return m.eigenvalues().cwiseAbs().maxCoeff();
+    const auto mu = eigenvalues(measured_amplification<M>(oscillator(omega2, gamma), h));
+    return std::max(std::abs(mu[0]), std::abs(mu[1]));
 }
 
 template <class M>
@@ -58,10 +66,10 @@ TYPED_TEST(Stability, DeclaredStabilityIsWhatStepDoes) {
                 const Eigen::Matrix2d m = measured_amplification<M>(oscillator(omega2, gamma), h);
                 if constexpr (HasStabilityFunction<M>) {
                     // eigenvalues of the step's matrix are R(h·λ) for the system's eigenvalues λ
-                    const Eigen::Vector2cd mu = m.eigenvalues();
+                    const auto mu = eigenvalues(m);
                     for (std::complex<double> lambda : eigenvalues(omega2, gamma)) {
                         const std::complex<double> r = M::stability(h * lambda);
-                        const double closest = std::min(std::abs(mu(0) - r), std::abs(mu(1) - r));
+                        const double closest = std::min(std::abs(mu[0] - r), std::abs(mu[1] - r));
                         EXPECT_LT(closest, 1e-6 * (1 + std::abs(r)))
                             << M::name << " ω² " << omega2 << " γ " << gamma << " h " << h;
                     }
