@@ -2,6 +2,7 @@
 # seed and every regression input (a past finding) runs once as a test.
 add_executable(odesim_fuzz fuzz_cli.cpp)
 target_link_libraries(odesim_fuzz PRIVATE odesim_core odesim_warnings)
+target_compile_options(odesim_fuzz PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(odesim_fuzz PRIVATE -fsanitize=fuzzer)
 
 add_test(NAME fuzz.seeds_and_regressions
