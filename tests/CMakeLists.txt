@@ -19,6 +19,7 @@ add_executable(odesim_tests
   io/progress_test.cpp
   io/summary_test.cpp
   methods/convergence_test.cpp
+  methods/prepared_test.cpp
   methods/stability_test.cpp
   scenes/cannon_test.cpp
   scenes/pendulum_test.cpp

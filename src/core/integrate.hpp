@@ -98,15 +98,19 @@ requires MethodFor<M, S>
     const StepPlan plan = plan_steps(horizon, dt_s);
     const bool closed = std::isfinite(horizon.t_end_s);
     const std::int64_t total = plan.full_steps + (plan.last_step_s > 0.0 ? 1 : 0);
+    // Prepared once: a stepper for the full steps, and one for the shortened last step.
+    const auto full = stepper<M>(scene, dt_s);
+    const auto last = plan.last_step_s > 0.0 ? stepper<M>(scene, plan.last_step_s) : full;
     bool ended = false; // by divergence or the event
     for (std::int64_t n = 0; n < total; ++n) {
         // Full steps of dt, t_n = n·dt; a closed horizon's last step ends on t_end itself, shortened
         // to t_end - n·dt when dt does not divide it.
-        const double h = n == plan.full_steps ? plan.last_step_s : dt_s;
+        const bool shortened = n == plan.full_steps;
+        const double h = shortened ? plan.last_step_s : dt_s;
         const double t0 = static_cast<double>(n) * dt_s;
         const double t1 = closed && n + 1 == total ? horizon.t_end_s : static_cast<double>(n + 1) * dt_s;
         const St before = s;
-        M::step(scene, s, h);
+        (shortened ? last : full).step(scene, s);
         ++out.steps;
         out.t_end_s = t1;
         if (!is_bounded(s, horizon.divergence_limit)) [[unlikely]] {

@@ -37,6 +37,39 @@ concept MethodFor = Method<M> && Scene<S> && requires(const S& scene, typename S
     M::step(scene, s, h);
 };
 
+/// For a prepared stepper's step(): always inlined into the loop, as ODESIM_STEP is.
+#define ODESIM_PREPARED_STEP [[gnu::always_inline]] inline
+
+/// A method whose step of a fixed size h can be prepared once per run: M::prepare(scene, h) returns a
+/// stepper whose step(scene, state) advances the state by h as M::step(scene, state, h) does, with what
+/// is the same at every step computed once (the implicit methods and Verlet factor their matrix, which
+/// on an affine scene depends on h only).
+template <class M, class S>
+concept PreparedMethodFor = MethodFor<M, S> && requires(const S& scene, typename S::StateType& s, double h) {
+    M::prepare(scene, h).step(scene, s);
+};
+
+/// The stepper of a method with nothing to prepare: M::step with a fixed h.
+template <class M>
+struct FixedStep {
+    double h;
+    template <class S>
+    ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
+        M::step(scene, s, h);
+    }
+};
+
+/// The stepper the time loop uses for steps of h on this scene.
+template <class M, class S>
+requires MethodFor<M, S>
+auto stepper(const S& scene, double h) {
+    if constexpr (PreparedMethodFor<M, S>) {
+        return M::prepare(scene, h);
+    } else {
+        return FixedStep<M>{h};
+    }
+}
+
 /// R(z) of an explicit Runge–Kutta method of order p with p stages (p ≤ 4): the Taylor polynomial of e^z,
 ///   R(z) = Σ_{k=0..p} z^k/k! = 1 + z·(1 + z·(1/2! + … + z·(1/(p-1)! + z/p!))),  by Horner's rule.
 template <int P>

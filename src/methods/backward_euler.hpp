@@ -22,15 +22,30 @@ struct BackwardEuler {
     /// x_{n+1} = x_n + h·v_{n+1},  v_{n+1} = v_n + h·a(x_{n+1}, v_{n+1}).
     /// The scene is linear, a(x, v) = Ax·x + Av·v + a0, so substituting x_{n+1} leaves one D×D system
     ///   (I - h·Av - h²·Ax)·v_{n+1} = v_n + h·a(x_n, 0),
-    /// solved directly: no iteration.
+    /// solved directly: no iteration. Its matrix depends on h only, so a run factors and inverts it once
+    /// (prepare): each step then multiplies by the inverse.
     template <AffineScene S>
-    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
+    struct Prepared {
+        double h;
+        Mat<S::dim> inverse; ///< of I - h·Av - h²·Ax, from its LU factors
+        ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
+            s.v = inverse * (s.v + h * scene.acceleration(s.x, Vec<S::dim>::Zero()));
+            s.x += h * s.v;
+        }
+    };
+
+    template <AffineScene S>
+    static Prepared<S> prepare(const S& scene, double h) {
         constexpr int d = S::dim;
         const Linearisation<d> lin = scene.linearisation();
-        const Mat<d> lhs = Mat<d>::Identity() - h * lin.dadv - (h * h) * lin.dadx;
-        const Vec<d> rhs = s.v + h * scene.acceleration(s.x, Vec<d>::Zero());
-        s.v = lhs.partialPivLu().solve(rhs);
-        s.x += h * s.v;
+        return {
+            h, Eigen::PartialPivLU<Mat<d>>(Mat<d>::Identity() - h * lin.dadv - (h * h) * lin.dadx).inverse()};
+    }
+
+    /// One step, with the matrix factored for it.
+    template <AffineScene S>
+    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
+        prepare(scene, h).step(scene, s);
     }
 };
 

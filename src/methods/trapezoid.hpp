@@ -24,18 +24,35 @@ struct Trapezoid {
     /// x_{n+1} = x_n + h/2·(v_n + v_{n+1}),  v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_{n+1}, v_{n+1})).
     /// With a(x, v) = Ax·x + Av·v + a0, substituting x_{n+1} leaves one D×D system
     ///   (I - h/2·Av - h²/4·Ax)·v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_n + h/2·v_n, 0)),
-    /// solved directly: no iteration.
+    /// solved directly: no iteration. Its matrix depends on h only, so a run factors and inverts it once
+    /// (prepare): each step then multiplies by the inverse.
     template <AffineScene S>
-    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
+    struct Prepared {
+        double h;
+        Mat<S::dim> inverse; ///< of I - h/2·Av - h²/4·Ax, from its LU factors
+        ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
+            constexpr int d = S::dim;
+            const Vec<d> x_half = s.x + (0.5 * h) * s.v;
+            const Vec<d> v_new = inverse * (s.v + (0.5 * h) * (scene.acceleration(s.x, s.v) +
+                                                               scene.acceleration(x_half, Vec<d>::Zero())));
+            s.x += (0.5 * h) * (s.v + v_new);
+            s.v = v_new;
+        }
+    };
+
+    template <AffineScene S>
+    static Prepared<S> prepare(const S& scene, double h) {
         constexpr int d = S::dim;
         const Linearisation<d> lin = scene.linearisation();
-        const Mat<d> lhs = Mat<d>::Identity() - (0.5 * h) * lin.dadv - (0.25 * h * h) * lin.dadx;
-        const Vec<d> x_half = s.x + (0.5 * h) * s.v;
-        const Vec<d> rhs =
-            s.v + (0.5 * h) * (scene.acceleration(s.x, s.v) + scene.acceleration(x_half, Vec<d>::Zero()));
-        const Vec<d> v_new = lhs.partialPivLu().solve(rhs);
-        s.x += (0.5 * h) * (s.v + v_new);
-        s.v = v_new;
+        return {h, Eigen::PartialPivLU<Mat<d>>(Mat<d>::Identity() - (0.5 * h) * lin.dadv -
+                                               (0.25 * h * h) * lin.dadx)
+                       .inverse()};
+    }
+
+    /// One step, with the matrix factored for it.
+    template <AffineScene S>
+    ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
+        prepare(scene, h).step(scene, s);
     }
 };
 

@@ -36,14 +36,31 @@ struct Verlet {
     /// acceleration is affine in v, a(x, v) = a(x, 0) + Av·v, so the update is solved exactly,
     ///   (I - h/2·Av)·v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_{n+1}, 0)),
     /// which keeps second order; the usual explicit fallback (a evaluated at v_n) would drop to first.
+    /// The matrix depends on h only, so a run factors and inverts it once (prepare):
+    /// each step then multiplies by the inverse.
+    template <AffineScene S>
+    struct Prepared {
+        double h;
+        Mat<S::dim> inverse; ///< of I - h/2·Av, from its LU factors
+        ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
+            constexpr int d = S::dim;
+            const Vec<d> a = scene.acceleration(s.x, s.v);
+            s.x += h * s.v + (0.5 * h * h) * a;
+            s.v = inverse * (s.v + (0.5 * h) * (a + scene.acceleration(s.x, Vec<d>::Zero())));
+        }
+    };
+
+    template <AffineScene S>
+    static Prepared<S> prepare(const S& scene, double h) {
+        constexpr int d = S::dim;
+        return {h, Eigen::PartialPivLU<Mat<d>>(Mat<d>::Identity() - (0.5 * h) * scene.linearisation().dadv)
+                       .inverse()};
+    }
+
+    /// One step, with the matrix factored for it.
     template <AffineScene S>
     ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {
-        constexpr int d = S::dim;
-        const Vec<d> a = scene.acceleration(s.x, s.v);
-        s.x += h * s.v + (0.5 * h * h) * a;
-        const Vec<d> rhs = s.v + (0.5 * h) * (a + scene.acceleration(s.x, Vec<d>::Zero()));
-        const Mat<d> lhs = Mat<d>::Identity() - (0.5 * h) * scene.linearisation().dadv;
-        s.v = lhs.partialPivLu().solve(rhs);
+        prepare(scene, h).step(scene, s);
     }
 };
 
