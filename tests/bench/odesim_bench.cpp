@@ -1,9 +1,14 @@
-// odesim_bench (scripts/bench): every method through odesim's one loop on both scenes, Boost.Odeint and a
-// hand-written RK4 loop on the same cannon, the trajectory CSV writer next to bare fmt; then the ratios.
+// odesim_bench (scripts/bench): every method in the loop the CLI runs (the cannon's flight with its
+// ground-impact event, the spring over its horizon), Boost.Odeint through both of its drivers and a
+// hand-written RK4 loop on the same cannon, the trajectory CSV writer next to bare fmt; then the ratios,
+// the cost model, and a check that the CLI's own ns_per_step agrees with this program's figures.
 #include "ratio_table.hpp"
 #include "references.hpp"
 
 #include "analysis/comparison.hpp"
+#include "cli/cannon_setup.hpp"
+#include "cli/run_options.hpp"
+#include "cli/spring_setup.hpp"
 #include "core/integrate.hpp"
 #include "core/observers.hpp"
 #include "io/output_file.hpp"
@@ -19,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -30,29 +36,50 @@
 #include <variant>
 #include <vector>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace odesim::bench {
 
 namespace {
 
-/// Steps per timed run, for every integrator alike: 10 s at the default dt, through the ground for a
-/// flight (the default shot lands after 148 steps and then falls at its terminal speed).
-constexpr std::int64_t steps_per_run = 1000;
-/// The CLI's default step for both scenes (--dt).
-constexpr double dt_s = 0.01;
+/// The step of the timed runs: the cannon's default flight takes about 148,000 steps at it, long enough to
+/// time, and the spring's 20 s horizon 2,000,000.
+constexpr double dt_s = 1e-5;
+/// Rows of the CSV benchmarks: 1000 rows of the default flight at the CLI's default step, 0.01 s.
+constexpr std::int64_t csv_rows = 1000;
+constexpr double csv_dt_s = 0.01;
 /// Rows are buffered and written in blocks of this size, as TrajectoryCsv does.
 constexpr std::size_t flush_bytes = std::size_t{1} << 16;
 /// A sink that discards what it is given; OutputFile writes a device in place.
 constexpr const char* discard_path = "/dev/null";
 
-/// Exactly steps_per_run steps, whatever the state: what `odesim timing` runs.
-Horizon fixed_steps() {
+/// Exactly `steps` steps of dt, whatever the state.
+Horizon fixed_steps(std::int64_t steps, double dt) {
     Horizon horizon;
-    horizon.t_end_s = static_cast<double>(steps_per_run) * dt_s;
-    horizon.max_steps = steps_per_run;
+    horizon.t_end_s = static_cast<double>(steps) * dt;
+    horizon.max_steps = steps;
     horizon.divergence_limit = std::numeric_limits<double>::infinity();
     return horizon;
+}
+
+/// A value the compiler cannot know, as a flag read at run time is: read back through a volatile.
+double at_run_time(double value) {
+    volatile double v = value;
+    return v;
+}
+
+/// A scene's default flags, every number read at run time (through the scene's own flag table), so that
+/// no benchmark loop, ours or a reference, can fold a parameter into a constant.
+template <class Setup>
+typename Setup::Flags default_flags_at_run_time() {
+    typename Setup::Flags flags;
+    for (const auto& f : Setup::flags()) {
+        if (const auto* number = std::get_if<double Setup::Flags::*>(&f.member)) {
+            flags.** number = at_run_time(flags.**number);
+        }
+    }
+    return flags;
 }
 
 /// One trajectory row: the time and the state the CSV writer is handed.
@@ -68,18 +95,24 @@ struct Recorder {
     void finish(std::int64_t /*n*/, double /*t_s*/, const Cannon::StateType& /*s*/) {}
 };
 
-/// What every benchmark reads: the default scenes, the cannon as odeint sees it, and a real RK4 trajectory
-/// (steps_per_run + 1 rows) for the CSV.
+/// What every benchmark reads: both scenes as the CLI sets them up (default flags), the cannon as odeint
+/// sees it, the number of steps of our RK4 flight (the references take as many), and a real RK4
+/// trajectory (csv_rows + 1 rows) for the CSV.
 struct Fixture {
-    Cannon cannon{CannonParams{}};
-    Spring spring{SpringParams{}};
-    CannonSystem system{CannonParams{}};
+    cli::CannonSetup cannon{default_flags_at_run_time<cli::CannonSetup>()};
+    cli::SpringSetup spring{default_flags_at_run_time<cli::SpringSetup>()};
+    CannonSystem system{cannon.flags_given};
+    std::int64_t flight_steps = 0;
     std::vector<Row> rows;
 
     Fixture() {
-        rows.reserve(steps_per_run + 1);
+        FinalState<Cannon::StateType> last;
+        flight_steps = integrate<Rk4>(cannon.scene, dt_s, cannon.horizon(cli::RunOptions{}.max_steps),
+                                      cannon.event(), last)
+                           .steps;
+        rows.reserve(csv_rows + 1);
         Recorder recorder{rows};
-        integrate<Rk4>(cannon, dt_s, fixed_steps(), NoEvent{}, recorder);
+        integrate<Rk4>(cannon.scene, csv_dt_s, fixed_steps(csv_rows, csv_dt_s), NoEvent{}, recorder);
     }
 };
 
@@ -101,22 +134,24 @@ void set_row_counters(benchmark::State& state, std::size_t rows) {
         benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-// --- (a) odesim's loop -------------------------------------------------------------------------------------
+// --- (a) odesim's loop, as the CLI runs it ---------------------------------------------------------------
 
-/// integrate<M> with no observer and no event, steps_per_run steps. The loop checks every state for
-/// divergence, so the whole state is computed even though nothing reads it but the Outcome.
-template <Method M, Scene S>
-void bm_integrate(benchmark::State& state, const S& scene) {
-    const Horizon horizon = fixed_steps();
+/// The loop `odesim cannon|spring --dt 1e-5 --method M` times for its ns_per_step (cli/measure_loops.hpp):
+/// integrate<M> over the setup's horizon (the CLI's default --max-steps) with its event (the cannon's
+/// ground impact) and the divergence check, the final state kept.
+template <Method M, class Setup>
+void bm_cli_loop(benchmark::State& state, const Setup& setup) {
+    using St = typename Setup::SceneType::StateType;
+    const Horizon horizon = setup.horizon(cli::RunOptions{}.max_steps);
     Outcome out;
     for (auto _ : state) {
-        NullObserver none;
-        out = integrate<M>(scene, dt_s, horizon, NoEvent{}, none);
-        benchmark::DoNotOptimize(out);
+        FinalState<St> last;
+        out = integrate<M>(setup.scene, dt_s, horizon, setup.event(), last);
+        benchmark::DoNotOptimize(last.state);
         benchmark::ClobberMemory();
     }
-    if (out.steps != steps_per_run) {
-        state.SkipWithError("the run did not take steps_per_run steps");
+    if (out.status == Status::diverged) {
+        state.SkipWithError("the run diverged");
         return;
     }
     set_step_counters(state, out.steps, static_cast<double>(out.rhs_evals) / static_cast<double>(out.steps));
@@ -137,22 +172,23 @@ struct CountingSystem {
 template <class Driver>
 double evaluations_per_step(const Fixture& f, Driver driver) {
     std::int64_t evaluations = 0;
-    Array6 y = initial_array(f.cannon);
-    driver(CountingSystem{f.system, &evaluations}, y, dt_s, steps_per_run);
-    return static_cast<double>(evaluations) / static_cast<double>(steps_per_run);
+    Array6 y = initial_array(f.cannon.scene);
+    driver(CountingSystem{f.system, &evaluations}, y, dt_s, f.flight_steps);
+    return static_cast<double>(evaluations) / static_cast<double>(f.flight_steps);
 }
 
-/// One of the reference drivers on the cannon, from the same initial state, steps_per_run steps.
+/// One of the reference drivers on the cannon, from the same initial state, as many steps as our flight
+/// (they step on past the ground, which costs them nothing: they check nothing).
 template <class Driver, class CountedDriver>
 void bm_reference(benchmark::State& state, const Fixture& f, Driver driver, CountedDriver counted) {
-    const Array6 y0 = initial_array(f.cannon);
+    const Array6 y0 = initial_array(f.cannon.scene);
     for (auto _ : state) {
         Array6 y = y0;
-        driver(f.system, y, dt_s, steps_per_run);
+        driver(f.system, y, dt_s, f.flight_steps);
         benchmark::DoNotOptimize(y);
         benchmark::ClobberMemory();
     }
-    set_step_counters(state, steps_per_run, evaluations_per_step(f, counted));
+    set_step_counters(state, f.flight_steps, evaluations_per_step(f, counted));
 }
 
 // --- (d) trajectory CSV ------------------------------------------------------------------------------------
@@ -213,32 +249,82 @@ double relative_difference(const Cannon::StateType& ours, const Array6& theirs) 
     return diff / scale;
 }
 
+/// One reference as the g++ build of odeint_gxx measured it: ns per step and the state it ended in.
+struct GxxFigure {
+    std::string name; ///< "runge_kutta4/do_step", ...
+    double ns_per_step;
+    Array6 y;
+};
+
+/// Runs odeint_gxx (the references compiled by g++) on the fixture's cannon, as many steps as our flight;
+/// nothing, saying why, if it fails.
+std::vector<GxxFigure> run_odeint_gxx(const Fixture& f) {
+    const Array6 y0 = initial_array(f.cannon.scene);
+    std::string command =
+        fmt::format("'{}' {} {}", ODEINT_GXX_EXECUTABLE, f.system.drag_rate_per_s, f.system.gravity_mps2);
+    for (double c : y0) {
+        command += fmt::format(" {}", c);
+    }
+    command += fmt::format(" {} {}", dt_s, f.flight_steps);
+    std::vector<GxxFigure> figures;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (pipe == nullptr) {
+        std::cerr << "odesim_bench: cannot run " << ODEINT_GXX_EXECUTABLE << '\n';
+        return {};
+    }
+    char name[64];
+    GxxFigure g;
+    while (std::fscanf(pipe, "%63s %lf %lf %lf %lf %lf %lf %lf", name, &g.ns_per_step, &g.y[0], &g.y[1],
+                       &g.y[2], &g.y[3], &g.y[4], &g.y[5]) == 8) {
+        g.name = name;
+        figures.push_back(g);
+    }
+    if (::pclose(pipe) != 0 || figures.size() != 6) {
+        std::cerr << "odesim_bench: " << ODEINT_GXX_EXECUTABLE << " failed\n";
+        return {};
+    }
+    return figures;
+}
+
 /// Before anything is timed: the variants compared by a ratio must do the same work. Our RK4 and Euler
 /// must end where odeint's (and the hand loop) end after the same steps, to round-off, and the CSV writer
 /// must write byte for byte the rows the bare fmt loop writes. Returns false, saying why, otherwise.
-bool same_work(const Fixture& f) {
+bool same_work(const Fixture& f, const std::vector<GxxFigure>& gxx) {
     bool ok = true;
+    const Horizon steps = fixed_steps(f.flight_steps, dt_s);
     auto final_state = [&]<Method M>(M) {
         FinalState<Cannon::StateType> last;
-        integrate<M>(f.cannon, dt_s, fixed_steps(), NoEvent{}, last);
+        integrate<M>(f.cannon.scene, dt_s, steps, NoEvent{}, last);
         return last.state;
     };
     const Cannon::StateType ours_rk4 = final_state(Rk4{});
     const Cannon::StateType ours_euler = final_state(Euler{});
     auto check = [&](const char* what, const Cannon::StateType& ours, auto driver) {
-        Array6 y = initial_array(f.cannon);
-        driver(f.system, y, dt_s, steps_per_run);
+        Array6 y = initial_array(f.cannon.scene);
+        driver(f.system, y, dt_s, f.flight_steps);
         const double d = relative_difference(ours, y);
         if (!(d <= 1e-12)) {
             std::cerr << fmt::format(
                 "odesim_bench: {} ends {:.3g} (relative) away from odesim's after {} steps\n", what, d,
-                steps_per_run);
+                f.flight_steps);
             ok = false;
         }
     };
-    check("odeint runge_kutta4", ours_rk4, odeint_rk4<CannonSystem>);
+    check("odeint runge_kutta4 (integrate_n_steps)", ours_rk4, odeint_rk4<CannonSystem>);
+    check("odeint runge_kutta4 (do_step)", ours_rk4, odeint_rk4_do_step<CannonSystem>);
     check("the hand-written RK4", ours_rk4, hand_rk4<CannonSystem>);
-    check("odeint euler", ours_euler, odeint_euler<CannonSystem>);
+    check("odeint runge_kutta4_classic (do_step)", ours_rk4, odeint_rk4_classic_do_step<CannonSystem>);
+    check("odeint euler (integrate_n_steps)", ours_euler, odeint_euler<CannonSystem>);
+    check("odeint euler (do_step)", ours_euler, odeint_euler_do_step<CannonSystem>);
+    for (const GxxFigure& g : gxx) {
+        const bool euler = g.name.starts_with("euler");
+        const double d = relative_difference(euler ? ours_euler : ours_rk4, g.y);
+        if (!(d <= 1e-12)) {
+            std::cerr << fmt::format("odesim_bench: g++'s {} ends {:.3g} (relative) away from odesim's\n",
+                                     g.name, d);
+            ok = false;
+        }
+    }
 
     // The writer into a real file, read back without its header; the bare loop into memory.
     const std::filesystem::path path =
@@ -292,40 +378,147 @@ void add(const std::string& name, F&& run) {
     benchmark::RegisterBenchmark(name.c_str(), std::forward<F>(run))->UseRealTime();
 }
 
-template <Method M>
-void register_integrate(const char* scene_name, const auto& scene) {
-    const std::string name = fmt::format("integrate/{}/{}", scene_name, M::name);
-    add(name, [&scene](benchmark::State& state) { bm_integrate<M>(state, scene); });
+template <Method M, class Setup>
+void register_cli_loop(const Setup& setup) {
+    const std::string name = fmt::format("cli/{}/{}", Setup::name, M::name);
+    add(name, [&setup](benchmark::State& state) { bm_cli_loop<M>(state, setup); });
 }
 
-template <std::size_t... I>
-void register_all_methods(const char* scene_name, const auto& scene, std::index_sequence<I...>) {
-    (register_integrate<std::variant_alternative_t<I, AnyMethod>>(scene_name, scene), ...);
+template <class Setup, std::size_t... I>
+void register_all_methods(const Setup& setup, std::index_sequence<I...>) {
+    (register_cli_loop<std::variant_alternative_t<I, AnyMethod>>(setup), ...);
 }
 
 void register_benchmarks(const Fixture& f) {
     constexpr auto methods = std::make_index_sequence<std::variant_size_v<AnyMethod>>{};
-    register_all_methods("cannon", f.cannon, methods);
-    add("odeint/cannon/runge_kutta4", [&f](benchmark::State& state) {
+    register_all_methods(f.cannon, methods);
+    add("odeint/cannon/runge_kutta4/integrate_n_steps", [&f](benchmark::State& state) {
         bm_reference(state, f, odeint_rk4<CannonSystem>, odeint_rk4<CountingSystem>);
     });
-    add("odeint/cannon/euler", [&f](benchmark::State& state) {
+    add("odeint/cannon/runge_kutta4/do_step", [&f](benchmark::State& state) {
+        bm_reference(state, f, odeint_rk4_do_step<CannonSystem>, odeint_rk4_do_step<CountingSystem>);
+    });
+    add("odeint/cannon/runge_kutta4_classic/do_step", [&f](benchmark::State& state) {
+        bm_reference(state, f, odeint_rk4_classic_do_step<CannonSystem>,
+                     odeint_rk4_classic_do_step<CountingSystem>);
+    });
+    add("odeint/cannon/euler/integrate_n_steps", [&f](benchmark::State& state) {
         bm_reference(state, f, odeint_euler<CannonSystem>, odeint_euler<CountingSystem>);
+    });
+    add("odeint/cannon/euler/do_step", [&f](benchmark::State& state) {
+        bm_reference(state, f, odeint_euler_do_step<CannonSystem>, odeint_euler_do_step<CountingSystem>);
     });
     add("hand/cannon/rk4", [&f](benchmark::State& state) {
         bm_reference(state, f, hand_rk4<CannonSystem>, hand_rk4<CountingSystem>);
     });
-    register_all_methods("spring", f.spring, methods);
+    register_all_methods(f.spring, methods);
     add("csv/cannon/trajectory_csv", [&f](benchmark::State& state) { bm_trajectory_csv(state, f); });
     add("csv/cannon/bare_fmt", [&f](benchmark::State& state) { bm_bare_fmt(state, f); });
 }
 
+/// Each reference built by both compilers: the benchmark's own (clang, as odesim) and odeint_gxx's.
+const std::vector<std::string_view> odeint_rk4_drivers{
+    "odeint/cannon/runge_kutta4/integrate_n_steps", "odeint/cannon/runge_kutta4/do_step",
+    "odeint/cannon/runge_kutta4_classic/do_step",   "odeint-g++/cannon/runge_kutta4/integrate_n_steps",
+    "odeint-g++/cannon/runge_kutta4/do_step",       "odeint-g++/cannon/runge_kutta4_classic/do_step"};
+const std::vector<std::string_view> odeint_euler_drivers{
+    "odeint/cannon/euler/integrate_n_steps", "odeint/cannon/euler/do_step",
+    "odeint-g++/cannon/euler/integrate_n_steps", "odeint-g++/cannon/euler/do_step"};
+
 const std::vector<RatioSpec> ratios{
-    {"our RK4 / odeint runge_kutta4 (cannon)", "integrate/cannon/rk4", "odeint/cannon/runge_kutta4", 0.8},
-    {"our Euler / odeint euler (cannon)", "integrate/cannon/euler", "odeint/cannon/euler", std::nullopt},
-    {"our RK4 / hand-written RK4 loop (cannon)", "integrate/cannon/rk4", "hand/cannon/rk4", 1.2},
-    {"our CSV / bare fmt::format_to, per row", "csv/cannon/trajectory_csv", "csv/cannon/bare_fmt", 1.2},
+    {"our RK4 (CLI loop) / odeint runge_kutta4, cannon", "cli/cannon/rk4", odeint_rk4_drivers, 0.9},
+    {"our Euler (CLI loop) / odeint euler, cannon", "cli/cannon/euler", odeint_euler_drivers, 1.0},
+    {"our RK4 (CLI loop) / hand-written RK4, cannon",
+     "cli/cannon/rk4",
+     {"hand/cannon/rk4", "hand-g++/cannon/rk4"},
+     1.2},
+    {"backward Euler / explicit Euler, cannon", "cli/cannon/backward-euler", {"cli/cannon/euler"}, 1.5},
+    {"trapezoid / midpoint, cannon", "cli/cannon/trapezoid", {"cli/cannon/midpoint"}, 1.5},
+    {"verlet / midpoint, cannon", "cli/cannon/verlet", {"cli/cannon/midpoint"}, 1.5},
+    {"backward Euler / explicit Euler, spring", "cli/spring/backward-euler", {"cli/spring/euler"}, 1.5},
+    {"trapezoid / midpoint, spring", "cli/spring/trapezoid", {"cli/spring/midpoint"}, 1.5},
+    {"verlet / midpoint, spring", "cli/spring/verlet", {"cli/spring/midpoint"}, 1.5},
+    {"our CSV / bare fmt::format_to, per row", "csv/cannon/trajectory_csv", {"csv/cannon/bare_fmt"}, 1.2},
 };
+
+// --- the cost model
+// ------------------------------------------------------------------------------------------
+
+/// Each method's cost per step against evaluations per step × the cost of one evaluation, per scene. The
+/// unit is explicit Euler's step in the same loop: one evaluation and the loop's own work (the update,
+/// the divergence check, the event).
+void print_cost_model(std::ostream& out, const RatioReporter& reporter) {
+    out << "\nCost model: ns per step against stages x (ns per step of explicit Euler, one evaluation).\n"
+        << fmt::format("{:<18} {:>6}  {:>13} {:>9} {:>7}  {:>13} {:>9} {:>7}\n", "method", "evals",
+                       "cannon ns", "model", "ratio", "spring ns", "model", "ratio");
+    for (const MethodInfo& m : method_infos) {
+        std::string line = fmt::format("{:<18} {:>6}", m.name, m.stages);
+        for (std::string_view scene : {"cannon", "spring"}) {
+            const std::optional<double> ns = reporter.ns_per_unit(fmt::format("cli/{}/{}", scene, m.name));
+            const std::optional<double> unit = reporter.ns_per_unit(fmt::format("cli/{}/euler", scene));
+            if (!ns || !unit) {
+                line += fmt::format("  {:>13} {:>9} {:>7}", "-", "-", "-");
+                continue;
+            }
+            const double model = m.stages * *unit;
+            line += fmt::format("  {:>10.2f} ns {:>6.2f} ns {:>7.2f}", *ns, model, *ns / model);
+        }
+        out << line << '\n';
+    }
+}
+
+// --- the CLI's own figure
+// ------------------------------------------------------------------------------------
+
+/// ns_per_step from the summary of `odesim cannon --dt 1e-5 --method NAME` (the executable this program
+/// was built with), the median of three runs; nothing if a run failed.
+std::optional<double> cli_ns_per_step(std::string_view method) {
+    const std::filesystem::path summary =
+        std::filesystem::temp_directory_path() / fmt::format("odesim_bench_{}.json", ::getpid());
+    const std::string command = fmt::format("'{}' cannon --dt {} --method {} -q -o /dev/null --summary '{}'",
+                                            ODESIM_EXECUTABLE, dt_s, method, summary.string());
+    std::vector<double> figures;
+    for (int run = 0; run < 3; ++run) {
+        const int status = std::system(command.c_str());
+        std::ifstream in(summary);
+        std::ostringstream text;
+        text << in.rdbuf();
+        const std::string json = text.str();
+        const std::string key = "\"ns_per_step\":";
+        const std::size_t at = json.find(key);
+        if (status != 0 || at == std::string::npos) {
+            std::filesystem::remove(summary);
+            return std::nullopt;
+        }
+        figures.push_back(std::strtod(json.c_str() + at + key.size(), nullptr));
+    }
+    std::filesystem::remove(summary);
+    std::sort(figures.begin(), figures.end());
+    return figures[1];
+}
+
+/// The benchmark's figure for our RK4 and Euler on the cannon against the CLI summary's ns_per_step for the
+/// same run: they must agree within 10 %, or the benchmark does not time what the user runs.
+bool print_cli_agreement(std::ostream& out, const RatioReporter& reporter) {
+    bool ok = true;
+    out << "\nThe same runs through the CLI (odesim cannon --dt 1e-5 --method M --summary F, ns_per_step, "
+           "median of 3):\n";
+    for (std::string_view method : {"rk4", "euler"}) {
+        const std::optional<double> ours = reporter.ns_per_unit(fmt::format("cli/cannon/{}", method));
+        const std::optional<double> cli = cli_ns_per_step(method);
+        if (!ours || !cli) {
+            out << fmt::format("{:<6} not compared: {}\n", method,
+                               !ours ? "the benchmark was filtered out" : "the CLI run failed");
+            continue;
+        }
+        const double ratio = *cli / *ours;
+        const bool agree = std::abs(ratio - 1.0) <= 0.10;
+        ok = ok && agree;
+        out << fmt::format("{:<6} benchmark {:.2f} ns, CLI {:.2f} ns: CLI/benchmark {:.3f}, {}\n", method,
+                           *ours, *cli, ratio, agree ? "within 10 %" : "NOT within 10 %");
+    }
+    return ok;
+}
 
 } // namespace
 
@@ -338,21 +531,34 @@ int main(int argc, char** argv) {
         return 2;
     }
     const Fixture fixture;
-    if (!same_work(fixture)) {
+    const std::vector<GxxFigure> gxx = run_odeint_gxx(fixture);
+    if (gxx.empty() || !same_work(fixture, gxx)) {
         return 1;
     }
     register_benchmarks(fixture);
     RatioReporter reporter(benchmark::CreateDefaultDisplayReporter());
     benchmark::RunSpecifiedBenchmarks(&reporter);
+    bool agree = true;
     if (reporter.ran()) {
         std::ostream& out = reporter.table_stream();
+        out << "\nThe references built by g++ (odeint_gxx, median of its runs):\n";
+        for (const GxxFigure& g : gxx) {
+            const std::string name =
+                g.name == "hand_rk4" ? std::string("hand-g++/cannon/rk4") : "odeint-g++/cannon/" + g.name;
+            reporter.add_figure(name, g.ns_per_step);
+            out << fmt::format("{:<50} {:>8.2f} ns per step\n", name, g.ns_per_step);
+        }
         reporter.print_table(out, ratios);
+        print_cost_model(out, reporter);
+        agree = print_cli_agreement(out, reporter);
         out << fmt::format(
-            "Same work, checked before timing: after {} steps our RK4 and Euler end within 1e-12 "
-            "(relative) of odeint's\nand the hand loop's state; TrajectoryCsv and the bare fmt loop "
-            "write identical bytes.\n",
-            steps_per_run);
+            "\nSame work, checked before timing: after {} steps of {} s our RK4 and Euler end within 1e-12 "
+            "(relative) of\nodeint's (both drivers, both compilers) and the hand loop's state; TrajectoryCsv "
+            "and the bare "
+            "fmt "
+            "loop write identical bytes.\n",
+            fixture.flight_steps, dt_s);
     }
     benchmark::Shutdown();
-    return 0;
+    return agree ? 0 : 1;
 }

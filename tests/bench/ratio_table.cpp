@@ -75,27 +75,45 @@ std::optional<double> RatioReporter::ns_per_unit(std::string_view name) const {
 
 void RatioReporter::print_table(std::ostream& out, const std::vector<RatioSpec>& ratios) const {
     std::size_t label_width = 5;
+    std::size_t reference_width = 9;
     for (const RatioSpec& r : ratios) {
         label_width = std::max(label_width, r.label.size());
+        for (std::string_view name : r.references) {
+            reference_width = std::max(reference_width, name.size());
+        }
     }
     out << '\n'
-        << "Ratios of this run: real time per step (per row for the CSV), median over repetitions;\n"
-        << "a target is the largest ratio allowed.\n"
-        << fmt::format("{:<{}}  {:>10}  {:>10}  {:>6}  {:>7}  {}\n", "ratio", label_width, "ours",
-                       "reference", "ratio", "target", "result");
+        << "Ratios of this run: real time per step (per row for the CSV), median over repetitions, against\n"
+        << "the fastest of the references listed for it; a target is the largest ratio allowed.\n"
+        << fmt::format("{:<{}}  {:>10}  {:<{}}  {:>10}  {:>6}  {:>7}  {}\n", "ratio", label_width, "ours",
+                       "reference", reference_width, "", "ratio", "target", "result");
     for (const RatioSpec& r : ratios) {
+        std::string missing;
+        auto note_missing = [&](std::string_view name) {
+            const auto it = times_.find(name);
+            const bool failed = it != times_.end() && it->second.failed;
+            missing += fmt::format("{}{} {}", missing.empty() ? "" : ", ", name,
+                                   failed ? "failed" : "was filtered out");
+        };
         const std::optional<double> ours = ns_per_unit(r.ours);
-        const std::optional<double> reference = ns_per_unit(r.reference);
-        if (!ours || !reference) {
-            std::string missing;
-            for (std::string_view name : {r.ours, r.reference}) {
-                if (!ns_per_unit(name)) {
-                    const auto it = times_.find(name);
-                    const bool failed = it != times_.end() && it->second.failed;
-                    missing += fmt::format("{}{} {}", missing.empty() ? "" : ", ", name,
-                                           failed ? "failed" : "was filtered out");
-                }
+        if (!ours) {
+            note_missing(r.ours);
+        }
+        std::optional<double> reference;
+        std::string_view fastest;
+        for (std::string_view name : r.references) {
+            const std::optional<double> ns = ns_per_unit(name);
+            if (ns && (!reference || *ns < *reference)) {
+                reference = ns;
+                fastest = name;
             }
+        }
+        if (!reference) {
+            for (std::string_view name : r.references) {
+                note_missing(name);
+            }
+        }
+        if (!ours || !reference) {
             out << fmt::format("{:<{}}  not computed: {}\n", r.label, label_width, missing);
             continue;
         }
@@ -107,8 +125,8 @@ void RatioReporter::print_table(std::ostream& out, const std::vector<RatioSpec>&
                          ? "met"
                          : fmt::format("missed by {:.1f} %", (ratio / *r.target - 1.0) * 100.0);
         }
-        out << fmt::format("{:<{}}  {:>7.2f} ns  {:>7.2f} ns  {:>6.3f}  {:>7}  {}\n", r.label, label_width,
-                           *ours, *reference, ratio, target, result);
+        out << fmt::format("{:<{}}  {:>7.2f} ns  {:<{}}  {:>7.2f} ns  {:>6.3f}  {:>7}  {}\n", r.label,
+                           label_width, *ours, fastest, reference_width, *reference, ratio, target, result);
     }
     out << "(missed by X %: the ratio is X % above its target)\n";
     out.flush();

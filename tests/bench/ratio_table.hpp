@@ -16,12 +16,12 @@ namespace odesim::bench {
 /// Name of the user counter holding the units of work (steps or rows) one iteration does.
 inline constexpr const char* units_counter = "units_per_iter";
 
-/// One ratio of the table: ours ÷ reference, each in real time per unit of work, with an optional
-/// target (the ratio must be at most this).
+/// One ratio of the table: ours ÷ the fastest of its references that ran, each in real time per unit of
+/// work, with an optional target (the ratio must be at most this).
 struct RatioSpec {
     std::string_view label;
-    std::string_view ours;      ///< benchmark name
-    std::string_view reference; ///< benchmark name
+    std::string_view ours;                    ///< benchmark name
+    std::vector<std::string_view> references; ///< benchmark names; the fastest is the reference
     std::optional<double> target;
 };
 
@@ -45,6 +45,11 @@ public:
 
     /// Nanoseconds per unit of work of a benchmark of this run, or nothing when it did not run.
     std::optional<double> ns_per_unit(std::string_view name) const;
+
+    /// A figure measured outside Google Benchmark (another program of the same run), ns per unit of work.
+    void add_figure(const std::string& name, double ns_per_unit) {
+        times_[name].repetitions_ns = {ns_per_unit};
+    }
 
     /// The table: one line per ratio, "met", "missed by X %" or why it could not be computed.
     void print_table(std::ostream& out, const std::vector<RatioSpec>& ratios) const;

@@ -21,8 +21,9 @@ struct CannonSystem {
     double drag_rate_per_s;
     double gravity_mps2;
 
+    CannonSystem(double drag_rate, double gravity) : drag_rate_per_s(drag_rate), gravity_mps2(gravity) {}
     explicit CannonSystem(const CannonParams& p)
-        : drag_rate_per_s(p.drag_kg_per_s / p.mass_kg), gravity_mps2(p.gravity_mps2) {}
+        : CannonSystem(p.drag_kg_per_s / p.mass_kg, p.gravity_mps2) {}
 
     void operator()(const Array6& y, Array6& dydt, double /*t_s*/) const {
         dydt[0] = y[3];
@@ -50,11 +51,42 @@ template <class System>
                                               dt_s, static_cast<std::size_t>(steps));
 }
 
+/// `steps` steps of odeint's runge_kutta4 through a plain do_step loop, t_n = n·dt: odeint's fastest
+/// driver for a fixed step (integrate_n_steps adds an observer call and its own bookkeeping per step).
+template <class System>
+[[gnu::noinline]] void odeint_rk4_do_step(const System& system, Array6& y, double dt_s, std::int64_t steps) {
+    boost::numeric::odeint::runge_kutta4<Array6> stepper;
+    for (std::int64_t n = 0; n < steps; ++n) {
+        stepper.do_step(system, y, static_cast<double>(n) * dt_s, dt_s);
+    }
+}
+
+/// `steps` steps of odeint's runge_kutta4_classic (its hand-unrolled RK4, same coefficients) through a
+/// do_step loop: with clang the fastest of odeint's RK4 variants here.
+template <class System>
+[[gnu::noinline]] void odeint_rk4_classic_do_step(const System& system, Array6& y, double dt_s,
+                                                  std::int64_t steps) {
+    boost::numeric::odeint::runge_kutta4_classic<Array6> stepper;
+    for (std::int64_t n = 0; n < steps; ++n) {
+        stepper.do_step(system, y, static_cast<double>(n) * dt_s, dt_s);
+    }
+}
+
 /// `steps` steps of odeint's explicit euler through integrate_n_steps.
 template <class System>
 [[gnu::noinline]] void odeint_euler(const System& system, Array6& y, double dt_s, std::int64_t steps) {
     boost::numeric::odeint::integrate_n_steps(boost::numeric::odeint::euler<Array6>{}, system, y, 0.0, dt_s,
                                               static_cast<std::size_t>(steps));
+}
+
+/// `steps` steps of odeint's explicit euler through a plain do_step loop.
+template <class System>
+[[gnu::noinline]] void odeint_euler_do_step(const System& system, Array6& y, double dt_s,
+                                            std::int64_t steps) {
+    boost::numeric::odeint::euler<Array6> stepper;
+    for (std::int64_t n = 0; n < steps; ++n) {
+        stepper.do_step(system, y, static_cast<double>(n) * dt_s, dt_s);
+    }
 }
 
 /// The floor: classical RK4 on y' = f(y) written out with plain arrays, no library, no checks:
