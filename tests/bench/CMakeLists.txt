@@ -26,3 +26,8 @@ add_custom_command(OUTPUT ${odeint_gxx}
 add_custom_target(odeint_gxx ALL DEPENDS ${odeint_gxx})
 add_dependencies(odesim_bench odeint_gxx)
 target_compile_definitions(odesim_bench PRIVATE ODEINT_GXX_EXECUTABLE="${odeint_gxx}")
+# The hand-written program a trajectory run is measured against (a whole process each).
+add_executable(csv_hand csv_hand.cpp)
+target_link_libraries(csv_hand PRIVATE fmt::fmt odesim_warnings)
+add_dependencies(odesim_bench csv_hand)
+target_compile_definitions(odesim_bench PRIVATE CSV_HAND_EXECUTABLE="$<TARGET_FILE:csv_hand>")

@@ -21,6 +21,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -520,6 +521,61 @@ bool print_cli_agreement(std::ostream& out, const RatioReporter& reporter) {
     return ok;
 }
 
+// --- a trajectory run against a hand-written program
+// ----------------------------------------------------------
+
+/// Wall time (s) of a shell command, the median of `runs`; nothing if a run fails.
+std::optional<double> median_wall_s(const std::string& command, int runs) {
+    std::vector<double> seconds;
+    for (int run = 0; run < runs; ++run) {
+        const auto t0 = std::chrono::steady_clock::now();
+        if (std::system(command.c_str()) != 0) {
+            return std::nullopt;
+        }
+        seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(seconds.begin(), seconds.end());
+    return seconds[seconds.size() / 2];
+}
+
+/// `odesim cannon --drag 0 --dt 1e-6 -o /dev/null` (about 2.9 million rows; its summary, with its timing,
+/// on stderr, as a user runs it) against csv_hand doing the same job (RK4, the seven values of each row by
+/// fmt into a 64 KiB buffer, fwrite): whole processes, the median wall time of 5 runs each. Target: at
+/// most 1.0.
+void print_csv_job(std::ostream& out) {
+    constexpr double job_dt_s = 1e-6;
+    cli::CannonSetup::Flags flags = default_flags_at_run_time<cli::CannonSetup>();
+    flags.drag_kg_per_s = 0.0;
+    const cli::CannonSetup setup(flags);
+    FinalState<Cannon::StateType> last;
+    const std::int64_t rows =
+        integrate<Rk4>(setup.scene, job_dt_s, setup.horizon(cli::RunOptions{}.max_steps), setup.event(), last)
+            .steps +
+        1;
+    const Cannon::StateType s0 = setup.scene.initial_state();
+    const std::string ours =
+        fmt::format("'{}' cannon --drag 0 --dt {} -o /dev/null 2>/dev/null", ODESIM_EXECUTABLE, job_dt_s);
+    const std::string hand = fmt::format("'{}' {} {} {} {} {} /dev/null >/dev/null", CSV_HAND_EXECUTABLE,
+                                         s0.v(0), s0.v(1), s0.v(2), flags.gravity_mps2, job_dt_s);
+    const std::optional<double> ours_s = median_wall_s(ours, 5);
+    const std::optional<double> hand_s = median_wall_s(hand, 5);
+    out << fmt::format(
+        "\nA trajectory run against a hand-written program doing the same job ({} rows, -o /dev/null, "
+        "median wall time of 5 runs):\n",
+        rows);
+    if (!ours_s || !hand_s) {
+        out << "not computed: a run failed\n";
+        return;
+    }
+    const double ratio = *ours_s / *hand_s;
+    out << fmt::format("odesim cannon --drag 0 --dt 1e-6 -o /dev/null   {:.3f} s  {:.1f} ns per row\n",
+                       *ours_s, *ours_s * 1e9 / static_cast<double>(rows))
+        << fmt::format("csv_hand                                       {:.3f} s  {:.1f} ns per row\n",
+                       *hand_s, *hand_s * 1e9 / static_cast<double>(rows))
+        << fmt::format("ratio {:.3f}, target <= 1.00: {}\n", ratio,
+                       ratio <= 1.0 ? "met" : fmt::format("missed by {:.1f} %", (ratio - 1.0) * 100.0));
+}
+
 } // namespace
 
 } // namespace odesim::bench
@@ -551,6 +607,7 @@ int main(int argc, char** argv) {
         reporter.print_table(out, ratios);
         print_cost_model(out, reporter);
         agree = print_cli_agreement(out, reporter);
+        print_csv_job(out);
         out << fmt::format(
             "\nSame work, checked before timing: after {} steps of {} s our RK4 and Euler end within 1e-12 "
             "(relative) of\nodeint's (both drivers, both compilers) and the hand loop's state; TrajectoryCsv "
