@@ -11,6 +11,7 @@ add_executable(odesim_tests
   cli/commands_test.cpp
   cli/flags_test.cpp
   cli/scene_flags_test.cpp
+  cli/stability_limits_test.cpp
   cli/study_test.cpp
   cli/validators_test.cpp
   core/ground_impact_test.cpp

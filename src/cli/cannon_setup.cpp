@@ -1,4 +1,5 @@
-// The cannon's flag table, horizon and summary fields; its run loops are compiled here.
+// The cannon's flag table, horizon and summary fields; its run loops (runs, timing, stability) are compiled
+// here.
 #include "cli/cannon_setup.hpp"
 
 #include "cli/measure_loops.hpp"
@@ -82,5 +83,7 @@ std::optional<ExtraNorm> CannonSetup::extra_norm() const {
 
 template Measured measure(const CannonSetup&, const AnyMethod&, double, std::int64_t, Comparison<Cannon>&,
                           RunOutput<Cannon>&, double);
+template StabilityLimits stability_limits(const CannonSetup&, const AnyMethod&, double,
+                                          const StabilityCriterion&);
 
 } // namespace odesim::cli

@@ -1,9 +1,11 @@
-// The definition of measure(): the run loops of every method on one scene. Included only by the scene's
-// setup file, which instantiates it once for its scene, so that these loops are compiled in one place.
+// The definitions of measure() and stability_limits(): the run loops of every method on one scene. Included
+// only by the scene's setup file, which instantiates it once for its scene, so that these loops are compiled
+// in one place.
 #pragma once
 
 #include "analysis/timing.hpp"
 #include "cli/measure.hpp"
+#include "cli/stability_limits.hpp"
 
 #include <string>
 
@@ -67,6 +69,18 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
     s.add("ns_per_step", ns_per_step);
     setup.add_fields(s, out, comparison);
     return m;
+}
+
+template <class Setup>
+StabilityLimits stability_limits(const Setup& setup, const AnyMethod& method, double tau_s,
+                                 const StabilityCriterion& criterion) {
+    const auto lin = setup.scene.linearisation();
+    return std::visit(
+        [&]<Method M>(M) {
+            return StabilityLimits{theory_limit<M>(lin, tau_s),
+                                   measured_limit<M>(setup.scene, tau_s, criterion)};
+        },
+        method);
 }
 
 } // namespace odesim::cli

@@ -1,4 +1,5 @@
-// The spring's flag table, horizon and summary fields; its run loops are compiled here.
+// The spring's flag table, horizon and summary fields; its run loops (runs, timing, stability) are compiled
+// here.
 #include "cli/spring_setup.hpp"
 
 #include "cli/measure_loops.hpp"
@@ -48,5 +49,7 @@ void SpringSetup::add_fields(Summary& s, const Outcome& /*outcome*/, const Compa
 
 template Measured measure(const SpringSetup&, const AnyMethod&, double, std::int64_t, Comparison<Spring>&,
                           RunOutput<Spring>&, double);
+template StabilityLimits stability_limits(const SpringSetup&, const AnyMethod&, double,
+                                          const StabilityCriterion&);
 
 } // namespace odesim::cli

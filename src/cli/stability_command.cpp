@@ -1,9 +1,9 @@
 // `odesim stability cannon|spring`: the largest stable step of each method, from theory (its stability
 // function on the scene's eigenvalues) and measured (bisection on bounded runs), side by side;
 // `odesim stability --region METHOD`: |R(z)| on a grid of the complex plane.
-#include "analysis/stability.hpp"
 #include "cli/command.hpp"
 #include "cli/flags.hpp"
+#include "cli/stability_limits.hpp"
 #include "cli/study.hpp"
 
 #include <fmt/format.h>
@@ -34,32 +34,26 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
                     criterion.error_factor, criterion.horizon_steps);
     std::vector<Summary> rows;
     for (const AnyMethod& method : opt.methods) {
-        std::visit(
-            [&]<Method M>(M) {
-                const StabilityTheory theory = theory_limit<M>(lin, tau);
-                const StabilityMeasurement measured = measured_limit<M>(setup.scene, tau, criterion);
-                Summary row;
-                row.add("scene", std::string(Setup::name));
-                row.add("method", std::string(M::name));
-                row.add("theory", to_string(theory.kind));
-                row.add("theory_dt_max_s", only_if(theory.kind == StabilityKind::finite, theory.dt_max_s));
-                row.add("measured_dt_max_s", measured.dt_max_s);
-                row.add("criterion", criterion_text);
-                row.add("horizon_s", measured.dt_max_s * static_cast<double>(criterion.horizon_steps));
-                std::string note;
-                if (measured.capped) {
-                    note = "bounded at every step tried; measured_dt_max_s is the largest tried";
-                } else if (theory.kind == StabilityKind::none) {
-                    note = "grows at every step: the measured figure is where the growth over the horizon "
-                           "exceeds the criterion, and shrinks as the horizon grows";
-                } else if (theory.kind == StabilityKind::unconditional) {
-                    note = "A-stable here: the measured figure is where accuracy, not stability, fails the "
-                           "criterion";
-                }
-                row.add("note", note);
-                rows.push_back(std::move(row));
-            },
-            method);
+        const auto [theory, measured] = stability_limits(setup, method, tau, criterion);
+        Summary row;
+        row.add("scene", std::string(Setup::name));
+        row.add("method", std::string(info(method).name));
+        row.add("theory", to_string(theory.kind));
+        row.add("theory_dt_max_s", only_if(theory.kind == StabilityKind::finite, theory.dt_max_s));
+        row.add("measured_dt_max_s", measured.dt_max_s);
+        row.add("criterion", criterion_text);
+        row.add("horizon_s", measured.dt_max_s * static_cast<double>(criterion.horizon_steps));
+        std::string note;
+        if (measured.capped) {
+            note = "bounded at every step tried; measured_dt_max_s is the largest tried";
+        } else if (theory.kind == StabilityKind::none) {
+            note = "grows at every step: the measured figure is where the growth over the horizon exceeds "
+                   "the criterion, and shrinks as the horizon grows";
+        } else if (theory.kind == StabilityKind::unconditional) {
+            note = "A-stable here: the measured figure is where accuracy, not stability, fails the criterion";
+        }
+        row.add("note", note);
+        rows.push_back(std::move(row));
     }
     write_table(rows, opt.output_path);
     return exit_ok;

@@ -1,5 +1,5 @@
-// Stability limits: theory from the stability functions on the scenes' eigenvalues, and measurements that
-// land within 2 % above theory (never more than the bisection's 0.1 % below) wherever theory is finite.
+// Stability limits from theory: the stability functions on the scenes' eigenvalues. (The measurements are
+// tested as `odesim stability` computes them, through its compiled loops: tests/cli/stability_limits_test.)
 #include "analysis/stability.hpp"
 
 #include "support.hpp"
@@ -54,34 +54,6 @@ TEST(TheoryLimit, MatchesTheClosedForms) {
     // Damped, explicit Euler has a finite limit: |1 + hλ| ≤ 1 ⇔ h ≤ -2·Re λ / |λ|² = c/k.
     const Linearisation<1> ld = spring(5, 15, 3).linearisation();
     EXPECT_NEAR(theory_limit<Euler>(ld, 1 / w).dt_max_s, 3.0 / 15.0, 1e-9);
-}
-
-template <class M>
-class MeasuredLimit : public ::testing::Test {};
-TYPED_TEST_SUITE(MeasuredLimit, AllMethods);
-
-template <class M, Scene S>
-void expect_measured_near_theory(const S& scene, const char* what) {
-    const Linearisation<S::dim> lin = scene.linearisation();
-    const double tau = characteristic_time_s(lin, 1.0);
-    const StabilityTheory theory = theory_limit<M>(lin, tau);
-    if (theory.kind != StabilityKind::finite) {
-        return;
-    }
-    const StabilityMeasurement measured = measured_limit<M>(scene, tau, StabilityCriterion{});
-    EXPECT_FALSE(measured.capped) << M::name << " " << what;
-    EXPECT_GE(measured.dt_max_s, theory.dt_max_s * (1 - 1e-3)) << M::name << " " << what;
-    EXPECT_LE(measured.dt_max_s, theory.dt_max_s * 1.02) << M::name << " " << what;
-}
-
-TYPED_TEST(MeasuredLimit, LiesWithinTwoPercentAboveTheoryOnBothScenes) {
-    expect_measured_near_theory<TypeParam>(Cannon{CannonParams{}}, "cannon drag 50");
-    CannonParams light;
-    light.drag_kg_per_s = 2.0;
-    expect_measured_near_theory<TypeParam>(Cannon{light}, "cannon drag 2");
-    expect_measured_near_theory<TypeParam>(spring(5, 15, 0), "spring 5/15");
-    expect_measured_near_theory<TypeParam>(spring(10, 20, 0), "spring 10/20");
-    expect_measured_near_theory<TypeParam>(spring(5, 15, 3), "spring 5/15 damped");
 }
 
 } // namespace
