@@ -16,7 +16,9 @@ namespace odesim {
 
 /// Every method declares
 ///   name, order, stages (acceleration evaluations per step), implicit, symplectic, summary;
-///   step(scene, state, dt): advances the state by dt in place, allocating nothing.
+///   step(scene, state, dt): advances the state by dt in place, allocating nothing;
+///   optionally prepare(scene, dt): a stepper for steps of dt with what they share computed once (see
+///   PreparedMethodFor below; the time loop uses it when there is one).
 /// Runge–Kutta methods also give their stability function R(z), z = λ·dt, for y' = λ·y;
 /// the partitioned methods (symplectic Euler, Verlet) have no scalar R(z) and give instead the
 /// 2×2 amplification matrix of the test oscillator x'' = -ω²·x - γ·x'.
