@@ -4,6 +4,7 @@
 #include "core/scene.hpp"
 #include "io/output_file.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <cstdint>
@@ -71,20 +72,27 @@ public:
 private:
     static constexpr std::size_t flush_bytes = std::size_t{1} << 16;
 
+    /// One value in fmt's shortest round-trip form, its format compiled (FMT_COMPILE): no format string
+    /// is parsed per value. next_value puts a comma before it.
+    void value(double v) { fmt::format_to(std::back_inserter(buffer_), FMT_COMPILE("{}"), v); }
+    void next_value(double v) {
+        buffer_.push_back(',');
+        value(v);
+    }
+
     void row(double t_s, const St& s) {
-        auto it = std::back_inserter(buffer_);
-        fmt::format_to(it, "{}", t_s);
+        value(t_s);
         for (int i = 0; i < S::dim; ++i) {
-            fmt::format_to(it, ",{}", s.x(i));
+            next_value(s.x(i));
         }
         for (int i = 0; i < S::dim; ++i) {
-            fmt::format_to(it, ",{}", s.v(i));
+            next_value(s.v(i));
         }
         if (exact_ != nullptr) {
             for (int i = 0; i < S::dim; ++i) {
-                fmt::format_to(it, ",{}", exact_->exact().x(i));
+                next_value(exact_->exact().x(i));
             }
-            fmt::format_to(it, ",{}", exact_->error_m());
+            next_value(exact_->error_m());
         }
         buffer_.push_back('\n');
         if (buffer_.size() >= flush_bytes) {

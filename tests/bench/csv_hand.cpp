@@ -1,10 +1,12 @@
 // csv_hand: the hand-written program a trajectory run of the CLI is measured against (odesim_bench). It
 // does the same job with nothing else: the drag-free cannon stepped by classical RK4 at a fixed dt from
 // t = 0 until the first state below the ground, each row "t,x,y,z,vx,vy,vz" formatted by fmt in shortest
-// round-trip form into a 64 KiB buffer written with fwrite.
+// round-trip form into a 64 KiB buffer written with fwrite. The row's format is compiled (FMT_COMPILE),
+// fmt's fastest use, as odesim's writer does.
 //
 //   csv_hand VX VY VZ GRAVITY_MPS2 DT_S PATH     (prints the number of rows written on stdout)
 // Every parameter comes from the command line, so that none is folded into a constant.
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <array>
@@ -45,8 +47,8 @@ int main(int argc, char** argv) {
     fmt::memory_buffer buffer;
     long rows = 0;
     for (long n = 0;; ++n) {
-        fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{}\n", static_cast<double>(n) * h, y[0],
-                       y[1], y[2], y[3], y[4], y[5]);
+        fmt::format_to(std::back_inserter(buffer), FMT_COMPILE("{},{},{},{},{},{},{}\n"),
+                       static_cast<double>(n) * h, y[0], y[1], y[2], y[3], y[4], y[5]);
         ++rows;
         if (buffer.size() >= flush_bytes) {
             std::fwrite(buffer.data(), 1, buffer.size(), out);

@@ -18,6 +18,7 @@
 #include "scenes/spring.hpp"
 
 #include <benchmark/benchmark.h>
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -210,13 +211,14 @@ void bm_trajectory_csv(benchmark::State& state, const Fixture& f) {
     set_row_counters(state, f.rows.size());
 }
 
-/// The same rows formatted by one fmt::format_to per row ("{}": shortest round-trip), into a buffer
-/// written to the same kind of sink in blocks of flush_bytes.
+/// The same rows formatted by one fmt::format_to per row ("{}": shortest round-trip; the format compiled,
+/// FMT_COMPILE, fmt's fastest use), into a buffer written to the same kind of sink in blocks of
+/// flush_bytes.
 void format_rows(const std::vector<Row>& rows, fmt::memory_buffer& buffer, OutputFile& out) {
     for (const Row& r : rows) {
         const Cannon::StateType& s = r.state;
-        fmt::format_to(std::back_inserter(buffer), "{},{},{},{},{},{},{}\n", r.t_s, s.x(0), s.x(1), s.x(2),
-                       s.v(0), s.v(1), s.v(2));
+        fmt::format_to(std::back_inserter(buffer), FMT_COMPILE("{},{},{},{},{},{},{}\n"), r.t_s, s.x(0),
+                       s.x(1), s.x(2), s.v(0), s.v(1), s.v(2));
         if (buffer.size() >= flush_bytes) {
             out.write(buffer.data(), buffer.size());
             buffer.clear();
