@@ -1,5 +1,6 @@
-# The benchmark program (scripts/bench): odesim's loop against Boost.Odeint and a hand-written RK4, the
-# trajectory CSV against bare fmt, then the ratio table. Built by the default build; not a CTest test.
+# The benchmark program (scripts/bench): odesim's loops as the CLI runs them against Boost.Odeint and a
+# hand-written RK4 (built by clang here and by g++ in odeint_gxx), the trajectory CSV against bare fmt and
+# csv_hand, then the ratio table. Built by the default build; not a CTest test.
 find_package(benchmark CONFIG REQUIRED)
 
 add_executable(odesim_bench
