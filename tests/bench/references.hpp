@@ -44,6 +44,14 @@ inline Array6 initial_array(const Cannon& cannon) {
 // Each driver below, like odesim::integrate, is one out-of-line call per run, so that every loop is
 // compiled on its own and none is folded into the benchmark harness.
 
+// integrate_n_steps takes the stepper by value, and copying it copies odeint's scratch arrays before
+// their first use: GCC's -Wuninitialized then reports them (a false positive in Boost.Odeint's code,
+// which writes them before reading). Off for the odeint drivers from here to the euler one.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 /// `steps` steps of odeint's runge_kutta4 through its own driver, integrate_n_steps (t_n = n·dt).
 template <class System>
 [[gnu::noinline]] void odeint_rk4(const System& system, Array6& y, double dt_s, std::int64_t steps) {
@@ -78,6 +86,9 @@ template <class System>
     boost::numeric::odeint::integrate_n_steps(boost::numeric::odeint::euler<Array6>{}, system, y, 0.0, dt_s,
                                               static_cast<std::size_t>(steps));
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 /// `steps` steps of odeint's explicit euler through a plain do_step loop.
 template <class System>
