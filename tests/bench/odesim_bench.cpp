@@ -38,7 +38,6 @@
 #include <variant>
 #include <vector>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace odesim::bench {
