@@ -56,12 +56,14 @@ int main(int argc, char** argv) {
     const double dt_s = std::strtod(argv[9], nullptr);
     const std::int64_t steps = std::strtoll(argv[10], nullptr, 10);
     using namespace odesim::bench;
-    time_driver("runge_kutta4/integrate_n_steps", odeint_rk4<CannonSystem>, system, y0, dt_s, steps);
-    time_driver("runge_kutta4/do_step", odeint_rk4_do_step<CannonSystem>, system, y0, dt_s, steps);
-    time_driver("runge_kutta4_classic/do_step", odeint_rk4_classic_do_step<CannonSystem>, system, y0, dt_s,
+    time_driver("runge_kutta4/integrate_n_steps", odeint_n_steps<OdeintRk4, CannonSystem>, system, y0, dt_s,
                 steps);
-    time_driver("euler/integrate_n_steps", odeint_euler<CannonSystem>, system, y0, dt_s, steps);
-    time_driver("euler/do_step", odeint_euler_do_step<CannonSystem>, system, y0, dt_s, steps);
+    time_driver("runge_kutta4/do_step", odeint_do_step<OdeintRk4, CannonSystem>, system, y0, dt_s, steps);
+    time_driver("runge_kutta4_classic/do_step", odeint_do_step<OdeintRk4Classic, CannonSystem>, system, y0,
+                dt_s, steps);
+    time_driver("euler/integrate_n_steps", odeint_n_steps<OdeintEuler, CannonSystem>, system, y0, dt_s,
+                steps);
+    time_driver("euler/do_step", odeint_do_step<OdeintEuler, CannonSystem>, system, y0, dt_s, steps);
     time_driver("hand_rk4", hand_rk4<CannonSystem>, system, y0, dt_s, steps);
     return 0;
 }

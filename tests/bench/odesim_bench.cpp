@@ -312,12 +312,12 @@ bool same_work(const Fixture& f, const std::vector<GxxFigure>& gxx) {
             ok = false;
         }
     };
-    check("odeint runge_kutta4 (integrate_n_steps)", ours_rk4, odeint_rk4<CannonSystem>);
-    check("odeint runge_kutta4 (do_step)", ours_rk4, odeint_rk4_do_step<CannonSystem>);
+    check("odeint runge_kutta4 (integrate_n_steps)", ours_rk4, odeint_n_steps<OdeintRk4, CannonSystem>);
+    check("odeint runge_kutta4 (do_step)", ours_rk4, odeint_do_step<OdeintRk4, CannonSystem>);
     check("the hand-written RK4", ours_rk4, hand_rk4<CannonSystem>);
-    check("odeint runge_kutta4_classic (do_step)", ours_rk4, odeint_rk4_classic_do_step<CannonSystem>);
-    check("odeint euler (integrate_n_steps)", ours_euler, odeint_euler<CannonSystem>);
-    check("odeint euler (do_step)", ours_euler, odeint_euler_do_step<CannonSystem>);
+    check("odeint runge_kutta4_classic (do_step)", ours_rk4, odeint_do_step<OdeintRk4Classic, CannonSystem>);
+    check("odeint euler (integrate_n_steps)", ours_euler, odeint_n_steps<OdeintEuler, CannonSystem>);
+    check("odeint euler (do_step)", ours_euler, odeint_do_step<OdeintEuler, CannonSystem>);
     for (const GxxFigure& g : gxx) {
         const bool euler = g.name.starts_with("euler");
         const double d = relative_difference(euler ? ours_euler : ours_rk4, g.y);
@@ -395,20 +395,24 @@ void register_benchmarks(const Fixture& f) {
     constexpr auto methods = std::make_index_sequence<std::variant_size_v<AnyMethod>>{};
     register_all_methods(f.cannon, methods);
     add("odeint/cannon/runge_kutta4/integrate_n_steps", [&f](benchmark::State& state) {
-        bm_reference(state, f, odeint_rk4<CannonSystem>, odeint_rk4<CountingSystem>);
+        bm_reference(state, f, odeint_n_steps<OdeintRk4, CannonSystem>,
+                     odeint_n_steps<OdeintRk4, CountingSystem>);
     });
     add("odeint/cannon/runge_kutta4/do_step", [&f](benchmark::State& state) {
-        bm_reference(state, f, odeint_rk4_do_step<CannonSystem>, odeint_rk4_do_step<CountingSystem>);
+        bm_reference(state, f, odeint_do_step<OdeintRk4, CannonSystem>,
+                     odeint_do_step<OdeintRk4, CountingSystem>);
     });
     add("odeint/cannon/runge_kutta4_classic/do_step", [&f](benchmark::State& state) {
-        bm_reference(state, f, odeint_rk4_classic_do_step<CannonSystem>,
-                     odeint_rk4_classic_do_step<CountingSystem>);
+        bm_reference(state, f, odeint_do_step<OdeintRk4Classic, CannonSystem>,
+                     odeint_do_step<OdeintRk4Classic, CountingSystem>);
     });
     add("odeint/cannon/euler/integrate_n_steps", [&f](benchmark::State& state) {
-        bm_reference(state, f, odeint_euler<CannonSystem>, odeint_euler<CountingSystem>);
+        bm_reference(state, f, odeint_n_steps<OdeintEuler, CannonSystem>,
+                     odeint_n_steps<OdeintEuler, CountingSystem>);
     });
     add("odeint/cannon/euler/do_step", [&f](benchmark::State& state) {
-        bm_reference(state, f, odeint_euler_do_step<CannonSystem>, odeint_euler_do_step<CountingSystem>);
+        bm_reference(state, f, odeint_do_step<OdeintEuler, CannonSystem>,
+                     odeint_do_step<OdeintEuler, CountingSystem>);
     });
     add("hand/cannon/rk4", [&f](benchmark::State& state) {
         bm_reference(state, f, hand_rk4<CannonSystem>, hand_rk4<CountingSystem>);

@@ -44,57 +44,35 @@ inline Array6 initial_array(const Cannon& cannon) {
 // Each driver below, like odesim::integrate, is one out-of-line call per run, so that every loop is
 // compiled on its own and none is folded into the benchmark harness.
 
+/// odeint's steppers on the cannon's state.
+using OdeintRk4 = boost::numeric::odeint::runge_kutta4<Array6>;
+/// Its hand-unrolled RK4 (same coefficients): with either compiler the fastest of odeint's RK4 variants here.
+using OdeintRk4Classic = boost::numeric::odeint::runge_kutta4_classic<Array6>;
+using OdeintEuler = boost::numeric::odeint::euler<Array6>;
+
 // integrate_n_steps takes the stepper by value, and copying it copies odeint's scratch arrays before
 // their first use: GCC's -Wuninitialized then reports them (a false positive in Boost.Odeint's code,
-// which writes them before reading). Off for the odeint drivers from here to the euler one.
+// which writes them before reading). Off for this driver.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-/// `steps` steps of odeint's runge_kutta4 through its own driver, integrate_n_steps (t_n = n·dt).
-template <class System>
-[[gnu::noinline]] void odeint_rk4(const System& system, Array6& y, double dt_s, std::int64_t steps) {
-    boost::numeric::odeint::integrate_n_steps(boost::numeric::odeint::runge_kutta4<Array6>{}, system, y, 0.0,
-                                              dt_s, static_cast<std::size_t>(steps));
-}
-
-/// `steps` steps of odeint's runge_kutta4 through a plain do_step loop, t_n = n·dt: odeint's fastest
-/// driver for a fixed step (integrate_n_steps adds an observer call and its own bookkeeping per step).
-template <class System>
-[[gnu::noinline]] void odeint_rk4_do_step(const System& system, Array6& y, double dt_s, std::int64_t steps) {
-    boost::numeric::odeint::runge_kutta4<Array6> stepper;
-    for (std::int64_t n = 0; n < steps; ++n) {
-        stepper.do_step(system, y, static_cast<double>(n) * dt_s, dt_s);
-    }
-}
-
-/// `steps` steps of odeint's runge_kutta4_classic (its hand-unrolled RK4, same coefficients) through a
-/// do_step loop: with clang the fastest of odeint's RK4 variants here.
-template <class System>
-[[gnu::noinline]] void odeint_rk4_classic_do_step(const System& system, Array6& y, double dt_s,
-                                                  std::int64_t steps) {
-    boost::numeric::odeint::runge_kutta4_classic<Array6> stepper;
-    for (std::int64_t n = 0; n < steps; ++n) {
-        stepper.do_step(system, y, static_cast<double>(n) * dt_s, dt_s);
-    }
-}
-
-/// `steps` steps of odeint's explicit euler through integrate_n_steps.
-template <class System>
-[[gnu::noinline]] void odeint_euler(const System& system, Array6& y, double dt_s, std::int64_t steps) {
-    boost::numeric::odeint::integrate_n_steps(boost::numeric::odeint::euler<Array6>{}, system, y, 0.0, dt_s,
+/// `steps` steps of an odeint Stepper through odeint's own driver, integrate_n_steps (t_n = n·dt).
+template <class Stepper, class System>
+[[gnu::noinline]] void odeint_n_steps(const System& system, Array6& y, double dt_s, std::int64_t steps) {
+    boost::numeric::odeint::integrate_n_steps(Stepper{}, system, y, 0.0, dt_s,
                                               static_cast<std::size_t>(steps));
 }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
 
-/// `steps` steps of odeint's explicit euler through a plain do_step loop.
-template <class System>
-[[gnu::noinline]] void odeint_euler_do_step(const System& system, Array6& y, double dt_s,
-                                            std::int64_t steps) {
-    boost::numeric::odeint::euler<Array6> stepper;
+/// `steps` steps of an odeint Stepper through a plain do_step loop, t_n = n·dt: odeint's fastest driver
+/// for a fixed step (integrate_n_steps adds an observer call and its own bookkeeping per step).
+template <class Stepper, class System>
+[[gnu::noinline]] void odeint_do_step(const System& system, Array6& y, double dt_s, std::int64_t steps) {
+    Stepper stepper;
     for (std::int64_t n = 0; n < steps; ++n) {
         stepper.do_step(system, y, static_cast<double>(n) * dt_s, dt_s);
     }
