@@ -32,7 +32,13 @@ if(ODESIM_FUZZ)
 endif()
 if(ODESIM_SANITIZE)
   # Any report is fatal: a test that triggers one fails.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Three of UndefinedBehaviorSanitizer's checks are off: with them, clang 14 stops inlining Eigen's
+  # expression templates (every `a + h * b` on a 3-vector becomes a dozen calls) and the studies run
+  # 5 to 8 times slower. object-size is subsumed by AddressSanitizer, which checks every access against
+  # the real bounds of the heap, stack or global object; a null dereference still stops the test, as
+  # AddressSanitizer's SEGV report; alignment is the one check lost (src/ casts no pointers).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=object-size,alignment,null
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
   # Eigen's own assertions (index and size checks) are off, as in Release: AddressSanitizer checks the
   # memory they guard, and without them the sanitized build compiles in two thirds of the time and its
