@@ -10,6 +10,7 @@ add_executable(odesim_tests
   cli/app_test.cpp
   cli/commands_test.cpp
   cli/flags_test.cpp
+  cli/measure_test.cpp
   cli/scene_flags_test.cpp
   cli/stability_limits_test.cpp
   cli/study_test.cpp
@@ -18,6 +19,7 @@ add_executable(odesim_tests
   core/integrate_test.cpp
   io/output_file_test.cpp
   io/progress_test.cpp
+  io/trajectory_csv_test.cpp
   io/summary_test.cpp
   methods/convergence_test.cpp
   methods/prepared_test.cpp

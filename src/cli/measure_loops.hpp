@@ -7,6 +7,7 @@
 #include "cli/measure.hpp"
 #include "cli/stability_limits.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace odesim::cli {
@@ -16,14 +17,37 @@ namespace odesim::cli {
 /// and a call per step is nothing beside them).
 template <Scene S>
 struct Observed {
-    Tee<Comparison<S>, RunOutput<S>> observers;
+    Comparison<S>& comparison; // first: the CSV's exact columns read it
+    RunOutput<S>& output;
     [[gnu::noinline]] void operator()(std::int64_t n, double t_s, const typename S::StateType& s) {
-        observers(n, t_s, s);
+        if (output.compared) {
+            comparison(n, t_s, s);
+        }
+        output(n, t_s, s);
     }
     [[gnu::noinline]] void finish(std::int64_t n, double t_s, const typename S::StateType& s) {
-        observers.finish(n, t_s, s);
+        if (output.compared) {
+            comparison.finish(n, t_s, s);
+        }
+        output.finish(n, t_s, s);
     }
 };
+
+/// A run's timing reruns at most its first timing_steps_max steps: a fixed-step loop costs the same at every
+/// step, so its first 65,536 time it as well as the whole would, and the summary of a run of millions of
+/// steps costs a few milliseconds instead of a second run.
+inline constexpr std::int64_t timing_steps_max = std::int64_t{1} << 16;
+
+/// The horizon of a run's timing: its first timing_steps_max steps when it took more.
+inline Horizon timing_horizon(Horizon horizon, std::int64_t steps, double dt_s) {
+    if (steps > timing_steps_max) {
+        horizon.max_steps = timing_steps_max;
+        if (std::isfinite(horizon.t_end_s)) {
+            horizon.t_end_s = static_cast<double>(timing_steps_max) * dt_s;
+        }
+    }
+    return horizon;
+}
 
 template <class Setup>
 Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
@@ -31,7 +55,7 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
                  RunOutput<typename Setup::SceneType>& output, double timing_s) {
     using S = typename Setup::SceneType;
     const Horizon horizon = setup.horizon(max_steps);
-    Observed<S> observers{{comparison, output}};
+    Observed<S> observers{comparison, output};
     Measured m;
     m.outcome = std::visit(
         [&]<Method M>(M) { return integrate<M>(setup.scene, dt_s, horizon, setup.event(), observers); },
@@ -39,13 +63,14 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
     const Outcome& out = m.outcome;
     std::optional<double> ns_per_step;
     if (timing_s > 0.0 && out.status != Status::diverged) {
+        const Horizon timed = timing_horizon(horizon, out.steps, dt_s);
         ns_per_step = std::visit(
             [&]<Method M>(M) {
                 return median_ns_per_step(
                     [&] {
                         FinalState<typename S::StateType> last;
                         const std::int64_t steps =
-                            integrate<M>(setup.scene, dt_s, horizon, setup.event(), last).steps;
+                            integrate<M>(setup.scene, dt_s, timed, setup.event(), last).steps;
                         timing_sink = last.state.x(0);
                         return steps;
                     },

@@ -37,8 +37,8 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
     Comparison<S> comparison(setup.scene);
     TrajectoryCsv<S, Comparison<S>> csv(out, opt.every, opt.exact ? &comparison : nullptr);
     Progress progress(setup.span_s(), Progress::stderr_if_terminal());
-    RunOutput<S> output{&csv, &progress};
     const bool wanted = !opt.quiet || !opt.summary_path.empty();
+    RunOutput<S> output{&csv, &progress, wanted || opt.exact};
     const Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output,
                                wanted ? summary_timing_s : 0.0);
 

@@ -21,21 +21,4 @@ struct FinalState {
     void finish(std::int64_t /*n*/, double /*t_s*/, const St& s) { state = s; }
 };
 
-/// Calls both observers, the first first (a Comparison before the CSV that reads it).
-template <class A, class B>
-struct Tee {
-    A& first;
-    B& second;
-    template <class St>
-    void operator()(std::int64_t n, double t_s, const St& s) {
-        first(n, t_s, s);
-        second(n, t_s, s);
-    }
-    template <class St>
-    void finish(std::int64_t n, double t_s, const St& s) {
-        first.finish(n, t_s, s);
-        second.finish(n, t_s, s);
-    }
-};
-
 } // namespace odesim

@@ -49,10 +49,13 @@ public:
         buffer_.push_back('\n');
     }
 
+    /// Called with n = 0, 1, 2, ... (as the time loop does): rows n = 0, every, 2·every, ... are kept, found
+    /// by a comparison rather than a division per step.
     void operator()(std::int64_t n, double t_s, const St& s) {
-        if (n % every_ == 0) {
+        if (n == next_row_) {
             row(t_s, s);
             last_written_ = n;
+            next_row_ = n + every_;
         }
     }
 
@@ -71,30 +74,38 @@ public:
 
 private:
     static constexpr std::size_t flush_bytes = std::size_t{1} << 16;
+    /// The longest shortest-round-trip form of a double, "-2.2250738585072014e-308", and its separator.
+    static constexpr std::size_t max_value_chars = 25;
+    /// A row's worst case: t, x, v, the exact x and the error.
+    static constexpr std::size_t max_row_chars = (2 + 3 * std::size_t{S::dim}) * max_value_chars;
 
-    /// One value in fmt's shortest round-trip form, its format compiled (FMT_COMPILE): no format string
-    /// is parsed per value. next_value puts a comma before it.
-    void value(double v) { fmt::format_to(std::back_inserter(buffer_), FMT_COMPILE("{}"), v); }
-    void next_value(double v) {
-        buffer_.push_back(',');
-        value(v);
+    /// One value in fmt's shortest round-trip form at p, its format compiled (FMT_COMPILE) and written
+    /// through a plain pointer into room reserved for the row: fmt's fastest use (no format string is
+    /// parsed and no capacity checked per value). Returns the end; next_value puts a comma first.
+    static char* value(char* p, double v) { return fmt::format_to(p, FMT_COMPILE("{}"), v); }
+    static char* next_value(char* p, double v) {
+        *p++ = ',';
+        return value(p, v);
     }
 
     void row(double t_s, const St& s) {
-        value(t_s);
+        const std::size_t size = buffer_.size();
+        buffer_.resize(size + max_row_chars);
+        char* p = value(buffer_.data() + size, t_s);
         for (int i = 0; i < S::dim; ++i) {
-            next_value(s.x(i));
+            p = next_value(p, s.x(i));
         }
         for (int i = 0; i < S::dim; ++i) {
-            next_value(s.v(i));
+            p = next_value(p, s.v(i));
         }
         if (exact_ != nullptr) {
             for (int i = 0; i < S::dim; ++i) {
-                next_value(exact_->exact().x(i));
+                p = next_value(p, exact_->exact().x(i));
             }
-            next_value(exact_->error_m());
+            p = next_value(p, exact_->error_m());
         }
-        buffer_.push_back('\n');
+        *p++ = '\n';
+        buffer_.resize(static_cast<std::size_t>(p - buffer_.data()));
         if (buffer_.size() >= flush_bytes) {
             flush();
         }
@@ -104,6 +115,7 @@ private:
     std::int64_t every_;
     const Reference* exact_;
     std::int64_t last_written_ = -1;
+    std::int64_t next_row_ = 0;
     fmt::memory_buffer buffer_;
 };
 

@@ -20,6 +20,9 @@ double phi1(double u) {
 }
 
 double phi2(double u) {
+    if (u == 0.0) {
+        return 0.5; // what the series gives, without its 19 divisions (a drag-free flight's every step)
+    }
     if (std::abs(u) < 0.5) {
         // φ2(u) = Σ_{n≥0} (-u)^n / (n+2)!; 20 terms leave < 1e-25 for |u| < 0.5.
         double term = 0.5;

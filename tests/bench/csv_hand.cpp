@@ -1,8 +1,9 @@
 // csv_hand: the hand-written program a trajectory run of the CLI is measured against (odesim_bench). It
 // does the same job with nothing else: the drag-free cannon stepped by classical RK4 at a fixed dt from
 // t = 0 until the first state below the ground, each row "t,x,y,z,vx,vy,vz" formatted by fmt in shortest
-// round-trip form into a 64 KiB buffer written with fwrite. The row's format is compiled (FMT_COMPILE),
-// fmt's fastest use, as odesim's writer does.
+// round-trip form into a 64 KiB buffer written with fwrite. Each value's format is compiled (FMT_COMPILE)
+// and written through a plain pointer into room reserved for the row: fmt's fastest use (about 10 %
+// faster here than one compiled format per row through a back_inserter), as odesim's writer does.
 //
 //   csv_hand VX VY VZ GRAVITY_MPS2 DT_S PATH     (prints the number of rows written on stdout)
 // Every parameter comes from the command line, so that none is folded into a constant.
@@ -12,7 +13,6 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <iterator>
 
 namespace {
 
@@ -47,8 +47,17 @@ int main(int argc, char** argv) {
     fmt::memory_buffer buffer;
     long rows = 0;
     for (long n = 0;; ++n) {
-        fmt::format_to(std::back_inserter(buffer), FMT_COMPILE("{},{},{},{},{},{},{}\n"),
-                       static_cast<double>(n) * h, y[0], y[1], y[2], y[3], y[4], y[5]);
+        // Room for the row's worst case (each value at most 24 characters and its separator), then each
+        // value written through a plain pointer: fmt's fastest use.
+        const std::size_t size = buffer.size();
+        buffer.resize(size + 7 * 25);
+        char* p = fmt::format_to(buffer.data() + size, FMT_COMPILE("{}"), static_cast<double>(n) * h);
+        for (double v : y) {
+            *p++ = ',';
+            p = fmt::format_to(p, FMT_COMPILE("{}"), v);
+        }
+        *p++ = '\n';
+        buffer.resize(static_cast<std::size_t>(p - buffer.data()));
         ++rows;
         if (buffer.size() >= flush_bytes) {
             std::fwrite(buffer.data(), 1, buffer.size(), out);

@@ -30,7 +30,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -210,14 +209,22 @@ void bm_trajectory_csv(benchmark::State& state, const Fixture& f) {
     set_row_counters(state, f.rows.size());
 }
 
-/// The same rows formatted by one fmt::format_to per row ("{}": shortest round-trip; the format compiled,
-/// FMT_COMPILE, fmt's fastest use), into a buffer written to the same kind of sink in blocks of
+/// The same rows formatted by bare fmt ("{}": shortest round-trip), fmt's fastest use: each value's format
+/// compiled (FMT_COMPILE) and written through a plain pointer into room reserved for the row (at most 24
+/// characters a value, and its separator), into a buffer written to the same kind of sink in blocks of
 /// flush_bytes.
 void format_rows(const std::vector<Row>& rows, fmt::memory_buffer& buffer, OutputFile& out) {
     for (const Row& r : rows) {
         const Cannon::StateType& s = r.state;
-        fmt::format_to(std::back_inserter(buffer), FMT_COMPILE("{},{},{},{},{},{},{}\n"), r.t_s, s.x(0),
-                       s.x(1), s.x(2), s.v(0), s.v(1), s.v(2));
+        const std::size_t size = buffer.size();
+        buffer.resize(size + 7 * 25);
+        char* p = fmt::format_to(buffer.data() + size, FMT_COMPILE("{}"), r.t_s);
+        for (double v : {s.x(0), s.x(1), s.x(2), s.v(0), s.v(1), s.v(2)}) {
+            *p++ = ',';
+            p = fmt::format_to(p, FMT_COMPILE("{}"), v);
+        }
+        *p++ = '\n';
+        buffer.resize(static_cast<std::size_t>(p - buffer.data()));
         if (buffer.size() >= flush_bytes) {
             out.write(buffer.data(), buffer.size());
             buffer.clear();
