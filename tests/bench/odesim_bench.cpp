@@ -536,26 +536,34 @@ bool print_cli_agreement(std::ostream& out, const RatioReporter& reporter) {
 // --- a trajectory run against a hand-written program
 // ----------------------------------------------------------
 
-/// Wall time (s) of a shell command, the median of `runs`; nothing if a run fails.
-std::optional<double> median_wall_s(const std::string& command, int runs) {
-    std::vector<double> seconds;
+/// Wall times (s) of shell commands, run in turn (one run of each, then again, `runs` times, so that a slow
+/// spell of the machine falls on all of them), the median of each; nothing if a run fails.
+std::optional<std::vector<double>> median_wall_s(const std::vector<std::string>& commands, int runs) {
+    std::vector<std::vector<double>> seconds(commands.size());
     for (int run = 0; run < runs; ++run) {
-        const auto t0 = std::chrono::steady_clock::now();
-        if (std::system(command.c_str()) != 0) {
-            return std::nullopt;
+        for (std::size_t c = 0; c < commands.size(); ++c) {
+            const auto t0 = std::chrono::steady_clock::now();
+            if (std::system(commands[c].c_str()) != 0) {
+                return std::nullopt;
+            }
+            seconds[c].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         }
-        seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
-    std::sort(seconds.begin(), seconds.end());
-    return seconds[seconds.size() / 2];
+    std::vector<double> medians;
+    for (std::vector<double>& s : seconds) {
+        std::sort(s.begin(), s.end());
+        medians.push_back(s[s.size() / 2]);
+    }
+    return medians;
 }
 
-/// `odesim cannon --drag 0 --dt 1e-6 -o /dev/null` (about 2.9 million rows; its summary, with its timing,
-/// on stderr, as a user runs it) against csv_hand doing the same job (RK4, the seven values of each row by
-/// fmt into a 64 KiB buffer, fwrite): whole processes, the median wall time of 5 runs each. Target: at
-/// most 1.0.
+/// `odesim cannon --drag 0 --dt 1e-6 -o /dev/null` (about 2.9 million rows; its summary, with its error
+/// measurement and its timing, on stderr, as a user runs it), the same with -q (no summary: the same job
+/// as the hand-written program), and csv_hand (RK4, the seven values of each row by fmt into a 64 KiB
+/// buffer, fwrite): whole processes, run in turn, the median wall time of 7 runs each. Target: at most 1.0.
 void print_csv_job(std::ostream& out) {
     constexpr double job_dt_s = 1e-6;
+    constexpr int runs = 7;
     cli::CannonSetup::Flags flags = default_flags_at_run_time<cli::CannonSetup>();
     flags.drag_kg_per_s = 0.0;
     const cli::CannonSetup setup(flags);
@@ -565,27 +573,31 @@ void print_csv_job(std::ostream& out) {
             .steps +
         1;
     const Cannon::StateType s0 = setup.scene.initial_state();
-    const std::string ours =
-        fmt::format("'{}' cannon --drag 0 --dt {} -o /dev/null 2>/dev/null", ODESIM_EXECUTABLE, job_dt_s);
-    const std::string hand = fmt::format("'{}' {} {} {} {} {} /dev/null >/dev/null", CSV_HAND_EXECUTABLE,
-                                         s0.v(0), s0.v(1), s0.v(2), flags.gravity_mps2, job_dt_s);
-    const std::optional<double> ours_s = median_wall_s(ours, 5);
-    const std::optional<double> hand_s = median_wall_s(hand, 5);
+    const std::string ours = fmt::format("'{}' cannon --drag 0 --dt {} -o /dev/null", ODESIM_EXECUTABLE, job_dt_s);
+    const std::vector<std::string> commands{
+        ours + " 2>/dev/null", ours + " -q",
+        fmt::format("'{}' {} {} {} {} {} /dev/null >/dev/null", CSV_HAND_EXECUTABLE, s0.v(0), s0.v(1), s0.v(2),
+                    flags.gravity_mps2, job_dt_s)};
+    const std::optional<std::vector<double>> s = median_wall_s(commands, runs);
     out << fmt::format(
-        "\nA trajectory run against a hand-written program doing the same job ({} rows, -o /dev/null, "
-        "median wall time of 5 runs):\n",
-        rows);
-    if (!ours_s || !hand_s) {
+        "\nA trajectory run against a hand-written program doing the same job ({} rows, -o /dev/null, run in "
+        "turn, median wall time of {} runs each):\n",
+        rows, runs);
+    if (!s) {
         out << "not computed: a run failed\n";
         return;
     }
-    const double ratio = *ours_s / *hand_s;
-    out << fmt::format("odesim cannon --drag 0 --dt 1e-6 -o /dev/null   {:.3f} s  {:.1f} ns per row\n",
-                       *ours_s, *ours_s * 1e9 / static_cast<double>(rows))
-        << fmt::format("csv_hand                                       {:.3f} s  {:.1f} ns per row\n",
-                       *hand_s, *hand_s * 1e9 / static_cast<double>(rows))
-        << fmt::format("ratio {:.3f}, target <= 1.00: {}\n", ratio,
-                       ratio <= 1.0 ? "met" : fmt::format("missed by {:.1f} %", (ratio - 1.0) * 100.0));
+    const double hand_s = (*s)[2];
+    auto line = [&](std::string_view what, double seconds) {
+        const double ratio = seconds / hand_s;
+        out << fmt::format("{:<52} {:.3f} s  {:5.1f} ns per row  ratio {:.3f}, target <= 1.00: {}\n", what,
+                           seconds, seconds * 1e9 / static_cast<double>(rows), ratio,
+                           ratio <= 1.0 ? "met" : fmt::format("missed by {:.1f} %", (ratio - 1.0) * 100.0));
+    };
+    line("odesim cannon --drag 0 --dt 1e-6 -o /dev/null", (*s)[0]);
+    line("the same with -q (no summary: csv_hand's job)", (*s)[1]);
+    out << fmt::format("{:<52} {:.3f} s  {:5.1f} ns per row\n", "csv_hand", hand_s,
+                       hand_s * 1e9 / static_cast<double>(rows));
 }
 
 } // namespace
