@@ -7,6 +7,8 @@
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <iterator>
 
@@ -79,32 +81,33 @@ private:
     /// A row's worst case: t, x, v, the exact x and the error.
     static constexpr std::size_t max_row_chars = (2 + 3 * std::size_t{S::dim}) * max_value_chars;
 
-    /// One value in fmt's shortest round-trip form at p, its format compiled (FMT_COMPILE) and written
-    /// through a plain pointer into room reserved for the row: fmt's fastest use (no format string is
-    /// parsed and no capacity checked per value). Returns the end; next_value puts a comma first.
-    static char* value(char* p, double v) { return fmt::format_to(p, FMT_COMPILE("{}"), v); }
-    static char* next_value(char* p, double v) {
-        *p++ = ',';
-        return value(p, v);
-    }
-
+    /// The values of a row are gathered first, then written in one loop: each in fmt's shortest round-trip
+    /// form, its format compiled (FMT_COMPILE) and written through a plain pointer into room reserved for
+    /// the row, fmt's fastest use (no format string parsed, no capacity checked per value). One loop, not
+    /// one inlined copy of the formatting per column, keeps the row's code small.
     void row(double t_s, const St& s) {
-        const std::size_t size = buffer_.size();
-        buffer_.resize(size + max_row_chars);
-        char* p = value(buffer_.data() + size, t_s);
+        std::array<double, 2 + 3 * S::dim> values;
+        std::size_t count = 0;
+        values[count++] = t_s;
         for (int i = 0; i < S::dim; ++i) {
-            p = next_value(p, s.x(i));
+            values[count++] = s.x(i);
         }
         for (int i = 0; i < S::dim; ++i) {
-            p = next_value(p, s.v(i));
+            values[count++] = s.v(i);
         }
         if (exact_ != nullptr) {
             for (int i = 0; i < S::dim; ++i) {
-                p = next_value(p, exact_->exact().x(i));
+                values[count++] = exact_->exact().x(i);
             }
-            p = next_value(p, exact_->error_m());
+            values[count++] = exact_->error_m();
         }
-        *p++ = '\n';
+        const std::size_t size = buffer_.size();
+        buffer_.resize(size + max_row_chars);
+        char* p = buffer_.data() + size;
+        for (std::size_t k = 0; k < count; ++k) {
+            p = fmt::format_to(p, FMT_COMPILE("{}"), values[k]);
+            *p++ = k + 1 < count ? ',' : '\n';
+        }
         buffer_.resize(static_cast<std::size_t>(p - buffer_.data()));
         if (buffer_.size() >= flush_bytes) {
             flush();
