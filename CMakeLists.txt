@@ -79,6 +79,7 @@ add_library(odesim_core STATIC
   src/cli/run_options.cpp
   src/cli/study.cpp
   src/cli/config_file.cpp
+  src/cli/words.cpp
   src/cli/commands.cpp
   src/cli/sweep_command.cpp
   src/cli/order_command.cpp
@@ -99,7 +100,7 @@ target_precompile_headers(odesim_core PRIVATE ${ODESIM_HEAVY_HEADERS})
 # CLI11 2.1 is header-only and has no precompiled mode: every translation unit that calls it compiles the
 # inline functions it calls. Its three includers are compiled as one (the others one by one).
 set_target_properties(odesim_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-set_source_files_properties(src/cli/app.cpp src/cli/flags.cpp src/cli/config_file.cpp
+set_source_files_properties(src/cli/app.cpp src/cli/flags.cpp src/cli/config_file.cpp src/cli/words.cpp
                             TARGET_DIRECTORY odesim_core PROPERTIES UNITY_GROUP cli11)
 if(ODESIM_STATIC)
   # Debian's libfmt is shared only: the static executable compiles fmt's core once, in its own object.

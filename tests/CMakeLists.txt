@@ -15,6 +15,7 @@ add_executable(odesim_tests
   cli/stability_limits_test.cpp
   cli/study_test.cpp
   cli/validators_test.cpp
+  cli/words_test.cpp
   core/ground_impact_test.cpp
   core/integrate_test.cpp
   io/output_file_test.cpp
@@ -33,7 +34,7 @@ target_link_libraries(odesim_tests PRIVATE odesim_core odesim_warnings GTest::gt
 target_precompile_headers(odesim_tests PRIVATE ${ODESIM_HEAVY_HEADERS} <gtest/gtest.h>)
 # The tests that call CLI11 are compiled as one translation unit, as its includers in src/ are.
 set_target_properties(odesim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-set_source_files_properties(cli/flags_test.cpp cli/scene_flags_test.cpp cli/study_test.cpp
+set_source_files_properties(cli/flags_test.cpp cli/scene_flags_test.cpp cli/study_test.cpp cli/words_test.cpp
                             PROPERTIES UNITY_GROUP cli11)
 gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(cli)

@@ -7,6 +7,7 @@
 #include "cli/errors.hpp"
 #include "cli/flags.hpp"
 #include "cli/scenes.hpp"
+#include "cli/words.hpp"
 #include "io/output_file.hpp"
 
 #include <CLI/CLI.hpp>
@@ -79,17 +80,8 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
     add_version_flag(app);
     app.require_subcommand(1);
     std::string config_path;
-    app.add_option("--config", config_path, "read flags from a scenario file (TOML)");
+    app.add_option("--config", config_path, "read flags from a scenario file (TOML)")->type_name("PATH");
 
-    const std::string_view first = argc > 1 ? argv[1] : "";
-    if (!first.empty() && first[0] != '-' && !is_subcommand(first)) {
-        std::string allowed;
-        for (const Command& c : commands()) {
-            allowed += allowed.empty() ? std::string(c.name) : fmt::format(", {}", c.name);
-        }
-        return fail(exit_usage,
-                    fmt::format("'{}' is not a subcommand; allowed: {} (see odesim --help)", first, allowed));
-    }
     // Declaring every subcommand's flags was two thirds of a default run's instructions. When the named
     // subcommand is unknown (CLI11 reports it), everything is declared, as the tests' Declare::all does.
     const std::string_view named = named_subcommand(argc, argv);
@@ -112,6 +104,15 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
         }
     }
 
+    // The words first: a mistake of form gets odesim's own message, naming the command's help.
+    const std::vector<std::string_view> words(argv + std::min(argc, 1), argv + argc);
+    const CLI::App* command = &app;
+    try {
+        command = &check_words(app, words);
+    } catch (const UsageError& e) {
+        return fail(exit_usage, e.what());
+    }
+    const std::string hint = help_hint(*command);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -121,7 +122,7 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        return fail(exit_usage, std::string(e.what()) + " (see odesim --help)");
+        return fail(exit_usage, fmt::format("{} ({})", e.what(), hint));
     }
 
     try {
@@ -141,7 +142,7 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
         // After the scenario file, which may set the same flags.
         return runner->second.run(bounds);
     } catch (const UsageError& e) {
-        return fail(exit_usage, e.what());
+        return fail(exit_usage, fmt::format("{} ({})", e.what(), hint));
     } catch (const odesim::IoError& e) {
         return fail(exit_io, e.what());
     } catch (const std::exception& e) {

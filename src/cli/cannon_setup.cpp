@@ -27,10 +27,11 @@ constexpr std::array<SceneFlag<Flags>, 10> flag_table{{
      "elevation_deg"},
     {"--drag", &Flags::drag_kg_per_s, "kg/s", between(0.0, 1e6), "linear air friction, F = -drag*v",
      "drag_kg_per_s"},
-    {"--gravity", &Flags::gravity_mps2, "m/s^2", between(1e-3, 1e3), "", "gravity_mps2"},
+    {"--gravity", &Flags::gravity_mps2, "m/s^2", between(1e-3, 1e3), "gravitational acceleration",
+     "gravity_mps2"},
     {"--target", &Flags::target, "", {}, "X,Z on the ground (m): the summary reports the miss distance", ""},
     {"--hit-radius", &Flags::hit_radius_m, "m", between(0.0, max_point_m),
-     "with --target: a landing this close is a hit", ""},
+     "with --target: a landing this close is a hit", "", "--target"},
 }};
 } // namespace
 

@@ -53,7 +53,7 @@ void add_whole(CLI::App& app, std::string_view name, std::int64_t& into, const s
 }
 
 void add_path(CLI::App& app, std::string_view names, std::string& into, const std::string& help) {
-    app.add_option(std::string(names), into, help)->capture_default_str();
+    app.add_option(std::string(names), into, help)->type_name("PATH")->capture_default_str();
 }
 
 void add_summary_path(CLI::App& app, std::string_view name, std::string& into, const std::string& help) {
@@ -83,18 +83,29 @@ void add_method(CLI::App& app, AnyMethod& into, const std::string& help) {
 }
 
 void add_methods(CLI::App& app, std::vector<AnyMethod>& into) {
-    add_parsed(app, "--methods", "all, or a comma-separated list of methods", method_list(into))
-        ->default_str("all");
+    CLI::Option* list = add_parsed(app, "--methods",
+                                   "all, or a comma-separated list of methods (odesim methods "
+                                   "lists them)",
+                                   method_list(into))
+                            ->default_str("all");
+    CLI::Option* one =
+        add_parsed(app, "--method", "one method: the same as --methods NAME", method_as_list(into));
+    list->excludes(one);
 }
 
 void add_steps(CLI::App& app, std::vector<double>& into) {
-    CLI::Option* list = add_parsed(app, "--dt", "comma-separated steps (s)", dt_list(into));
+    CLI::Option* list =
+        add_parsed(app, "--dt", "comma-separated steps (s), in the order the rows follow", dt_list(into));
     CLI::Option* range = add_parsed(app, "--dt-range", "LO:HI:N, N steps log-spaced (s)", dt_range(into));
     list->excludes(range);
 }
 
 void add_point(CLI::App& app, std::string_view name, std::optional<PointXz>& into, const std::string& help) {
     add_parsed(app, name, help, point_xz(into));
+}
+
+void needs(CLI::App& app, std::string_view name, std::string_view other) {
+    app.get_option(std::string(name))->needs(app.get_option(std::string(other)));
 }
 
 void require(CLI::App& app, std::string_view name) {

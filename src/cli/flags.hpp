@@ -70,12 +70,15 @@ void add_choice(CLI::App& app, std::string_view name, std::string& into, const s
 void add_switch(CLI::App& app, std::string_view names, bool& into, const std::string& help);
 /// --method: a method of the registry; its initial value is the default.
 void add_method(CLI::App& app, AnyMethod& into, const std::string& help);
-/// --methods: all (the default), or a list of distinct methods.
+/// --methods: all (the default), or a list of distinct methods; or --method NAME, a list of one.
 void add_methods(CLI::App& app, std::vector<AnyMethod>& into);
 /// --dt (a list) and --dt-range (LO:HI:N, log-spaced), one or the other, into the same steps.
 void add_steps(CLI::App& app, std::vector<double>& into);
 /// X,Z on the ground; `required`: the command needs it.
 void add_point(CLI::App& app, std::string_view name, std::optional<PointXz>& into, const std::string& help);
+/// Refuses the declared flag `name` without the declared flag `other`, naming both.
+void needs(CLI::App& app, std::string_view name, std::string_view other);
+
 /// Makes a declared flag required.
 void require(CLI::App& app, std::string_view name);
 /// A method with a stability function R(z); none by default.

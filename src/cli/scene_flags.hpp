@@ -20,10 +20,11 @@ template <class Flags>
 struct SceneFlag {
     std::string_view name;                                                 ///< "--mass"
     std::variant<double Flags::*, std::optional<PointXz> Flags::*> member; ///< where the value goes
-    std::string_view unit;   ///< "kg", shown after the help in parentheses; empty: none
-    Interval allowed;        ///< of a number
-    std::string_view help;   ///< may be empty: the unit alone
-    std::string_view column; ///< the parameter's summary column, e.g. "mass_kg"; empty: not a parameter
+    std::string_view unit;       ///< "kg", shown after the help in parentheses; empty: none
+    Interval allowed;            ///< of a number
+    std::string_view help;       ///< may be empty: the unit alone
+    std::string_view column;     ///< the parameter's summary column, e.g. "mass_kg"; empty: not a parameter
+    std::string_view needs = {}; ///< a flag this one means nothing without ("--target"); empty: none
 };
 
 /// Declares the table's flags on `app`, storing into `flags`; a number's default is its initial value.
@@ -37,6 +38,11 @@ void add_scene_flags(CLI::App& app, Flags& flags, std::span<const SceneFlag<Flag
             add_number(app, f.name, flags.**number, help, f.allowed);
         } else {
             add_point(app, f.name, flags.*std::get<std::optional<PointXz> Flags::*>(f.member), help);
+        }
+    }
+    for (const SceneFlag<Flags>& f : table) {
+        if (!f.needs.empty()) {
+            needs(app, f.name, f.needs);
         }
     }
 }

@@ -48,6 +48,7 @@ void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
         }
         add_path(app, "-o,--output", opt.output_path, "CSV path; - is stdout");
         add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
+        add_switch(app, "-q,--quiet", opt.quiet, "as on a run; a study writes nothing on stderr but errors");
         if (configure) {
             configure(app);
         }

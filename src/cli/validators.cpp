@@ -174,6 +174,20 @@ Check method_name(AnyMethod& into) {
         method_names(), "one of: " + method_names());
 }
 
+Check method_as_list(std::vector<AnyMethod>& into) {
+    return checked(
+        [&into](std::string_view text) -> std::string {
+            const std::optional<AnyMethod> m = method_by_name(text);
+            if (!m) {
+                return text.find(',') != std::string_view::npos ? "is a list (--methods takes a list)"
+                                                                : "is not a method";
+            }
+            into = {*m};
+            return {};
+        },
+        method_names(), "one of: " + method_names());
+}
+
 Check method_with_stability_function(std::optional<AnyMethod>& into) {
     return checked(
         [&into](std::string_view text) -> std::string {
@@ -246,18 +260,15 @@ Check dt_list(std::vector<double>& into) {
                 if (!v || *v <= 0.0 || *v > max_step_s) {
                     return fmt::format("has {}, which is not a step in (0, {}] s", shown(item), max_step_s);
                 }
-                if (!steps.empty() && *v == steps.back()) {
+                if (std::find(steps.begin(), steps.end(), *v) != steps.end()) {
                     return fmt::format("lists {} twice", shown(item));
-                }
-                if (!steps.empty() && *v < steps.back()) {
-                    return fmt::format("has {} after a longer step", shown(item));
                 }
                 steps.push_back(*v);
             }
             into = std::move(steps);
             return {};
         },
-        fmt::format("steps in (0, {}] s in increasing order, e.g. 0.01,0.05,0.1", max_step_s), "DT,DT,...");
+        fmt::format("distinct steps in (0, {}] s, e.g. 0.01,0.05,0.1", max_step_s), "DT,DT,...");
 }
 
 Check dt_range(std::vector<double>& into) {

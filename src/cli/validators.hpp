@@ -49,7 +49,10 @@ std::optional<PointXz> parse_point_xz(std::string_view text);
 /// "all" (every method, in registry order), or a comma-separated list of distinct method names.
 Check method_list(std::vector<AnyMethod>& into);
 
-/// A comma-separated list of steps in (0, 10⁶] s, in increasing order.
+/// The name of one method of the registry, stored in `into` as a list of one.
+Check method_as_list(std::vector<AnyMethod>& into);
+
+/// A comma-separated list of distinct steps in (0, 10⁶] s, in any order (kept as given).
 Check dt_list(std::vector<double>& into);
 
 /// "LO:HI:N": N >= 2 steps log-spaced from LO to HI, 0 < LO < HI <= 10⁶ s.

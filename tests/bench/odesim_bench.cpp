@@ -546,7 +546,8 @@ std::optional<std::vector<double>> median_wall_s(const std::vector<std::string>&
             if (std::system(commands[c].c_str()) != 0) {
                 return std::nullopt;
             }
-            seconds[c].push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+            seconds[c].push_back(
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         }
     }
     std::vector<double> medians;
@@ -573,11 +574,12 @@ void print_csv_job(std::ostream& out) {
             .steps +
         1;
     const Cannon::StateType s0 = setup.scene.initial_state();
-    const std::string ours = fmt::format("'{}' cannon --drag 0 --dt {} -o /dev/null", ODESIM_EXECUTABLE, job_dt_s);
-    const std::vector<std::string> commands{
-        ours + " 2>/dev/null", ours + " -q",
-        fmt::format("'{}' {} {} {} {} {} /dev/null >/dev/null", CSV_HAND_EXECUTABLE, s0.v(0), s0.v(1), s0.v(2),
-                    flags.gravity_mps2, job_dt_s)};
+    const std::string ours =
+        fmt::format("'{}' cannon --drag 0 --dt {} -o /dev/null", ODESIM_EXECUTABLE, job_dt_s);
+    const std::vector<std::string> commands{ours + " 2>/dev/null", ours + " -q",
+                                            fmt::format("'{}' {} {} {} {} {} /dev/null >/dev/null",
+                                                        CSV_HAND_EXECUTABLE, s0.v(0), s0.v(1), s0.v(2),
+                                                        flags.gravity_mps2, job_dt_s)};
     const std::optional<std::vector<double>> s = median_wall_s(commands, runs);
     out << fmt::format(
         "\nA trajectory run against a hand-written program doing the same job ({} rows, -o /dev/null, run in "

@@ -20,6 +20,22 @@ case_bad_flag_single_dash() { expect_usage_error -mass -- cannon -mass 2 "${OUTS
 case_bad_subcommand_unknown() { expect_usage_error bogus "allowed: cannon, spring, sweep, order, timing, stability, aim, methods" -- bogus "${OUTS[@]}"; }
 case_bad_subcommand_missing() { expect_usage_error subcommand --; }
 case_bad_subcommand_scene_unknown() { expect_usage_error moon -- sweep moon -o out.csv; }
+# Mistakes of form: odesim's own words (the nearest name when one is close), the command's own help.
+case_bad_flag_misspelt() { expect_usage_error "--metod: not a flag of odesim cannon" "did you mean --method?" "(see odesim cannon --help)" -- cannon --metod rk4 "${OUTS[@]}"; }
+case_bad_flag_misspelt_study() { expect_usage_error "--mehtods: not a flag of odesim sweep spring" "did you mean --methods?" "(see odesim sweep spring --help)" -- sweep spring --mehtods rk4 -o out.csv; }
+case_bad_flag_dash_missing() { expect_usage_error "-mass: not a flag" "did you mean --mass?" -- cannon -mass 2 "${OUTS[@]}"; }
+case_bad_subcommand_misspelt() { expect_usage_error "'canon': not a subcommand of odesim" "did you mean cannon?" "(see odesim --help)" -- canon "${OUTS[@]}"; }
+case_bad_scene_misspelt() { expect_usage_error "'sprign': not a subcommand of odesim order" "did you mean spring?" "(see odesim order --help)" -- order sprign -o out.csv; }
+case_bad_flag_twice() { expect_usage_error "--dt: given twice (--dt 0.01, then --dt=0.02)" "(see odesim cannon --help)" -- cannon --dt 0.01 --dt=0.02 "${OUTS[@]}"; }
+case_bad_switch_twice() { expect_usage_error "-q: given twice" -- spring -q -q "${OUTS[@]}"; }
+case_bad_flag_no_value_at_end() { expect_usage_error "--drag: no value; allowed: a finite number in [0, 1000000]" "(see odesim cannon --help)" -- cannon "${OUTS[@]}" --drag; }
+case_bad_flag_no_value_before_flag() { expect_usage_error "--drag: no value" -- cannon --drag --dt 0.1 "${OUTS[@]}"; }
+case_bad_short_flag_no_value() { expect_usage_error "-o: no value" -- cannon --summary s.json -qo; }
+case_bad_extra_argument() { expect_usage_error "'extra': not an argument odesim cannon takes" "(see odesim cannon --help)" -- cannon extra "${OUTS[@]}"; }
+case_bad_argument_after_dashes() { expect_usage_error "'x': odesim spring takes no argument after --" -- spring "${OUTS[@]}" -- x; }
+case_bad_hit_radius_without_target() { expect_usage_error "--hit-radius requires --target" "(see odesim cannon --help)" -- cannon --hit-radius 2 "${OUTS[@]}"; }
+case_bad_method_and_methods() { expect_usage_error "--methods excludes --method" -- sweep cannon --method rk4 --methods euler -o out.csv; }
+case_bad_method_list_for_method() { expect_usage_error "--method: 'rk4,euler' is a list (--methods takes a list)" -- order spring --method rk4,euler -o out.csv; }
 case_bad_summary_extension() { expect_usage_error --summary x.txt -- cannon -o out.csv --summary x.txt; }
 case_bad_summary_empty() { expect_usage_error --summary "''" -- cannon -o out.csv --summary ""; }
 case_bad_solve_unknown() { expect_usage_error --solve -- aim --target 1,1 --solve azimuth -o out.csv; }
@@ -44,7 +60,7 @@ case_bad_methods_trailing_comma() { expect_usage_error --methods rk4, -- stabili
 case_bad_dt_list_empty() { expect_usage_error --dt "''" -- sweep cannon --dt "" -o out.csv; }
 case_bad_dt_list_empty_item() { expect_usage_error --dt 0.1,,0.2 -- sweep cannon --dt 0.1,,0.2 -o out.csv; }
 case_bad_dt_list_duplicated() { expect_usage_error --dt twice -- timing spring --dt 0.1,0.1 -o out.csv; }
-case_bad_dt_list_out_of_order() { expect_usage_error --dt "after a longer step" -- sweep spring --dt 0.1,0.01 -o out.csv; }
+case_bad_dt_list_duplicated_apart() { expect_usage_error --dt "lists '0.1' twice" -- sweep spring --dt 0.1,0.05,0.1 -o out.csv; }
 case_bad_dt_list_negative() { expect_usage_error --dt -0.1 -- sweep spring --dt 0.1,-0.1 -o out.csv; }
 case_bad_dt_list_nan() { expect_usage_error --dt nan -- order cannon --dt 0.001,nan -o out.csv; }
 case_bad_dt_list_huge() { expect_usage_error --dt 1e300 -- sweep spring --dt 0.1,1e300 -o out.csv; }

@@ -95,7 +95,7 @@ def methods_csv(path, method_error):
     # The names and their order are those --method allows, as its error message lists them.
     with open(method_error) as f:
         err = f.read()
-    tail = err.partition("allowed: ")[2].partition(" (see odesim --help)")[0]
+    tail = err.partition("allowed: ")[2].partition(" (see odesim ")[0]
     check(tail != "", f"no 'allowed: ...' list in {err!r}")
     check(names == tail.split(", "), f"method rows {names}, --method allows {tail.split(', ')}")
     for r in rows:
@@ -411,6 +411,15 @@ def progress_on_terminal_only(odesim, run):
         p.send_signal(signal.SIGTERM)
         p.wait()
     check(os.path.getsize(os.path.join(run, "err.txt")) == 0, "progress written to a file")
+
+
+@cli_check
+def column_values(path, column, values):
+    """The column's cells, top to bottom, are exactly `values` (comma-separated)."""
+    h, rows = read_csv(path)
+    check(column in h, f"no column {column} in {h}")
+    got = [r[h.index(column)] for r in rows]
+    check(got == values.split(","), f"{column}: {got}, expected {values}")
 
 
 # ---------------------------------------------------------------------------------------------------------

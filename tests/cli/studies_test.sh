@@ -27,6 +27,16 @@ case_sweep_spring_range() {
     py sweep_spring_range "$OUT/stdout" "$METHODS_CSV"
 }
 
+# One spelling with the runs: --method NAME (a list of one) and -q; steps in the order given.
+case_sweep_method_quiet_steps_in_order() {
+    run sweep spring --method rk4 -q --dt 0.1,0.01,0.05
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    check_table "$OUT/stdout" "$SWEEP_COMMON,energy_error_rel,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s" 3
+    py column_values "$OUT/stdout" method rk4,rk4,rk4
+    py column_values "$OUT/stdout" dt_s 0.1,0.01,0.05
+}
+
 # ---------------------------------------------------------------------------------------------------------
 # order
 

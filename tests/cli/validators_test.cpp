@@ -87,11 +87,13 @@ TEST(MethodList, AllIsTheRegistryInOrderAndNamesAreStoredAsGiven) {
     EXPECT_EQ(methods.size(), 2u) << "a refused list stores nothing";
 }
 
-TEST(DtList, IncreasingStepsStoredOnce) {
+TEST(DtList, DistinctStepsStoredInTheOrderGiven) {
     std::vector<double> steps;
     EXPECT_EQ(check(dt_list(steps), "0.01,0.05,0.1"), "");
     EXPECT_EQ(steps, (std::vector<double>{0.01, 0.05, 0.1}));
-    for (const char* bad : {"0.1,0.01", "0.01,0.01", "0", "-1", "x", "0.01,", ""}) {
+    EXPECT_EQ(check(dt_list(steps), "0.1,0.01,0.05"), "");
+    EXPECT_EQ(steps, (std::vector<double>{0.1, 0.01, 0.05}));
+    for (const char* bad : {"0.01,0.01", "0.1,0.05,0.1", "0", "-1", "x", "0.01,", ""}) {
         EXPECT_NE(check(dt_list(steps), bad), "") << bad;
     }
 }
