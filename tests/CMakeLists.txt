@@ -18,6 +18,7 @@ add_executable(odesim_tests
   cli/words_test.cpp
   core/ground_impact_test.cpp
   core/integrate_test.cpp
+  core/step_times_test.cpp
   io/output_file_test.cpp
   io/progress_test.cpp
   io/trajectory_csv_test.cpp

@@ -4,6 +4,7 @@
 #include "core/method.hpp"
 #include "core/observers.hpp"
 #include "core/scene.hpp"
+#include "core/step_times.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -80,8 +81,9 @@ struct NoEvent {
 };
 
 /// Integrate `scene` from its initial state with method M at fixed step dt_s.
-/// The observer sees (n, t_n, state) for n = 0, 1, ... with t_n = n·dt_s from the integer step count
-/// (the shortened final step and an event report their own time), then finish() once with the last state.
+/// The observer sees (n, t_n, state) for n = 0, 1, ... with t_n the double nearest the decimal n·dt_s,
+/// from the integer step count (StepTimes; the shortened final step ends on t_end itself and an event
+/// reports its own time), then finish() once with the last state.
 ///
 /// The loop is kept out of line (one call per run) so that each instantiation is compiled on its own,
 /// with the method's step inlined into it, whatever the size of the function that runs it.
@@ -93,7 +95,6 @@ requires MethodFor<M, S>
     St s = scene.initial_state();
     observer(std::int64_t{0}, 0.0, s);
     Outcome out;
-    double t_observed = 0.0; // time of the state the observer saw last
 
     const StepPlan plan = plan_steps(horizon, dt_s);
     const bool closed = std::isfinite(horizon.t_end_s);
@@ -101,18 +102,21 @@ requires MethodFor<M, S>
     // Prepared once: a stepper for the full steps, and one for the shortened last step.
     const auto full = stepper<M>(scene, dt_s);
     const auto last = plan.last_step_s > 0.0 ? stepper<M>(scene, plan.last_step_s) : full;
+    // t_n, the double nearest the decimal n·dt; the time at the end of step n (0-based) is t_{n+1}, or t_end
+    // itself for a closed horizon's last step (shortened to t_end - n·dt when dt does not divide it).
+    // Computed only where it is used: an observer that ignores it (a timing run's) costs no division.
+    const StepTimes times(dt_s);
+    auto end_of_step = [&](std::int64_t n) {
+        return closed && n + 1 == total ? horizon.t_end_s : times(n + 1);
+    };
     bool ended = false; // by divergence or the event
+    bool landed = false;
+    double t_event = 0.0;
     for (std::int64_t n = 0; n < total; ++n) {
-        // Full steps of dt, t_n = n·dt; a closed horizon's last step ends on t_end itself, shortened
-        // to t_end - n·dt when dt does not divide it.
         const bool shortened = n == plan.full_steps;
-        const double h = shortened ? plan.last_step_s : dt_s;
-        const double t0 = static_cast<double>(n) * dt_s;
-        const double t1 = closed && n + 1 == total ? horizon.t_end_s : static_cast<double>(n + 1) * dt_s;
         const St before = s;
         (shortened ? last : full).step(scene, s);
         ++out.steps;
-        out.t_end_s = t1;
         if (!is_bounded(s, horizon.divergence_limit)) [[unlikely]] {
             out.status = Status::diverged;
             s = before;
@@ -120,17 +124,20 @@ requires MethodFor<M, S>
             break;
         }
         if (event.crossed(before, s)) [[unlikely]] {
-            s = event.locate(scene, before, s, t0, h, out.t_end_s);
+            s = event.locate(scene, before, s, times(n), shortened ? plan.last_step_s : dt_s, t_event);
             out.rhs_evals += Event::evaluations;
             out.status = Status::landed;
-            ended = true;
-        }
-        t_observed = out.t_end_s;
-        observer(out.steps, t_observed, s);
-        if (ended) {
+            ended = landed = true;
+            observer(out.steps, t_event, s);
             break;
         }
+        observer(out.steps, end_of_step(n), s);
     }
+    // The time of the last state (the event's, or the end of the last step taken) and of the last state
+    // the observer saw (for a diverged run, the one before).
+    out.t_end_s = landed ? t_event : out.steps > 0 ? end_of_step(out.steps - 1) : 0.0;
+    const bool unbounded = out.status == Status::diverged; // (a run out of steps is marked below)
+    const double t_observed = !unbounded ? out.t_end_s : out.steps > 1 ? end_of_step(out.steps - 2) : 0.0;
     out.rhs_evals += out.steps * M::stages;
     if (!ended && !closed) {
         out.status = Status::diverged;

@@ -54,7 +54,9 @@ TEST(Integrate, TimesComeFromTheStepCountAndTheLastIsTEnd) {
     ASSERT_EQ(rec.t.size(), 668u);
     for (std::size_t i = 0; i + 1 < rec.t.size(); ++i) {
         EXPECT_EQ(rec.n[i], static_cast<std::int64_t>(i));
-        EXPECT_EQ(rec.t[i], static_cast<double>(i) * 0.03); // exactly n·dt, no accumulated sum
+        // The double nearest the decimal n·0.03 (no accumulated sum, no binary noise such as
+        // 0.09 -> 0.09000000000000001): (3n)/100, correctly rounded.
+        EXPECT_EQ(rec.t[i], static_cast<double>(3 * i) / 100.0);
     }
     EXPECT_EQ(rec.t.back(), 20.0);
     EXPECT_EQ(rec.finish_n, 667);
