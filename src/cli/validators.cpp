@@ -10,6 +10,7 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <string>
 
@@ -271,6 +272,10 @@ Check dt_list(std::vector<double>& into) {
         fmt::format("distinct steps in (0, {}] s, e.g. 0.01,0.05,0.1", max_step_s), "DT,DT,...");
 }
 
+double to_12_digits(double v) {
+    return std::strtod(fmt::format("{:.12g}", v).c_str(), nullptr);
+}
+
 Check dt_range(std::vector<double>& into) {
     return checked(
         [&into](std::string_view text) -> std::string {
@@ -289,7 +294,9 @@ Check dt_range(std::vector<double>& into) {
             for (long long i = 0; i < g.n; ++i) {
                 // dt_i = LO·(HI/LO)^(i/(N-1)), ends exact
                 const double f = static_cast<double>(i) / static_cast<double>(g.n - 1);
-                into.push_back(i == 0 ? g.lo : i == g.n - 1 ? g.hi : g.lo * std::pow(g.hi / g.lo, f));
+                into.push_back(i == 0         ? g.lo
+                               : i == g.n - 1 ? g.hi
+                                              : to_12_digits(g.lo * std::pow(g.hi / g.lo, f)));
             }
             return {};
         },
@@ -307,7 +314,10 @@ std::string linear_grid_problem(std::string_view text, std::vector<double>& into
     if (problem.empty()) {
         into.clear();
         for (long long i = 0; i < g.n; ++i) {
-            into.push_back(g.lo + (g.hi - g.lo) * static_cast<double>(i) / static_cast<double>(g.n - 1));
+            const double v = g.lo + (g.hi - g.lo) * static_cast<double>(i) / static_cast<double>(g.n - 1);
+            // A value that is 0 but for round-off is 0.
+            const bool zero = std::abs(v) < 1e-12 * std::max(std::abs(g.lo), std::abs(g.hi));
+            into.push_back(i == 0 ? g.lo : i == g.n - 1 ? g.hi : zero ? 0.0 : to_12_digits(v));
         }
     }
     return problem;

@@ -98,6 +98,25 @@ TEST(DtList, DistinctStepsStoredInTheOrderGiven) {
     }
 }
 
+// Generated values are decimals a person would write: 12 significant digits, round-off zeros exact.
+TEST(GeneratedValues, RoundedTo12SignificantDigits) {
+    std::vector<double> steps;
+    EXPECT_EQ(check(dt_range(steps), "1e-4:0.1:13"), "");
+    ASSERT_EQ(steps.size(), 13u);
+    EXPECT_EQ(steps[4], 0.001); // 1e-4·1000^(4/12): 0.0010000000000000002 before rounding
+    EXPECT_EQ(steps[8], 0.01);  // 0.009999999999999998 before rounding
+    EXPECT_EQ(steps[1], 0.000177827941004);
+    std::vector<double> grid;
+    EXPECT_EQ(check(linear_grid(grid), "-5:1:121"), "");
+    ASSERT_EQ(grid.size(), 121u);
+    EXPECT_EQ(grid[99], -0.05); // -0.04999999999999982 before rounding
+    EXPECT_EQ(grid[100], 0.0);
+    EXPECT_EQ(check(linear_grid(grid), "-0.3:0.3:7"), "");
+    EXPECT_EQ(grid[3], 0.0); // -0.3 + 0.6·3/6, 5.6e-17 before
+    EXPECT_EQ(grid[1], -0.2);
+    EXPECT_EQ(to_12_digits(1.0 / 3.0), 0.333333333333);
+}
+
 TEST(DtRange, LogSpacedWithExactEnds) {
     std::vector<double> steps;
     EXPECT_EQ(check(dt_range(steps), "1e-4:0.1:4"), "");
