@@ -33,14 +33,19 @@ template <SceneSetup Setup>
 int run_scene(const Setup& setup, const RunOptions& opt) {
     using S = typename Setup::SceneType;
     check_steps(setup, {opt.dt_s}, opt.max_steps);
+    if (opt.summary_path == "-" && opt.output_path == "-") {
+        throw UsageError("--summary: '-' is stdout, where the trajectory goes too; allowed: - with -o FILE "
+                         "(or a PATH.json|PATH.csv)");
+    }
     OutputFile out(opt.output_path);
     Comparison<S> comparison(setup.scene);
     TrajectoryCsv<S, Comparison<S>> csv(out, opt.every, opt.exact ? &comparison : nullptr);
     Progress progress(setup.span_s(), Progress::stderr_if_terminal());
     const bool wanted = !opt.quiet || !opt.summary_path.empty();
     RunOutput<S> output{&csv, &progress, wanted || opt.exact};
-    const Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output,
-                               wanted ? summary_timing_s : 0.0);
+    Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output,
+                         wanted && !opt.no_timing ? summary_timing_s : 0.0);
+    add_parameter_columns(m.summary, setup); // what ran, as a sweep's rows say it
 
     std::optional<OutputFile> summary_file;
     if (!opt.quiet) {

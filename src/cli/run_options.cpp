@@ -9,8 +9,12 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
     add_path(app, "-o,--output", opt.output_path, "trajectory CSV path; - is stdout");
     add_switch(app, "--exact", opt.exact, "append the closed-form positions and the error to each row");
     add_whole(app, "--every", opt.every, "keep every Nth step (the first and last rows always)", 1);
-    add_summary_path(app, "--summary", opt.summary_path, "write the summary to PATH.json or PATH.csv");
+    add_summary_path(
+        app, "--summary", opt.summary_path,
+        "write the summary to PATH.json or PATH.csv, or as JSON to stdout (-) when -o is a file");
     add_switch(app, "-q,--quiet", opt.quiet, "no summary on stderr");
+    add_switch(app, "--no-timing", opt.no_timing,
+               "measure no ns_per_step (left empty): identical runs give identical summaries");
     add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
 }
 

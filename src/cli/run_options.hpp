@@ -18,10 +18,11 @@ struct RunOptions {
     std::int64_t every = 1;
     std::string summary_path; ///< empty: no summary file
     bool quiet = false;
+    bool no_timing = false; ///< --no-timing: ns_per_step left empty, nothing timed
     std::int64_t max_steps = 1'000'000'000;
 };
 
-/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet and --max-steps to a scene
+/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --no-timing and --max-steps to a scene
 /// subcommand, with their validators.
 void add_run_options(CLI::App& app, RunOptions& opt);
 

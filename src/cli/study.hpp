@@ -22,7 +22,8 @@ struct StudyOptions {
     std::vector<double> steps; ///< of --dt or --dt-range; empty: not given (each study has its default)
     std::string output_path = "-";
     std::int64_t max_steps = 1'000'000'000;
-    bool quiet = false; ///< -q, as on a run (a study writes nothing on stderr but errors)
+    bool quiet = false;     ///< -q, as on a run (a study writes nothing on stderr but errors)
+    bool no_timing = false; ///< --no-timing, for the studies that time
 
     /// The steps given, or `fallback` when none were.
     const std::vector<double>& steps_or(const std::vector<double>& fallback) const {

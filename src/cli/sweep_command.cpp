@@ -24,7 +24,8 @@ int run_sweep(const Setup& setup, const StudyOptions& opt) {
         for (double dt : steps) {
             Comparison<S> comparison(setup.scene);
             RunOutput<S> none;
-            const Measured m = measure(setup, method, dt, opt.max_steps, comparison, none, sweep_timing_s);
+            const Measured m = measure(setup, method, dt, opt.max_steps, comparison, none,
+                                       opt.no_timing ? 0.0 : sweep_timing_s);
             Summary row;
             for (const char* key :
                  {"scene", "method", "dt_s", "steps", "rhs_evals", "status", "mean_rel_error_pct",
@@ -52,7 +53,11 @@ int run_sweep(const Setup& setup, const StudyOptions& opt) {
 
 Runner setup_sweep(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
-    add_study(app, *opt, {});
+    add_study(app, *opt, {}, [&opt = *opt](CLI::App& scene) {
+        add_switch(
+            scene, "--no-timing", opt.no_timing,
+            "measure no ns_per_step nor ns_per_sim_s (left empty): identical sweeps give identical CSV");
+    });
     return study_runner(opt, [opt](const RunBounds&) {
         return with_scene(*opt, "sweep", [&](const auto& setup) { return run_sweep(setup, *opt); });
     });

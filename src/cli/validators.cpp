@@ -342,7 +342,7 @@ Check summary_path() {
         [](std::string_view text) -> std::string {
             return is_summary_path(text) ? "" : "has no known format";
         },
-        "a path ending in .json or .csv", "PATH.json|PATH.csv");
+        "a path ending in .json or .csv, or - (stdout, as JSON)", "PATH.json|PATH.csv|-");
 }
 
 } // namespace odesim::cli

@@ -120,8 +120,13 @@ std::string to_text(const Summary& s) {
     }
     std::string out;
     for (const auto& [key, value] : s.fields()) {
+        // For people, 6 significant digits; the files keep every digit.
+        const auto* d = std::get_if<double>(&value);
         const Formatted f = format_value(value);
-        out += fmt::format("  {:<{}}  {}\n", key, width, f.missing ? "-" : f.text);
+        out += fmt::format("  {:<{}}  {}\n", key, width,
+                           f.missing      ? std::string("-")
+                           : d != nullptr ? fmt::format("{:.6g}", *d)
+                                          : f.text);
     }
     return out;
 }
@@ -133,12 +138,12 @@ bool ends_with(std::string_view s, std::string_view suffix) {
 } // namespace
 
 bool is_summary_path(std::string_view path) {
-    return ends_with(path, ".json") || ends_with(path, ".csv");
+    return path == "-" || ends_with(path, ".json") || ends_with(path, ".csv");
 }
 
 std::string format_for_path(const Summary& s, std::string_view path) {
     assert(is_summary_path(path));
-    return ends_with(path, ".json") ? to_json(s) : to_csv(s);
+    return ends_with(path, ".csv") ? to_csv(s) : to_json(s);
 }
 
 } // namespace odesim

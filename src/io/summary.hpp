@@ -46,16 +46,16 @@ std::optional<T> only_if(bool exists, T value) {
 std::string to_json(const Summary& s);
 /// A header row and one value row.
 std::string to_csv(const Summary& s);
-/// Aligned "key  value" lines for people.
+/// Aligned "key  value" lines for people, numbers to 6 significant digits.
 std::string to_text(const Summary& s);
 
 /// Rows of the same keys as one tidy CSV table: the first row's keys are the header.
 std::string to_csv_table(const std::vector<Summary>& rows);
 
-/// The summary in the format the path's extension names (.json or .csv).
+/// The summary in the format the path's extension names (.json or .csv); JSON for "-", stdout.
 std::string format_for_path(const Summary& s, std::string_view path);
 
-/// True when the path ends in .json or .csv.
+/// True when the path ends in .json or .csv, or is "-" (stdout, as JSON).
 bool is_summary_path(std::string_view path);
 
 } // namespace odesim

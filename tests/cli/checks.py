@@ -242,6 +242,42 @@ def summary_json_spring(path):
     check(0 <= s["energy_error_rel"] < 1e-6, f"energy_error_rel {s['energy_error_rel']}")
 
 
+CANNON_PARAMETERS = ["mass_kg", "powder_kg", "force_per_kg_n", "contact_time_s", "azimuth_deg", "elevation_deg",
+                     "drag_kg_per_s", "gravity_mps2"]
+SPRING_PARAMETERS = ["mass_kg", "k_n_per_m", "damping_kg_per_s", "gravity_mps2", "y0_m", "v0_mps", "duration_s"]
+
+
+@cli_check
+def summary_parameters(json_path, csv_path, text_path, scene, *pairs):
+    """A single run's summary says what ran: the scene's parameters, last, in all three forms, with the
+    values given (pairs KEY=VALUE); the text block shows 6 significant digits, the files every digit."""
+    names = CANNON_PARAMETERS if scene == "cannon" else SPRING_PARAMETERS
+    s = load_json(json_path)
+    check(list(s.keys())[-len(names):] == names, f"JSON keys end {list(s.keys())[-len(names):]}, expected {names}")
+    header, rows = read_csv(csv_path)
+    check(header[-len(names):] == names, f"CSV header ends {header[-len(names):]}")
+    lines = open(text_path).read().splitlines()
+    text = {l.split()[0]: l.split()[1] for l in lines[1:] if len(l.split()) == 2}
+    for pair in pairs:
+        key, value = pair.split("=")
+        check(s[key] == float(value), f"JSON {key} {s[key]}, expected {value}")
+        check(rows[0][header.index(key)] == value, f"CSV {key} {rows[0][header.index(key)]}, expected {value}")
+        check(text.get(key) == value, f"text {key} {text.get(key)}, expected {value}")
+    for key, value in s.items():
+        if isinstance(value, float) and key in text:
+            check(text[key] == format(value, ".6g"), f"text {key} {text[key]} is not {value} to 6 digits")
+    check(any(isinstance(v, float) and len(repr(v)) > 12 for v in s.values()),
+          "no value in the JSON with more than 6 digits: the precision test tests nothing")
+
+
+@cli_check
+def summary_untimed(a_path, b_path):
+    """--no-timing: ns_per_step is null, and two identical runs give identical files."""
+    check(open(a_path, "rb").read() == open(b_path, "rb").read(), "two --no-timing summaries differ")
+    s = load_json(a_path)
+    check("ns_per_step" in s and s["ns_per_step"] is None, f"ns_per_step {s.get('ns_per_step')!r}")
+
+
 @cli_check
 def summary_csv_matches_json(json_path, csv_path):
     s = load_json(json_path)
@@ -411,6 +447,14 @@ def progress_on_terminal_only(odesim, run):
         p.send_signal(signal.SIGTERM)
         p.wait()
     check(os.path.getsize(os.path.join(run, "err.txt")) == 0, "progress written to a file")
+
+
+@cli_check
+def column_empty(path, column):
+    """Every cell of the column is empty, and there is at least one row."""
+    h, rows = read_csv(path)
+    check(column in h and rows, f"no column {column} in {h}, or no rows")
+    check(all(r[h.index(column)] == "" for r in rows), f"{column} has values")
 
 
 @cli_check

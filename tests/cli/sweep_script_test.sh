@@ -97,7 +97,7 @@ sweep -o grid.csv "${GRID[@]}"
 [ -f grid.csv ] || fail "grid sweep wrote no grid.csv"
 [ "$(wc -l <grid.csv)" = 9 ] || fail "grid.csv has $(wc -l <grid.csv) lines, expected 8 rows + header"
 [ "$(calls)" = 8 ] || fail "grid sweep ran $(calls) points, expected 8"
-for name in scene method dt_s status mass duration ns_per_step; do
+for name in scene method dt_s status mass_kg duration_s ns_per_step; do
     [ -n "$(col grid.csv "$name")" ] || fail "grid.csv has no column $name: $(head -n 1 grid.csv)"
 done
 [ "$(head -n 1 grid.csv | tr ',' '\n' | grep -cx method)" = 1 ] && [ "$(head -n 1 grid.csv | tr ',' '\n' | grep -cx dt)" = 0 ] ||
@@ -110,12 +110,13 @@ for method in euler rk4; do
     done
 done
 got=$(awk -F, -v a="$(col grid.csv scene)" -v b="$(col grid.csv method)" -v c="$(col grid.csv dt_s)" \
-          -v d="$(col grid.csv status)" -v e="$(col grid.csv mass)" \
+          -v d="$(col grid.csv status)" -v e="$(col grid.csv mass_kg)" \
           'NR > 1 { print $a, $b, $c, $d, $e }' grid.csv)
 [ "$got"$'\n' = "$expected" ] || fail "grid.csv rows (scene method dt status mass) not in grid order:
 $got"
 
-# the same 8 points run directly; their summary rows plus the mass column must be the sweep's rows
+# the same 8 points run directly; their summary rows (which carry the scene's parameters, mass_kg and
+# duration_s among them) must be the sweep's rows
 direct_header=""
 : >direct.rows
 for method in euler rk4; do
@@ -124,16 +125,16 @@ for method in euler rk4; do
             "$ODESIM_BIN" spring --method "$method" --dt "$dt" --mass "$mass" --duration 2 \
                 --summary direct.csv -q -o /dev/null || fail "direct odesim run $method $dt $mass failed"
             direct_header=$(head -n 1 direct.csv)
-            echo "$(sed -n 2p direct.csv),$mass,2" >>direct.rows
+            sed -n 2p direct.csv >>direct.rows
         done
     done
 done
-# the parameter columns follow the summary's, in the order given, without method and dt (method, dt_s)
-{ echo "$direct_header,mass,duration"; cat direct.rows; } >direct_all.csv
-[ "$(head -n 1 grid.csv)" = "$direct_header,mass,duration" ] ||
-    fail "grid.csv header is not the summary's header plus mass,duration:
+# no flag column is added: the summary reports every flag swept (method, dt_s, mass_kg, duration_s)
+{ echo "$direct_header"; cat direct.rows; } >direct_all.csv
+[ "$(head -n 1 grid.csv)" = "$direct_header" ] ||
+    fail "grid.csv header is not the summary's header:
   $(head -n 1 grid.csv)
-  $direct_header,mass,duration"
+  $direct_header"
 diff <(untimed direct_all.csv | sort) <(untimed grid.csv | sort) >diff.out ||
     fail "grid.csv rows differ from the direct runs' (ns_per_step ignored):
 $(cat diff.out)"
