@@ -7,9 +7,10 @@ odesim_build_sanitized="$odesim_root/build-sanitize" # clang, ASan + UBSan, and 
 odesim_build_coverage="$odesim_root/build-coverage"  # g++ --coverage, for gcovr
 # Compilers (clang for build/ and build-sanitize/, whose runtime the sanitizers and the fuzzer need;
 # g++ for gcov's coverage), libraries, the benchmark (Google Benchmark), scripts/sweep and its test
-# (GNU parallel), the CLI tests (python3, standard library only), scripts/build-times (GNU time).
+# (GNU parallel), the CLI tests (python3, standard library only), scripts/build-times (GNU time), the
+# plots and the README's examples (gnuplot, without X).
 odesim_packages=(g++ cmake make libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev
-                 libbenchmark-dev clang libclang-rt-dev parallel python3 time)
+                 libbenchmark-dev clang libclang-rt-dev parallel python3 time gnuplot-nox)
 
 odesim_install_missing() {
     local missing=()

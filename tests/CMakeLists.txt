@@ -40,6 +40,7 @@ set_source_files_properties(cli/flags_test.cpp cli/scene_flags_test.cpp cli/stud
 gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(cli)
 add_subdirectory(corpus)
+add_subdirectory(readme)
 if(NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE)
   add_subdirectory(bench) # timings of instrumented code mean nothing
 endif()
