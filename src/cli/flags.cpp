@@ -93,9 +93,10 @@ void add_methods(CLI::App& app, std::vector<AnyMethod>& into) {
     list->excludes(one);
 }
 
-void add_steps(CLI::App& app, std::vector<double>& into) {
+void add_steps(CLI::App& app, std::vector<double>& into, const std::string& default_text) {
     CLI::Option* list =
-        add_parsed(app, "--dt", "comma-separated steps (s), in the order the rows follow", dt_list(into));
+        add_parsed(app, "--dt", "comma-separated steps (s), in the order the rows follow", dt_list(into))
+            ->default_str(default_text);
     CLI::Option* range = add_parsed(app, "--dt-range", "LO:HI:N, N steps log-spaced (s)", dt_range(into));
     list->excludes(range);
 }

@@ -72,8 +72,9 @@ void add_switch(CLI::App& app, std::string_view names, bool& into, const std::st
 void add_method(CLI::App& app, AnyMethod& into, const std::string& help);
 /// --methods: all (the default), or a list of distinct methods; or --method NAME, a list of one.
 void add_methods(CLI::App& app, std::vector<AnyMethod>& into);
-/// --dt (a list) and --dt-range (LO:HI:N, log-spaced), one or the other, into the same steps.
-void add_steps(CLI::App& app, std::vector<double>& into);
+/// --dt (a list) and --dt-range (LO:HI:N, log-spaced), one or the other, into the same steps; --help shows
+/// `default_text` as --dt's default.
+void add_steps(CLI::App& app, std::vector<double>& into, const std::string& default_text);
 /// X,Z on the ground; `required`: the command needs it.
 void add_point(CLI::App& app, std::string_view name, std::optional<PointXz>& into, const std::string& help);
 /// Refuses the declared flag `name` without the declared flag `other`, naming both.

@@ -95,7 +95,7 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
 
 Runner setup_order(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
-    add_study(app, *opt, {});
+    add_study(app, *opt, {.dt_default = "12 steps halving from tau/2"});
     return study_runner(opt, [opt](const RunBounds&) {
         return with_scene(*opt, "order", [&](const auto& setup) { return run_order(setup, *opt); });
     });

@@ -44,7 +44,7 @@ void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
             add_methods(app, opt.methods);
         }
         if (flags.dt) {
-            add_steps(app, opt.steps);
+            add_steps(app, opt.steps, flags.dt_default);
         }
         add_path(app, "-o,--output", opt.output_path, "CSV path; - is stdout");
         add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);

@@ -33,8 +33,9 @@ struct StudyOptions {
 
 /// What a study declares besides the shared flags.
 struct StudyFlags {
-    bool methods = true; ///< --methods
-    bool dt = true;      ///< --dt and --dt-range (mutually exclusive)
+    bool methods = true;    ///< --methods
+    bool dt = true;         ///< --dt and --dt-range (mutually exclusive)
+    std::string dt_default; ///< what --help shows as the steps' default: the study's own
 };
 
 /// Gives the study subcommand `study` a subcommand per scene, carrying the scene's flags, -o,

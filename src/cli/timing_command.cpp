@@ -91,11 +91,12 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
 Runner setup_timing(CLI::App& study) {
     auto opt = std::make_shared<StudyOptions>();
     auto timing = std::make_shared<TimingOptions>();
-    add_study(study, *opt, {}, [timing](CLI::App& app) {
-        add_whole(app, "--steps", timing->steps, "steps per timed run", 1, 100'000'000);
-        add_number(app, "--min-time-ms", timing->min_time_ms,
-                   "measure each (method, dt) for at least this long", between(0.0, 60'000.0, true));
-    });
+    add_study(
+        study, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ","))}, [timing](CLI::App& app) {
+            add_whole(app, "--steps", timing->steps, "steps per timed run", 1, 100'000'000);
+            add_number(app, "--min-time-ms", timing->min_time_ms,
+                       "measure each (method, dt) for at least this long", between(0.0, 60'000.0, true));
+        });
     return study_runner(opt, [opt, timing](const RunBounds& bounds) {
         timing->min_time_ms = std::min(timing->min_time_ms, bounds.max_min_time_ms);
         if (timing->steps > opt->max_steps) {

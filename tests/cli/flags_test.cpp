@@ -56,11 +56,11 @@ TEST(Flags, MethodShowsItsInitialValueAsTheDefault) {
 TEST(Flags, StepsComeFromDtOrDtRangeNotBoth) {
     std::vector<double> steps;
     CLI::App app("test");
-    add_steps(app, steps);
+    add_steps(app, steps, "");
     app.parse("--dt-range 0.001:0.1:3", false);
     EXPECT_EQ(steps.size(), 3u);
     CLI::App both("test");
-    add_steps(both, steps);
+    add_steps(both, steps, "");
     EXPECT_THROW(both.parse("--dt 0.1 --dt-range 0.001:0.1:3", false), CLI::ExcludesError);
 }
 
