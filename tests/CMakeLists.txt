@@ -38,6 +38,17 @@ set_target_properties(odesim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GR
 set_source_files_properties(cli/flags_test.cpp cli/scene_flags_test.cpp cli/study_test.cpp cli/words_test.cpp
                             PROPERTIES UNITY_GROUP cli11)
 gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60)
+# Sanitized, the CLI and README tests (tests/cli, tests/readme) check what AddressSanitizer and
+# UndefinedBehaviorSanitizer report, but not leaks: LeakSanitizer's check at exit costs about 30 ms a process
+# here, and these tests start about a thousand. Leaks stay checked where the same code runs: the behaviour
+# corpus (every subcommand, scene and method, the refusals), the fuzzer's replay of its seeds and the unit
+# tests, all with LeakSanitizer on.
+if(ODESIM_SANITIZE)
+  set(cli_sanitizer_env "LSAN_OPTIONS=detect_leaks=0")
+else()
+  set(cli_sanitizer_env "")
+endif()
+
 add_subdirectory(cli)
 add_subdirectory(corpus)
 add_subdirectory(readme)

@@ -49,6 +49,9 @@ void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
         add_path(app, "-o,--output", opt.output_path, "CSV path; - is stdout");
         add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
         add_switch(app, "-q,--quiet", opt.quiet, "as on a run; a study writes nothing on stderr but errors");
+        add_switch(app, "--no-timing", opt.no_timing,
+                   "time nothing: the timing columns (ns_per_step, ...) are left empty, so that identical "
+                   "runs give identical CSV (a study without them accepts it as is)");
         if (configure) {
             configure(app);
         }

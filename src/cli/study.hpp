@@ -23,7 +23,7 @@ struct StudyOptions {
     std::string output_path = "-";
     std::int64_t max_steps = 1'000'000'000;
     bool quiet = false;     ///< -q, as on a run (a study writes nothing on stderr but errors)
-    bool no_timing = false; ///< --no-timing, for the studies that time
+    bool no_timing = false; ///< --no-timing: the studies that time (sweep, timing) leave those columns empty
 
     /// The steps given, or `fallback` when none were.
     const std::vector<double>& steps_or(const std::vector<double>& fallback) const {

@@ -53,13 +53,7 @@ int run_sweep(const Setup& setup, const StudyOptions& opt) {
 
 Runner setup_sweep(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
-    add_study(
-        app, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ","))},
-        [&opt = *opt](CLI::App& scene) {
-            add_switch(
-                scene, "--no-timing", opt.no_timing,
-                "measure no ns_per_step nor ns_per_sim_s (left empty): identical sweeps give identical CSV");
-        });
+    add_study(app, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ","))});
     return study_runner(opt, [opt](const RunBounds&) {
         return with_scene(*opt, "sweep", [&](const auto& setup) { return run_sweep(setup, *opt); });
     });

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <optional>
 
 namespace odesim::cli {
 
@@ -22,37 +23,44 @@ struct TimingOptions {
     double min_time_ms = 20.0; ///< per (method, dt)
 };
 
-/// The row of one (method, dt): `once` runs the integration once and says how it ended.
+/// The row of one (method, dt): `once` runs the integration once and says how it ended. Untimed
+/// (--no-timing), it runs once and the timing columns are left empty.
 Summary timing_row(std::string_view scene, const MethodInfo& method, double dt,
-                   const std::function<Outcome()>& once, double min_time_s) {
-    for (int i = 0; i < 3; ++i) {
-        once(); // warm-up
-    }
-    using clock = std::chrono::steady_clock;
-    std::vector<double> us;
-    double total_s = 0.0;
+                   const std::function<Outcome()>& once, double min_time_s, bool timed) {
+    std::vector<double> us; // one figure per timed run
     Outcome out;
-    while (total_s < min_time_s || us.size() < 10) {
-        const auto start = clock::now();
+    if (timed) {
+        for (int i = 0; i < 3; ++i) {
+            once(); // warm-up
+        }
+        using clock = std::chrono::steady_clock;
+        double total_s = 0.0;
+        while (total_s < min_time_s || us.size() < 10) {
+            const auto start = clock::now();
+            out = once();
+            // whole nanoseconds to microseconds: 2155 ns prints as 2.155, not 2.1550000000000002
+            const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - start);
+            total_s += static_cast<double>(ns.count()) * 1e-9;
+            us.push_back(static_cast<double>(ns.count()) / 1e3);
+        }
+        std::sort(us.begin(), us.end());
+    } else {
         out = once();
-        // whole nanoseconds to microseconds: 2155 ns prints as 2.155, not 2.1550000000000002
-        const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - start);
-        total_s += static_cast<double>(ns.count()) * 1e-9;
-        us.push_back(static_cast<double>(ns.count()) / 1e3);
     }
-    std::sort(us.begin(), us.end());
-    const double median_us = us[us.size() / 2];
+    const std::optional<double> median_us = only_if(timed, timed ? us[us.size() / 2] : 0.0);
     Summary row;
     row.add("scene", std::string(scene));
     row.add("method", std::string(method.name));
     row.add("dt_s", dt);
     row.add("steps", out.steps);
     row.add("rhs_evals_per_step", std::int64_t{method.stages});
-    row.add("repeats", static_cast<std::int64_t>(us.size()));
-    row.add("min_us", us.front());
+    row.add("repeats", only_if(timed, static_cast<std::int64_t>(us.size())));
+    row.add("min_us", only_if(timed, timed ? us.front() : 0.0));
     row.add("median_us", median_us);
-    row.add("max_us", us.back());
-    row.add("ns_per_step", out.steps > 0 ? median_us * 1e3 / static_cast<double>(out.steps) : 0.0);
+    row.add("max_us", only_if(timed, timed ? us.back() : 0.0));
+    const double ns_per_step =
+        out.steps > 0 ? median_us.value_or(0.0) * 1e3 / static_cast<double>(out.steps) : 0.0;
+    row.add("ns_per_step", only_if(timed, ns_per_step));
     row.add("status", out.status == Status::diverged ? "diverged" : "completed");
     return row;
 }
@@ -79,7 +87,7 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
                     };
                 },
                 method);
-            rows.push_back(timing_row(Setup::name, info(method), dt, once, min_time_s));
+            rows.push_back(timing_row(Setup::name, info(method), dt, once, min_time_s, !opt.no_timing));
         }
     }
     write_table(rows, opt.output_path);

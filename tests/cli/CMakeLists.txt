@@ -61,7 +61,7 @@ foreach(cli_file IN LISTS cli_topic_files)
     set_tests_properties(cli.${cli_case} PROPERTIES
                          LABELS cli
                          TIMEOUT ${cli_timeout_s}
-                         ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION}")
+                         ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION};${cli_sanitizer_env}")
   endforeach()
 endforeach()
 
@@ -73,4 +73,4 @@ add_test(NAME cli.sweep_script
 set_tests_properties(cli.sweep_script PROPERTIES
                      LABELS cli
                      TIMEOUT 60
-                     ENVIRONMENT "ODESIM=$<TARGET_FILE:odesim>")
+                     ENVIRONMENT "ODESIM=$<TARGET_FILE:odesim>;${cli_sanitizer_env}")

@@ -443,7 +443,7 @@ def progress_on_terminal_only(odesim, run):
           f"no progress line on the terminal: {seen[:200]!r}")
     with open(os.path.join(run, "err.txt"), "wb") as err:
         p = subprocess.Popen(args, cwd=run, stderr=err)
-        time.sleep(3)
+        time.sleep(1.5)  # the line would show after 1 s (show_after_s)
         p.send_signal(signal.SIGTERM)
         p.wait()
     check(os.path.getsize(os.path.join(run, "err.txt")) == 0, "progress written to a file")

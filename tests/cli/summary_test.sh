@@ -84,6 +84,17 @@ case_summary_no_timing() {
     cmp -s "$RUN/a.csv" "$RUN/b.csv" || fail "two --no-timing sweeps differ"
     py column_empty "$RUN/a.csv" ns_per_step
     py column_empty "$RUN/a.csv" ns_per_sim_s
+    run timing cannon --no-timing --method rk4 -o t1.csv
+    assert_rc 0
+    run timing cannon --no-timing --method rk4 -o t2.csv
+    assert_rc 0
+    cmp -s "$RUN/t1.csv" "$RUN/t2.csv" || fail "two --no-timing timing studies differ"
+    local column
+    for column in repeats min_us median_us max_us ns_per_step; do
+        py column_empty "$RUN/t1.csv" "$column"
+    done
+    run order spring --no-timing --method rk4 -o order.csv # a study that times nothing accepts it
+    assert_rc 0
 }
 
 harness_main "$@"
