@@ -67,6 +67,7 @@ add_library(odesim_core STATIC
   src/scenes/spring.cpp
   src/analysis/convergence.cpp
   src/analysis/stability.cpp
+  src/analysis/tableau.cpp
   src/analysis/timing.cpp
   src/io/output_file.cpp
   src/io/progress.cpp

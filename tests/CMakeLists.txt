@@ -6,6 +6,7 @@ add_executable(odesim_tests
   analysis/convergence_test.cpp
   analysis/fire_control_test.cpp
   analysis/stability_test.cpp
+  analysis/tableau_test.cpp
   analysis/timing_test.cpp
   cli/app_test.cpp
   cli/commands_test.cpp
