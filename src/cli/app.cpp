@@ -83,7 +83,8 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
     app.add_option("--config", config_path, "read flags from a scenario file (TOML)")->type_name("PATH");
 
     // Declaring every subcommand's flags was two thirds of a default run's instructions. When the named
-    // subcommand is unknown (CLI11 reports it), everything is declared, as the tests' Declare::all does.
+    // subcommand is unknown (check_words reports it), everything is declared, as the tests' Declare::all
+    // does.
     const std::string_view named = named_subcommand(argc, argv);
     const bool declare_all = declare == Declare::all || (!named.empty() && !is_subcommand(named));
     std::map<std::string_view, Runner> runners;
