@@ -94,6 +94,9 @@ Runner setup_stability(CLI::App& app) {
     add_grid(app, "--re", region->re, "real axis of the grid, LO:HI:N", default_re);
     add_grid(app, "--im", region->im, "imaginary axis of the grid, LO:HI:N", default_im);
     add_path(app, "-o,--output", region->output_path, "CSV path for --region; - is stdout");
+    for (const char* grid : {"--re", "--im"}) {
+        needs(app, grid, "--region"); // the grid of the region, and of nothing else
+    }
     return study_runner(opt, [opt, region](const RunBounds& bounds) {
         if (region->method) {
             check_points(region->re.size(), "--re", bounds);
