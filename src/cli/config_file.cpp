@@ -80,6 +80,18 @@ void apply_config(CLI::App& command, std::string_view scene, const std::string& 
                                      "[{}] section of flag = value lines",
                                      path, scene, scene));
     }
+    // A flag that means nothing without another (--hit-radius without --target), set by the file: CLI11
+    // checked the command line only.
+    for (const CLI::Option* opt : command.get_options()) {
+        for (const CLI::Option* needed : opt->get_needs()) {
+            if (opt->count() > 0 && needed->count() == 0) {
+                throw UsageError(fmt::format("--config: '{}' sets {} without {}; allowed: {} with {} (in the "
+                                             "file or on the command line)",
+                                             path, opt->get_name(), needed->get_name(), opt->get_name(),
+                                             needed->get_name()));
+            }
+        }
+    }
 }
 
 } // namespace odesim::cli

@@ -59,6 +59,14 @@ case_bad_config_unknown_key() {
     expect_usage_error --config foo unknown.toml -- cannon --config "$IN/unknown.toml" "${OUTS[@]}"
 }
 
+# A flag that means nothing without another is refused from a file too; given with it, it runs.
+case_bad_config_hit_radius_without_target() {
+    printf '[cannon]\nhit-radius = 2\n' >"$IN/radius.toml"
+    expect_usage_error "radius.toml' sets --hit-radius without --target" -- cannon --config "$IN/radius.toml" "${OUTS[@]}"
+    run cannon --config "$IN/radius.toml" --target 0.5,0 -q --summary s.json -o out.csv
+    assert_rc 0
+}
+
 case_bad_config_unknown_key_spring() {
     printf '[spring]\nmass = 5\nstiffness = 3\n' >"$IN/unknown.toml"
     expect_usage_error --config stiffness unknown.toml -- spring --config "$IN/unknown.toml" "${OUTS[@]}"
