@@ -27,13 +27,15 @@ struct TimingOptions {
 /// (--no-timing), it runs once and the timing columns are left empty.
 Summary timing_row(std::string_view scene, const MethodInfo& method, double dt,
                    const std::function<Outcome()>& once, double min_time_s, bool timed) {
-    std::vector<double> us; // one figure per timed run
     Outcome out;
+    std::optional<std::int64_t> repeats;
+    std::optional<double> min_us, median_us, max_us, ns_per_step;
     if (timed) {
         for (int i = 0; i < 3; ++i) {
             once(); // warm-up
         }
         using clock = std::chrono::steady_clock;
+        std::vector<double> us; // one figure per timed run
         double total_s = 0.0;
         while (total_s < min_time_s || us.size() < 10) {
             const auto start = clock::now();
@@ -44,23 +46,25 @@ Summary timing_row(std::string_view scene, const MethodInfo& method, double dt,
             us.push_back(static_cast<double>(ns.count()) / 1e3);
         }
         std::sort(us.begin(), us.end());
+        repeats = static_cast<std::int64_t>(us.size());
+        min_us = us.front();
+        median_us = us[us.size() / 2];
+        max_us = us.back();
+        ns_per_step = out.steps > 0 ? *median_us * 1e3 / static_cast<double>(out.steps) : 0.0;
     } else {
         out = once();
     }
-    const std::optional<double> median_us = only_if(timed, timed ? us[us.size() / 2] : 0.0);
     Summary row;
     row.add("scene", std::string(scene));
     row.add("method", std::string(method.name));
     row.add("dt_s", dt);
     row.add("steps", out.steps);
     row.add("rhs_evals_per_step", std::int64_t{method.stages});
-    row.add("repeats", only_if(timed, static_cast<std::int64_t>(us.size())));
-    row.add("min_us", only_if(timed, timed ? us.front() : 0.0));
+    row.add("repeats", repeats);
+    row.add("min_us", min_us);
     row.add("median_us", median_us);
-    row.add("max_us", only_if(timed, timed ? us.back() : 0.0));
-    const double ns_per_step =
-        out.steps > 0 ? median_us.value_or(0.0) * 1e3 / static_cast<double>(out.steps) : 0.0;
-    row.add("ns_per_step", only_if(timed, ns_per_step));
+    row.add("max_us", max_us);
+    row.add("ns_per_step", ns_per_step);
     row.add("status", out.status == Status::diverged ? "diverged" : "completed");
     return row;
 }

@@ -110,7 +110,6 @@ requires MethodFor<M, S>
         return closed && n + 1 == total ? horizon.t_end_s : times(n + 1);
     };
     bool ended = false; // by divergence or the event
-    bool landed = false;
     double t_event = 0.0;
     for (std::int64_t n = 0; n < total; ++n) {
         const bool shortened = n == plan.full_steps;
@@ -127,7 +126,7 @@ requires MethodFor<M, S>
             s = event.locate(scene, before, s, times(n), shortened ? plan.last_step_s : dt_s, t_event);
             out.rhs_evals += Event::evaluations;
             out.status = Status::landed;
-            ended = landed = true;
+            ended = true;
             observer(out.steps, t_event, s);
             break;
         }
@@ -135,7 +134,7 @@ requires MethodFor<M, S>
     }
     // The time of the last state (the event's, or the end of the last step taken) and of the last state
     // the observer saw (for a diverged run, the one before).
-    out.t_end_s = landed ? t_event : out.steps > 0 ? end_of_step(out.steps - 1) : 0.0;
+    out.t_end_s = out.status == Status::landed ? t_event : out.steps > 0 ? end_of_step(out.steps - 1) : 0.0;
     const bool unbounded = out.status == Status::diverged; // (a run out of steps is marked below)
     const double t_observed = !unbounded ? out.t_end_s : out.steps > 1 ? end_of_step(out.steps - 2) : 0.0;
     out.rhs_evals += out.steps * M::stages;

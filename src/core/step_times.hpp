@@ -1,7 +1,6 @@
 // The times of a fixed-step run as a person writes them: t_n = 0.35, not 0.35000000000000003.
 #pragma once
 
-#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -32,9 +31,8 @@ public:
         return n < exact_steps_ ? static_cast<double>(n * digits_) / scale_ : static_cast<double>(n) * dt_s_;
     }
 
-    /// The step as d·10⁻ᵉ: d (0 when no decimal of at most 22 places gives it), and 10ᵉ.
+    /// The step as d·10⁻ᵉ: d (0 when no decimal of at most 22 places gives it).
     std::int64_t digits() const { return digits_; }
-    double scale() const { return scale_; }
 
 private:
     double dt_s_;
