@@ -31,7 +31,8 @@ odesim_install_missing() {
 }
 
 # odesim_configure_and_build DIR CXX CMAKE-ARGS...: configure DIR with the C++ compiler CXX and those
-# arguments once (afresh whenever they or ODESIM_WERROR change), then rebuild it.
+# arguments once (afresh whenever they or ODESIM_WERROR change), then rebuild it: every default target, or
+# only the targets named in odesim_targets (words), with odesim_jobs compiles at a time (default: nproc).
 odesim_configure_and_build() {
     local dir=$1 cxx=$2
     shift 2
@@ -41,23 +42,28 @@ odesim_configure_and_build() {
         cmake --fresh -S "$odesim_root" -B "$dir" -DCMAKE_CXX_COMPILER="$cxx" -DODESIM_WERROR="$werror" "$@" >&2
         echo "$configured" >"$dir/odesim-configured"
     fi
-    cmake --build "$dir" --parallel "$(nproc)" -- --no-print-directory >&2
+    local targets=() t
+    for t in ${odesim_targets:-}; do targets+=(--target "$t"); done
+    cmake --build "$dir" --parallel "${odesim_jobs:-$(nproc)}" "${targets[@]}" -- --no-print-directory >&2
 }
 
-# Configure build/ once and rebuild; with "quiet", the build log is shown only if the build fails.
-odesim_build_all() {
+# odesim_build [quiet] [TARGET...]: configure build/ once and rebuild it (only TARGETs when given: scripts/run
+# needs the executable alone, scripts/bench the benchmark, which the default build leaves out); with
+# "quiet", the build log is shown only if the build fails.
+odesim_build() {
     if [ "${1:-}" = quiet ]; then
+        shift
         mkdir -p "$odesim_build"
-        odesim_build_all >"$odesim_build/build.log" 2>&1 || { cat "$odesim_build/build.log" >&2; return 1; }
+        odesim_build "$@" >"$odesim_build/build.log" 2>&1 || { cat "$odesim_build/build.log" >&2; return 1; }
         return 0
     fi
-    odesim_configure_and_build "$odesim_build" clang++ -DCMAKE_BUILD_TYPE=Release
+    odesim_targets="$*" odesim_configure_and_build "$odesim_build" clang++ -DCMAKE_BUILD_TYPE=Release
 }
 
 # build-sanitize/: everything under AddressSanitizer and UndefinedBehaviorSanitizer, built with clang so
 # that the libFuzzer target can be built with it. -O2 compiles no slower than -O1 here and runs the
 # studies about 20 % faster; line tables alone give the reports their file:line at less cost than -g.
-odesim_build_sanitized_all() {
+odesim_build_sanitized() {
     odesim_configure_and_build "$odesim_build_sanitized" clang++ -DODESIM_FUZZ=ON \
         -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O2 -gline-tables-only"
 }

@@ -54,7 +54,9 @@ add_subdirectory(cli)
 add_subdirectory(corpus)
 add_subdirectory(readme)
 if(NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE)
-  add_subdirectory(bench) # timings of instrumented code mean nothing
+  # Timings of instrumented code mean nothing. Not in the default build (scripts/bench builds it; .ci/run
+  # builds it while the fuzzer runs on the other core): the tests do not need it.
+  add_subdirectory(bench EXCLUDE_FROM_ALL)
 endif()
 if(ODESIM_FUZZ)
   add_subdirectory(fuzz)

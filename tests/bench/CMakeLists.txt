@@ -1,6 +1,7 @@
 # The benchmark program (scripts/bench): odesim's loops as the CLI runs them against Boost.Odeint and a
 # hand-written RK4 (built by clang here and by g++ in odeint_gxx), the trajectory CSV against bare fmt and
-# csv_hand, then the ratio table. Built by the default build; not a CTest test.
+# csv_hand, then the ratio table. Not a CTest test, and not in the default build: scripts/bench builds
+# the target odesim_bench.
 find_package(benchmark CONFIG REQUIRED)
 
 add_executable(odesim_bench
