@@ -38,7 +38,21 @@ target_precompile_headers(odesim_tests PRIVATE ${ODESIM_HEAVY_HEADERS} <gtest/gt
 set_target_properties(odesim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(cli/flags_test.cpp cli/scene_flags_test.cpp cli/study_test.cpp cli/words_test.cpp
                             PROPERTIES UNITY_GROUP cli11)
-gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60)
+if(ODESIM_SANITIZE)
+  # Sanitized, a process costs about 100 ms to start and end (the runtime's set-up, the leak check): one
+  # CTest test per case spent 24 s of the pass's CPU where the whole binary runs in 4 s. So the cases run
+  # as two shards of the binary (GoogleTest's own sharding; every case in exactly one), unit.shard_1_of_2
+  # and unit.shard_2_of_2; a failure names its case in the output. The Release build keeps one CTest test
+  # per case (ctest -R NAME).
+  foreach(shard 0 1)
+    math(EXPR shard_number "${shard} + 1")
+    add_test(NAME unit.shard_${shard_number}_of_2 COMMAND odesim_tests)
+    set_tests_properties(unit.shard_${shard_number}_of_2 PROPERTIES
+                         ENVIRONMENT "GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=${shard}" TIMEOUT 600)
+  endforeach()
+else()
+  gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60)
+endif()
 # Sanitized, the CLI and README tests (tests/cli, tests/readme) check what AddressSanitizer and
 # UndefinedBehaviorSanitizer report, but not leaks: LeakSanitizer's check at exit costs about 30 ms a process
 # here, and these tests start about a thousand. Leaks stay checked where the same code runs: the behaviour

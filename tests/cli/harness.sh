@@ -14,7 +14,11 @@ set -u
 shopt -s nullglob dotglob
 export LC_ALL=C
 
-CLI_TEST_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd) || exit 1
+# (Parameter expansion rather than dirname, mkdir rather than mktemp, ${1##*/} rather than basename: a
+# program started costs about 5 ms here, and this runs for each of some 430 cases in each test pass.)
+CLI_TEST_DIR=${BASH_SOURCE[0]%/*}
+[[ "$CLI_TEST_DIR" != "${BASH_SOURCE[0]}" ]] || CLI_TEST_DIR=.
+CLI_TEST_DIR=$(cd "$CLI_TEST_DIR" && pwd) || exit 1
 CHECKS_PY=$CLI_TEST_DIR/checks.py
 
 LAST_CMD=""
@@ -95,7 +99,7 @@ assert_run_dir_holds() {
 assert_one_line() {
     slurp "$1"
     local what newlines
-    what="$(basename "$1") is not exactly one clean line"
+    what="${1##*/} is not exactly one clean line"
     [[ "$SLURPED" == *$'\n' ]] || fail "$what: does not end with a newline"
     newlines=${SLURPED//[!$'\n']/}
     [[ ${#newlines} -eq 1 ]] || fail "$what: ${#newlines} lines"
@@ -186,12 +190,13 @@ harness_main() {
     [[ -d "$SCENARIOS" ]] || { echo "FAIL: no folder $SCENARIOS" >&2; exit 1; }
     declare -F "case_$CASE" >/dev/null || { echo "FAIL: no case '$CASE' in $0" >&2; exit 1; }
 
-    TMP=$(mktemp -d "${TMPDIR:-/tmp}/odesim-cli.XXXXXX") || exit 1
-    trap 'rm -rf "$TMP"' EXIT
+    # A fresh folder of the case's own (mkdir fails rather than reuse one that exists).
+    TMP=${TMPDIR:-/tmp}/odesim-cli.$$.$RANDOM$RANDOM
     RUN=$TMP/run
     IN=$TMP/in
     OUT=$TMP/out
-    mkdir "$RUN" "$IN" "$OUT"
+    mkdir -m 700 "$TMP" "$RUN" "$IN" "$OUT" || exit 1
+    trap 'rm -rf "$TMP"' EXIT
 
     # A case fails by calling fail; a nonzero status at its end means a check whose result went unused.
     "case_$CASE" || fail "case_$CASE ended with status $? (an unchecked command?)"
