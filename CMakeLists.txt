@@ -12,18 +12,6 @@ option(ODESIM_WERROR "Treat warnings as errors" OFF)
 option(ODESIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ODESIM_FUZZ "Build the libFuzzer target tests/fuzz (clang only; implies ODESIM_SANITIZE)" OFF)
 option(ODESIM_COVERAGE "Build with gcov instrumentation (scripts/coverage)" OFF)
-# A static PIE starts without the dynamic loader, which was half of a default run's instructions (and
-# fmt's core is then compiled into it: Debian ships no static libfmt). The sanitizers need dynamic linking.
-if(ODESIM_SANITIZE OR ODESIM_FUZZ OR ODESIM_COVERAGE)
-  set(odesim_static_default OFF)
-else()
-  set(odesim_static_default ON)
-endif()
-option(ODESIM_STATIC "Link the odesim executable as a static PIE (fmt compiled in)" ${odesim_static_default})
-if(ODESIM_STATIC AND (ODESIM_SANITIZE OR ODESIM_FUZZ OR ODESIM_COVERAGE))
-  message(FATAL_ERROR "ODESIM_STATIC cannot be combined with ODESIM_SANITIZE, ODESIM_FUZZ or ODESIM_COVERAGE")
-endif()
-
 if(ODESIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "ODESIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
@@ -55,6 +43,11 @@ find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(fmt 9 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(GTest REQUIRED CONFIG)
+# Tableau files (src/io/tableau_file.cpp): TOML read by toml++, each coefficient's arithmetic evaluated by
+# muParser. Debian ships both as shared libraries only, so odesim is linked dynamically (it was a static
+# PIE before tableau files; see the README's Performance section).
+find_package(tomlplusplus 3 REQUIRED CONFIG)
+find_package(muparser 2.3 REQUIRED CONFIG)
 
 # Warnings for our own targets only.
 add_library(odesim_warnings INTERFACE)
@@ -72,6 +65,8 @@ add_library(odesim_core STATIC
   src/io/output_file.cpp
   src/io/progress.cpp
   src/io/summary.cpp
+  src/io/tableau_file.cpp
+  src/cli/tableau_methods.cpp
   src/cli/validators.cpp
   src/cli/flags.cpp
   src/cli/scene_setup.cpp
@@ -103,16 +98,8 @@ target_precompile_headers(odesim_core PRIVATE ${ODESIM_HEAVY_HEADERS})
 set_target_properties(odesim_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(src/cli/app.cpp src/cli/flags.cpp src/cli/config_file.cpp src/cli/words.cpp
                             TARGET_DIRECTORY odesim_core PROPERTIES UNITY_GROUP cli11)
-if(ODESIM_STATIC)
-  # Debian's libfmt is shared only: the static executable compiles fmt's core once, in its own object.
-  target_sources(odesim_core PRIVATE src/io/fmt_compiled.cpp)
-  target_include_directories(odesim_core SYSTEM PUBLIC $<TARGET_PROPERTY:fmt::fmt,INTERFACE_INCLUDE_DIRECTORIES>)
-  set(ODESIM_FMT "")
-else()
-  set(ODESIM_FMT fmt::fmt)
-endif()
-target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 ${ODESIM_FMT} Boost::headers
-                      PRIVATE odesim_warnings)
+target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 fmt::fmt Boost::headers
+                      PRIVATE muparser::muparser tomlplusplus::tomlplusplus odesim_warnings)
 
 target_compile_definitions(odesim_core PRIVATE ODESIM_VERSION="${PROJECT_VERSION}")
 if(ODESIM_FUZZ)
@@ -123,10 +110,6 @@ endif()
 
 add_executable(odesim src/main.cpp)
 target_link_libraries(odesim PRIVATE odesim_core odesim_warnings)
-if(ODESIM_STATIC)
-  set_target_properties(odesim_core odesim PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_link_options(odesim PRIVATE -static-pie)
-endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -10,7 +10,8 @@ odesim_build_coverage="$odesim_root/build-coverage"  # g++ --coverage, for gcovr
 # (GNU parallel), the CLI tests (python3, standard library only), scripts/build-times (GNU time), the
 # plots and the README's examples (gnuplot, without X).
 odesim_packages=(g++ cmake make libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev
-                 libbenchmark-dev clang libclang-rt-dev parallel python3 time gnuplot-nox)
+                 libbenchmark-dev libtomlplusplus-dev libmuparser-dev clang libclang-rt-dev parallel python3 time
+                 gnuplot-nox)
 
 odesim_install_missing() {
     local missing=()

@@ -15,6 +15,7 @@ add_executable(odesim_tests
   cli/scene_flags_test.cpp
   cli/stability_limits_test.cpp
   cli/study_test.cpp
+  cli/tableau_methods_test.cpp
   cli/validators_test.cpp
   cli/words_test.cpp
   core/ground_impact_test.cpp
@@ -24,6 +25,7 @@ add_executable(odesim_tests
   io/progress_test.cpp
   io/trajectory_csv_test.cpp
   io/summary_test.cpp
+  io/tableau_file_test.cpp
   methods/convergence_test.cpp
   methods/prepared_test.cpp
   methods/stability_test.cpp
@@ -32,6 +34,7 @@ add_executable(odesim_tests
   scenes/spring_test.cpp
 )
 target_include_directories(odesim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(odesim_tests PRIVATE ODESIM_TABLEAU_LIBRARY="${PROJECT_SOURCE_DIR}/src/methods/tableaus")
 target_link_libraries(odesim_tests PRIVATE odesim_core odesim_warnings GTest::gtest_main)
 target_precompile_headers(odesim_tests PRIVATE ${ODESIM_HEAVY_HEADERS} <gtest/gtest.h>)
 # The tests that call CLI11 are compiled as one translation unit, as its includers in src/ are.

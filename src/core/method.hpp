@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/scene.hpp"
+#include "core/tableau.hpp"
 
 #include <complex>
 #include <concepts>
@@ -84,6 +85,12 @@ std::complex<double> taylor_stability(std::complex<double> z) {
     }
     return r;
 }
+
+/// Runge–Kutta methods that give their Butcher tableau (the partitioned methods have none).
+template <class M>
+concept HasTableau = Method<M> && requires {
+    { M::tableau() } -> std::same_as<Tableau>;
+};
 
 /// Methods whose stability on y' = λ·y is a scalar function R(z).
 template <class M>

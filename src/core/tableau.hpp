@@ -3,7 +3,9 @@
 
 #include <Eigen/Core>
 
+#include <initializer_list>
 #include <string>
+#include <string_view>
 
 namespace odesim {
 
@@ -11,12 +13,40 @@ namespace odesim {
 /// y + h·Σ_j a_ij·k_j, and the step is y + h·Σ_i b_i·k_i.
 struct Tableau {
     std::string name;
+    std::string summary; ///< one line, for `odesim methods`
     Eigen::MatrixXd a;
     Eigen::VectorXd b;
     Eigen::VectorXd c;
 
     int stages() const { return static_cast<int>(b.size()); }
 };
+
+/// A tableau from its rows (c the row sums of a, as in a file without c): how the built-in Runge–Kutta
+/// methods declare theirs.
+inline Tableau make_tableau(std::string_view name, std::string_view summary,
+                            std::initializer_list<std::initializer_list<double>> a,
+                            std::initializer_list<double> b) {
+    Tableau t;
+    t.name = name;
+    t.summary = summary;
+    const auto s = static_cast<Eigen::Index>(b.size());
+    t.a = Eigen::MatrixXd::Zero(s, s);
+    t.b = Eigen::VectorXd(s);
+    Eigen::Index i = 0;
+    for (const auto& row : a) {
+        Eigen::Index j = 0;
+        for (const double x : row) {
+            t.a(i, j++) = x;
+        }
+        ++i;
+    }
+    i = 0;
+    for (const double x : b) {
+        t.b(i++) = x;
+    }
+    t.c = t.a.rowwise().sum();
+    return t;
+}
 
 /// How the stages depend on each other: each on the earlier ones only (A strictly lower triangular),
 /// on itself too (lower triangular), or on any (the rest).

@@ -16,6 +16,9 @@ struct BackwardEuler {
     static constexpr bool implicit = true;
     static constexpr bool symplectic = false;
 
+    /// The method as a Butcher tableau, for the tableau analysis (`odesim methods`).
+    static Tableau tableau() { return make_tableau(name, summary, {{1}}, {1}); }
+
     /// R(z) = 1/(1 - z).
     static std::complex<double> stability(std::complex<double> z) { return 1.0 / (1.0 - z); }
 

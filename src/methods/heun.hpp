@@ -13,6 +13,9 @@ struct Heun {
     static constexpr bool implicit = false;
     static constexpr bool symplectic = false;
 
+    /// The method as a Butcher tableau, for the tableau analysis (`odesim methods`).
+    static Tableau tableau() { return make_tableau(name, summary, {{0, 0}, {1, 0}}, {0.5, 0.5}); }
+
     /// R(z) = 1 + z + z²/2.
     static std::complex<double> stability(std::complex<double> z) { return taylor_stability<order>(z); }
 

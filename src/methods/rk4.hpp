@@ -13,6 +13,12 @@ struct Rk4 {
     static constexpr bool implicit = false;
     static constexpr bool symplectic = false;
 
+    /// The method as a Butcher tableau, for the tableau analysis (`odesim methods`).
+    static Tableau tableau() {
+        return make_tableau(name, summary, {{0, 0, 0, 0}, {0.5, 0, 0, 0}, {0, 0.5, 0, 0}, {0, 0, 1, 0}},
+                            {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6});
+    }
+
     /// R(z) = 1 + z + z²/2 + z³/6 + z⁴/24.
     static std::complex<double> stability(std::complex<double> z) { return taylor_stability<order>(z); }
 

@@ -16,6 +16,9 @@ struct Trapezoid {
     static constexpr bool implicit = true;
     static constexpr bool symplectic = false;
 
+    /// The method as a Butcher tableau, for the tableau analysis (`odesim methods`).
+    static Tableau tableau() { return make_tableau(name, summary, {{0, 0}, {0.5, 0.5}}, {0.5, 0.5}); }
+
     /// R(z) = (1 + z/2)/(1 - z/2).
     static std::complex<double> stability(std::complex<double> z) {
         return (1.0 + 0.5 * z) / (1.0 - 0.5 * z);

@@ -85,7 +85,8 @@ def cli_check(fn):
 def methods_csv(path, method_error):
     """`odesim methods` (path) against the methods `--method` allows (the stderr of a bad --method)."""
     header, rows = read_csv(path)
-    check(header == ["name", "order", "stages", "implicit", "symplectic", "description"], f"header {header}")
+    check(header == ["name", "order", "stages", "implicit", "symplectic", "kind", "stage_order", "real_axis_limit",
+                     "imag_axis_limit", "a_stable", "l_stable", "description"], f"header {header}")
     names = [r[0] for r in rows]
     with open(path, newline="") as f:
         lines = f.read().split("\n")
@@ -99,15 +100,37 @@ def methods_csv(path, method_error):
     check(tail != "", f"no 'allowed: ...' list in {err!r}")
     check(names == tail.split(", "), f"method rows {names}, --method allows {tail.split(', ')}")
     for r in rows:
-        check(len(r) == 6, f"row {r} has {len(r)} cells")
+        check(len(r) == 12, f"row {r} has {len(r)} cells")
         check(int(r[1]) >= 1 and int(r[2]) >= 1, f"order/stages of {r}")
         check(r[3] in ("true", "false") and r[4] in ("true", "false"), f"implicit/symplectic of {r}")
-        check(r[5] != "", f"no description in {r}")
+        check(r[5] in ("explicit", "diagonally-implicit", "implicit"), f"kind of {r}")
+        check((r[5] == "explicit") == (r[3] == "false"), f"kind and implicit of {r} disagree")
+        if r[4] == "true":  # partitioned: no tableau, no R(z)
+            check(r[6:11] == [""] * 5, f"a partitioned method with tableau columns: {r}")
+        else:
+            check(1 <= int(r[6]) <= int(r[1]), f"stage order of {r}")
+            check(r[9] in ("true", "false") and r[10] in ("true", "false"), f"A/L-stable of {r}")
+            check((r[7] == "") == (r[9] == "true"), f"{r}: a bounded real-axis interval exactly when not A-stable")
+        check(r[11] != "", f"no description in {r}")
     by = {r[0]: r for r in rows}
     # Known properties of particular methods.
     check(by["rk4"][1] == "4" and by["euler"][1] == "1", "orders of rk4 / euler")
     check(by["backward-euler"][3] == "true" and by["rk4"][3] == "false", "implicit flags")
     check(by["verlet"][4] == "true" and by["euler"][4] == "false", "symplectic flags")
+    check(by["euler"][7] == "2" and by["rk4"][7] == "2.785293563" and by["rk4"][8] == "2.828427125",
+          "the real- and imaginary-axis limits of euler and rk4")
+    check(by["backward-euler"][9:11] == ["true", "true"] and by["trapezoid"][9:11] == ["true", "false"],
+          "backward Euler L-stable, the trapezoid rule A-stable only")
+
+
+@cli_check
+def check_row(path, expected):
+    """`odesim methods --check FILE` (path): its header, then exactly the row `expected`."""
+    with open(path, newline="") as f:
+        lines = f.read().split("\n")
+    check(lines[0] == "name,stages,order,kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable",
+          f"header {lines[0]!r}")
+    check(lines[1:] == [expected, ""], f"rows {lines[1:]!r}, expected [{expected!r}]")
 
 
 # ---------------------------------------------------------------------------------------------------------

@@ -4,8 +4,9 @@
 A console block is a shell session: lines starting with "$ " are commands (a trailing backslash continues
 one on the next line), the lines after a command up to the next one are what it prints, stdout and stderr
 together. Each block runs in a fresh temporary folder holding a copy of scenarios/, with `odesim` first
-on PATH (the binary under test; ODESIM is set to it for scripts/sweep) and scripts/ of this checkout
-reachable as scripts/; the commands of a block share that folder, so a file one writes, the next reads.
+on PATH (the binary under test; ODESIM is set to it for scripts/sweep) and scripts/ and src/ of this
+checkout reachable as scripts/ and src/ (the tableau library is src/methods/tableaus/); the commands of a
+block share that folder, so a file one writes, the next reads.
 A command must exit 0, unless what it is shown to print is an odesim error. Compared line by line with
 trailing spaces ignored; a timing figure (the value on an ns_per_step or ns_per_sim_s line) is not compared.
 
@@ -80,6 +81,7 @@ def main(argv):
             try:
                 shutil.copytree(os.path.join(PROJECT, "scenarios"), os.path.join(work, "scenarios"))
                 os.symlink(os.path.join(PROJECT, "scripts"), os.path.join(work, "scripts"))
+                os.symlink(os.path.join(PROJECT, "src"), os.path.join(work, "src"))
                 for command, expected in block:
                     commands += 1
                     proc = subprocess.run(["bash", "-o", "pipefail", "-c", command], cwd=work, env=env,

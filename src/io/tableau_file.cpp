@@ -1,0 +1,340 @@
+#include "io/tableau_file.hpp"
+
+#include <fmt/format.h>
+#include <muParserBase.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <vector>
+
+namespace odesim {
+namespace {
+
+double add(double x, double y) {
+    return x + y;
+}
+double subtract(double x, double y) {
+    return x - y;
+}
+double multiply(double x, double y) {
+    return x * y;
+}
+double divide(double x, double y) {
+    return x / y;
+}
+double negate(double x) {
+    return -x;
+}
+double identity(double x) {
+    return x;
+}
+double square_root(double x) {
+    return std::sqrt(x);
+}
+
+/// A number at the start of `text` (digits first: signs are the infix operators), as muParser asks a
+/// value recogniser: its value and length, or 0 when there is none.
+int read_number(const mu::char_type* text, int* pos, double* value) {
+    const char* start = text; // muParser passes the text from the current position
+    if (!((*start >= '0' && *start <= '9') || *start == '.')) {
+        return 0;
+    }
+    const char* end = start + std::strlen(start);
+    const auto [ptr, ec] = std::from_chars(start, end, *value);
+    if (ec == std::errc::result_out_of_range) {
+        *value = std::strtod(std::string(start, ptr).c_str(), nullptr); // ±HUGE_VAL (refused later) or 0
+    } else if (ec != std::errc() || ptr == start) {
+        return 0;
+    }
+    *pos += static_cast<int>(ptr - start);
+    return 1;
+}
+
+/// muParser with the grammar a coefficient may use and nothing more: numbers, + - * / (and signs),
+/// parentheses and sqrt. (mu::Parser would add variables, constants, ^, logic and twenty functions.)
+class CoefficientParser final : public mu::ParserBase {
+public:
+    CoefficientParser() {
+        EnableBuiltInOprt(false);
+        AddValIdent(read_number);
+        InitCharSets();
+        InitFun();
+        InitConst();
+        InitOprt();
+    }
+
+private:
+    void InitCharSets() override {
+        DefineNameChars("abcdefghijklmnopqrstuvwxyz");
+        DefineOprtChars("+-*/");
+        DefineInfixOprtChars("+-");
+    }
+    void InitFun() override { DefineFun("sqrt", square_root); }
+    void InitConst() override {}
+    void InitOprt() override {
+        DefineOprt("+", add, mu::prADD_SUB);
+        DefineOprt("-", subtract, mu::prADD_SUB);
+        DefineOprt("*", multiply, mu::prMUL_DIV);
+        DefineOprt("/", divide, mu::prMUL_DIV);
+        DefineInfixOprt("-", negate);
+        DefineInfixOprt("+", identity);
+    }
+    void OnDetectVar(mu::string_type*, int&, int&) override {}
+};
+
+std::string_view type_name(const toml::node& node) {
+    switch (node.type()) {
+    case toml::node_type::table:
+        return "table";
+    case toml::node_type::array:
+        return "array";
+    case toml::node_type::string:
+        return "string";
+    case toml::node_type::integer:
+        return "integer";
+    case toml::node_type::floating_point:
+        return "float";
+    case toml::node_type::boolean:
+        return "boolean";
+    case toml::node_type::date:
+        return "date";
+    case toml::node_type::time:
+        return "time";
+    case toml::node_type::date_time:
+        return "date-time";
+    case toml::node_type::none:
+        break;
+    }
+    return "value";
+}
+
+/// "FILE: KEY: PROBLEM"; the reader's every refusal.
+[[noreturn]] void refuse(const std::string& source, std::string_view key, std::string_view problem) {
+    throw TableauFileError(fmt::format("{}: {}: {}", source, key, problem));
+}
+
+/// The value of a coefficient node: a TOML number, or a string of arithmetic.
+double coefficient(const toml::node& node, const std::string& source, const std::string& key) {
+    double value = 0.0;
+    if (const auto* text = node.as_string()) {
+        const Coefficient c = evaluate_coefficient(text->get());
+        if (!c.value) {
+            refuse(source, key,
+                   fmt::format("'{}': {}; allowed: a number, or arithmetic of numbers with "
+                               "+ - * /, parentheses and sqrt",
+                               text->get(), c.problem));
+        }
+        value = *c.value;
+    } else if (const auto* integer = node.as_integer()) {
+        value = static_cast<double>(integer->get());
+    } else if (const auto* floating = node.as_floating_point()) {
+        value = floating->get();
+    } else {
+        refuse(source, key,
+               fmt::format("a TOML {}; allowed: a number, or a string of arithmetic (\"1/3\")",
+                           type_name(node)));
+    }
+    if (!std::isfinite(value)) {
+        refuse(source, key, fmt::format("{}; allowed: a finite number", value));
+    }
+    return value;
+}
+
+const toml::array& array_of(const toml::node& node, const std::string& source, const std::string& key,
+                            std::string_view allowed) {
+    const auto* array = node.as_array();
+    if (array == nullptr) {
+        refuse(source, key, fmt::format("a TOML {}; allowed: {}", type_name(node), allowed));
+    }
+    return *array;
+}
+
+/// A vector of s coefficients (b, c).
+Eigen::VectorXd vector_of(const toml::node& node, const std::string& source, const std::string& key, int s) {
+    const toml::array& array = array_of(node, source, key, fmt::format("an array of {} coefficients", s));
+    if (static_cast<int>(array.size()) != s) {
+        refuse(source, key,
+               fmt::format("{} coefficients; allowed: {} (s, the length of b)", array.size(), s));
+    }
+    Eigen::VectorXd v(s);
+    for (int i = 0; i < s; ++i) {
+        v(i) =
+            coefficient(*array.get(static_cast<std::size_t>(i)), source, fmt::format("{}[{}]", key, i + 1));
+    }
+    return v;
+}
+
+bool is_name_char(char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '-' ||
+           ch == '_' || ch == '.';
+}
+
+std::string name_of(const toml::node& node, const std::string& source) {
+    const auto* text = node.as_string();
+    if (text == nullptr) {
+        refuse(source, "tableau.name", fmt::format("a TOML {}; allowed: a string", type_name(node)));
+    }
+    const std::string& name = text->get();
+    const bool chars_ok = !name.empty() && name.size() <= 64 && name.front() != '-' && name.front() != '.' &&
+                          std::all_of(name.begin(), name.end(), is_name_char);
+    const bool toml_suffix = name.size() >= 5 && name.compare(name.size() - 5, 5, ".toml") == 0;
+    if (!chars_ok || toml_suffix) {
+        refuse(source, "tableau.name",
+               fmt::format("'{}'; allowed: 1 to 64 letters, digits, '-', '_' or '.', starting with a letter "
+                           "or digit, not ending in .toml",
+                           name));
+    }
+    return name;
+}
+
+std::string summary_of(const toml::node& node, const std::string& source) {
+    const auto* text = node.as_string();
+    if (text == nullptr) {
+        refuse(source, "tableau.summary", fmt::format("a TOML {}; allowed: a string", type_name(node)));
+    }
+    const std::string& summary = text->get();
+    for (const char ch : summary) {
+        if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f || ch == '"') {
+            refuse(source, "tableau.summary",
+                   "a control character or '\"' in it; allowed: one line of text without double quotes");
+        }
+    }
+    return summary;
+}
+
+} // namespace
+
+Coefficient evaluate_coefficient(const std::string& expression) {
+    // muParser keeps its ternary operator ?: whatever is disabled; nothing else outside these characters
+    // could be valid either.
+    const std::size_t bad = expression.find_first_not_of("0123456789.eE+-*/() \tsqrt");
+    if (bad != std::string::npos) {
+        return {std::nullopt, fmt::format("'{}' at position {}", expression[bad], bad)};
+    }
+    try {
+        CoefficientParser parser;
+        parser.SetExpr(expression);
+        const double value = parser.Eval();
+        if (parser.GetNumResults() != 1) {
+            return {std::nullopt, fmt::format("{} values separated by commas", parser.GetNumResults())};
+        }
+        return {value, {}};
+    } catch (const mu::ParserError& e) {
+        std::string message = e.GetMsg(); // "Unexpected token ... at position 3."
+        while (!message.empty() && (message.back() == '.' || message.back() == ' ')) {
+            message.pop_back();
+        }
+        return {std::nullopt, message};
+    }
+}
+
+TableauFile parse_tableau_file(std::string_view text, const std::string& source) {
+    toml::table root;
+    try {
+        root = toml::parse(text, source);
+    } catch (const toml::parse_error& e) {
+        const auto& where = e.source().begin;
+        refuse(source, fmt::format("line {}, column {}", where.line, where.column),
+               fmt::format("not TOML: {}", e.description()));
+    }
+    for (const auto& [key, node] : root) {
+        if (key.str() != "tableau") {
+            refuse(source, key.str(), "unknown key; allowed: the table [tableau] only");
+        }
+    }
+    const toml::table* table = root["tableau"].as_table();
+    if (table == nullptr) {
+        refuse(source, "[tableau]",
+               root.contains("tableau") ? "not a table; allowed: [tableau] with name, a and b"
+                                        : "missing; allowed: a table [tableau] with name, a and b");
+    }
+    for (const auto& [key, node] : *table) {
+        static constexpr std::string_view known[] = {"name", "summary", "a", "b", "c", "order"};
+        if (std::find(std::begin(known), std::end(known), key.str()) == std::end(known)) {
+            refuse(source, fmt::format("tableau.{}", key.str()),
+                   "unknown key; allowed: name, summary, a, b, c, order");
+        }
+    }
+    for (const char* required : {"name", "a", "b"}) {
+        if (!table->contains(required)) {
+            refuse(source, fmt::format("tableau.{}", required),
+                   "missing; allowed: a file giving name, a and b");
+        }
+    }
+
+    TableauFile file;
+    Tableau& t = file.tableau;
+    t.name = name_of(*table->get("name"), source);
+    if (const toml::node* summary = table->get("summary")) {
+        t.summary = summary_of(*summary, source);
+    }
+
+    const toml::array& b = array_of(*table->get("b"), source, "tableau.b", "an array of s coefficients");
+    const int s = static_cast<int>(b.size());
+    if (s < 1 || s > max_tableau_stages) {
+        refuse(source, "tableau.b",
+               fmt::format("{} stages; allowed: 1 to {} (s, the length of b)", s, max_tableau_stages));
+    }
+    t.b = vector_of(*table->get("b"), source, "tableau.b", s);
+
+    const toml::array& rows = array_of(*table->get("a"), source, "tableau.a",
+                                       fmt::format("an array of {} rows of {} coefficients", s, s));
+    if (static_cast<int>(rows.size()) != s) {
+        refuse(source, "tableau.a",
+               fmt::format("{} rows; allowed: {} (a is s × s, s = {} the length of b)", rows.size(), s, s));
+    }
+    t.a.resize(s, s);
+    for (int i = 0; i < s; ++i) {
+        const std::string row_key = fmt::format("tableau.a[{}]", i + 1);
+        const toml::array& row = array_of(*rows.get(static_cast<std::size_t>(i)), source, row_key,
+                                          fmt::format("a row of {} coefficients", s));
+        if (static_cast<int>(row.size()) != s) {
+            refuse(source, row_key,
+                   fmt::format("{} coefficients; allowed: {} (a is s × s, s = {} the length of b)",
+                               row.size(), s, s));
+        }
+        for (int j = 0; j < s; ++j) {
+            t.a(i, j) = coefficient(*row.get(static_cast<std::size_t>(j)), source,
+                                    fmt::format("{}[{}]", row_key, j + 1));
+        }
+    }
+    if (const toml::node* c = table->get("c")) {
+        t.c = vector_of(*c, source, "tableau.c", s);
+    } else {
+        t.c = t.a.rowwise().sum();
+    }
+
+    if (const toml::node* order = table->get("order")) {
+        const auto* integer = order->as_integer();
+        if (integer == nullptr || integer->get() < 1 || integer->get() > 100) {
+            refuse(source, "tableau.order",
+                   fmt::format("{}; allowed: a whole number >= 1 (the order the conditions must confirm)",
+                               integer != nullptr ? fmt::to_string(integer->get())
+                                                  : fmt::format("a TOML {}", type_name(*order))));
+        }
+        file.declared_order = static_cast<int>(integer->get());
+    }
+    return file;
+}
+
+TableauFile read_tableau_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        throw TableauFileError(fmt::format("{}: cannot be read; allowed: a readable tableau file", path));
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) {
+        throw TableauFileError(fmt::format("{}: cannot be read; allowed: a readable tableau file", path));
+    }
+    return parse_tableau_file(text.str(), path);
+}
+
+} // namespace odesim

@@ -1,0 +1,52 @@
+// Butcher tableau files: a Runge–Kutta method written as TOML, its coefficients as numbers or arithmetic.
+//
+//   [tableau]
+//   name = "ralston"
+//   summary = "Ralston's second-order method"
+//   a = [["0", "0"], ["2/3", "0"]]
+//   b = ["1/4", "3/4"]
+//   c = ["0", "2/3"]   # optional; when absent, the row sums of a
+//   order = 2          # optional; the caller checks it against the order conditions
+//
+// The TOML is read by toml++; a coefficient given as a string is evaluated by muParser with a grammar of
+// numbers, + - * /, parentheses and sqrt only.
+#pragma once
+
+#include "core/tableau.hpp"
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace odesim {
+
+/// A tableau file that cannot be used: the message is one line, "FILE: KEY: problem; allowed: ...".
+struct TableauFileError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// The most stages a tableau file may have.
+inline constexpr int max_tableau_stages = 16;
+
+struct TableauFile {
+    Tableau tableau;
+    std::optional<int> declared_order; ///< `order`, when the file gives it
+};
+
+/// Parses the text of a tableau file; `source` names it in every message. Checks the form: TOML, one
+/// [tableau] table with known keys only, a s × s with s = the length of b (1 ≤ s ≤ 16), c of length s,
+/// every coefficient finite. Throws TableauFileError.
+TableauFile parse_tableau_file(std::string_view text, const std::string& source);
+
+/// Reads and parses the file at `path` (TableauFileError also when it cannot be read).
+TableauFile read_tableau_file(const std::string& path);
+
+/// The value of one coefficient's arithmetic ("1/2 - sqrt(3)/6"), or a one-line reason it has none.
+struct Coefficient {
+    std::optional<double> value;
+    std::string problem;
+};
+Coefficient evaluate_coefficient(const std::string& expression);
+
+} // namespace odesim

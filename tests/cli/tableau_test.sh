@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Command-line tests of odesim: Butcher tableau files, `odesim methods --check FILE` (its row for a file
+# of the library and for a user's file, and the one-line refusals of bad files).
+# Each case_<name> is one CTest test, cli.<name>; harness.sh has the helpers and the command line
+# (tableau_test.sh --list | tableau_test.sh ODESIM SCENARIOS CASE).
+source "$(dirname "${BASH_SOURCE[0]}")/harness.sh" || exit 1
+
+LIBRARY=$CLI_TEST_DIR/../../src/methods/tableaus
+
+# A library file: Gauss–Legendre's three stages, implicit, order 6 and stage order 3, A- but not L-stable.
+case_tableau_check_library_file() {
+    run methods --check "$LIBRARY/gauss-legendre-6.toml"
+    assert_rc 0
+    assert_empty "$OUT/stderr"
+    py check_row "$OUT/stdout" "gauss-legendre-6,3,6,implicit,3,,,true,false"
+    assert_run_dir_empty
+}
+
+# The issue's example, written by a user: strings of arithmetic, c given, order declared.
+case_tableau_check_user_file() {
+    cat >"$IN/mine.toml" <<'TOML'
+[tableau]
+name = "ralston"
+summary = "Ralston's second-order method"
+a = [["0", "0"], ["2/3", "0"]]
+b = ["1/4", "3/4"]
+c = ["0", "2/3"]   # optional; when absent, the row sums of a
+order = 2
+TOML
+    run methods --check "$IN/mine.toml"
+    assert_rc 0
+    py check_row "$OUT/stdout" "ralston,2,2,explicit,1,2,0,false,false"
+}
+
+# A declared order the conditions refute: both numbers, the file and the key.
+case_tableau_refuted_order() {
+    printf '[tableau]\nname = "r"\na = [[0, 0], ["2/3", 0]]\nb = ["1/4", "3/4"]\norder = 3\n' >"$IN/r.toml"
+    expect_usage_error "$IN/r.toml: tableau.order: 3 declared, but the order conditions give 2" \
+        -- methods --check "$IN/r.toml"
+}
+
+case_tableau_bad_coefficient() {
+    printf '[tableau]\nname = "x"\na = [["sin(1)"]]\nb = [1]\n' >"$IN/x.toml"
+    expect_usage_error "$IN/x.toml: tableau.a[1][1]: 'sin(1)'" "allowed: a number, or arithmetic" \
+        -- methods --check "$IN/x.toml"
+}
+
+case_tableau_not_toml() {
+    printf '[tableau\n' >"$IN/x.toml"
+    expect_usage_error "$IN/x.toml: line 1, column" "not TOML" -- methods --check "$IN/x.toml"
+}
+
+case_tableau_missing_file() {
+    expect_usage_error "$IN/none.toml: cannot be read" -- methods --check "$IN/none.toml"
+}
+
+harness_main "$@"
