@@ -29,6 +29,7 @@ add_executable(odesim_tests
   methods/convergence_test.cpp
   methods/prepared_test.cpp
   methods/stability_test.cpp
+  methods/tableau_rk_test.cpp
   scenes/cannon_test.cpp
   scenes/pendulum_test.cpp
   scenes/spring_test.cpp

@@ -23,7 +23,7 @@ struct TypesOf<std::variant<M...>> {
 };
 
 /// Every method of the registry, for typed tests: a method added there is tested here.
-using AllMethods = TypesOf<AnyMethod>::type;
+using AllMethods = TypesOf<BuiltinMethod>::type;
 
 /// Largest position error over a cannon flight to ground impact.
 template <Method M>

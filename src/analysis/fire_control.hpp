@@ -37,15 +37,25 @@ struct LastRow {
     void finish(std::int64_t, double, const State<3>&) {}
 };
 
-/// The simulated flight of method M at dt_s, impact located as in `odesim cannon`.
-template <Method M>
-Landing simulated_landing(const CannonParams& p, double dt_s, std::int64_t max_steps) {
+/// The simulated flight at dt_s of the method whose loop is run(cannon, dt_s, horizon, observer) -> Outcome
+/// (a method chosen at run time), impact located as in `odesim cannon`.
+template <class Run>
+Landing simulated_landing(const CannonParams& p, double dt_s, std::int64_t max_steps, const Run& run) {
     const Cannon cannon(p);
     Horizon h;
     h.max_steps = max_steps;
     LastRow last;
-    const Outcome out = integrate<M>(cannon, dt_s, h, GroundImpact{}, last);
+    const Outcome out = run(cannon, dt_s, h, last);
     return {out.status == Status::landed, last.t_s, last.state.x(0), last.state.x(2)};
+}
+
+/// The simulated flight of method M.
+template <Method M>
+Landing simulated_landing(const CannonParams& p, double dt_s, std::int64_t max_steps) {
+    return simulated_landing(p, dt_s, max_steps,
+                             [](const Cannon& cannon, double h, const Horizon& horizon, LastRow& last) {
+                                 return integrate<M>(cannon, h, horizon, GroundImpact{}, last);
+                             });
 }
 
 /// The closed form's landing.

@@ -79,22 +79,40 @@ struct StabilityTheory {
 /// in stability.cpp.)
 StabilityTheory largest_stable_step(const std::function<double(double)>& radius, double tau_s);
 
-/// The largest dt with spectral radius ≤ 1, as largest_stable_step finds it. `none` when a nonzero
-/// eigenvalue on the imaginary axis grows at every small step (|R(iy)|² - 1 > 0 as y → 0, judged where
+/// The largest dt with max |R(dt·λ)| ≤ 1 over the scene's eigenvalues λ, R(z) given by `stability`, as
+/// largest_stable_step finds it. `none` when a nonzero eigenvalue on the imaginary axis grows at every
+/// small step (|R(iy)|² - 1 > 0 as y → 0, judged where
 /// its leading term dominates, y = 0.05). τ is the characteristic time.
-template <Method M, int D>
-StabilityTheory theory_limit(const Linearisation<D>& lin, double tau_s) {
-    if constexpr (HasStabilityFunction<M>) {
-        for (std::complex<double> l : eigenvalues(lin)) {
-            if (std::abs(l) > 0.0 && std::abs(l.real()) <= 1e-12 * std::abs(l)) {
-                const double g = std::norm(M::stability({0.0, 0.05})) - 1.0;
-                if (g > 1e-12) {
-                    return {StabilityKind::none, 0.0};
-                }
+template <int D, class R>
+StabilityTheory theory_limit_of(const Linearisation<D>& lin, double tau_s, const R& stability) {
+    const std::vector<std::complex<double>> lambdas = eigenvalues(lin);
+    for (std::complex<double> l : lambdas) {
+        if (std::abs(l) > 0.0 && std::abs(l.real()) <= 1e-12 * std::abs(l)) {
+            const double g = std::norm(stability(std::complex<double>(0.0, 0.05))) - 1.0;
+            if (g > 1e-12) {
+                return {StabilityKind::none, 0.0};
             }
         }
     }
-    return largest_stable_step([&](double h) { return amplification_radius<M>(lin, h); }, tau_s);
+    return largest_stable_step(
+        [&](double h) {
+            double r = 0.0;
+            for (std::complex<double> l : lambdas) {
+                r = std::max(r, std::abs(stability(h * l)));
+            }
+            return r;
+        },
+        tau_s);
+}
+
+/// theory_limit_of with the method's own R(z); a partitioned method's from its amplification matrix.
+template <Method M, int D>
+StabilityTheory theory_limit(const Linearisation<D>& lin, double tau_s) {
+    if constexpr (HasStabilityFunction<M>) {
+        return theory_limit_of(lin, tau_s, [](std::complex<double> z) { return M::stability(z); });
+    } else {
+        return largest_stable_step([&](double h) { return amplification_radius<M>(lin, h); }, tau_s);
+    }
 }
 
 /// Is a run bounded: the largest error against the closed form stays within `factor` times the largest
@@ -131,19 +149,29 @@ struct StabilityMeasurement {
 /// it lies at most 0.1 % below the boundary. (Compiled once, in stability.cpp.)
 StabilityMeasurement largest_bounded_step(const std::function<bool(double)>& bounded, double tau_s);
 
-/// The largest dt whose run of `horizon_steps` steps stays bounded, as largest_bounded_step finds it.
-template <Method M, AffineScene S>
-StabilityMeasurement measured_limit(const S& scene, double tau_s, const StabilityCriterion& c) {
+/// The largest dt whose run of `horizon_steps` steps stays bounded, as largest_bounded_step finds it;
+/// run(h, horizon, observer) is the method's loop.
+template <AffineScene S, class Run>
+StabilityMeasurement measured_limit_with(const S& scene, double tau_s, const StabilityCriterion& c,
+                                         const Run& run) {
     return largest_bounded_step(
         [&](double h) {
             Horizon horizon;
             horizon.t_end_s = static_cast<double>(c.horizon_steps) * h;
             horizon.max_steps = c.horizon_steps;
             BoundedRun<S> check{scene, c.error_factor};
-            const Outcome out = integrate<M>(scene, h, horizon, NoEvent{}, check);
+            const Outcome out = run(h, horizon, check);
             return out.status != Status::diverged && check.bounded();
         },
         tau_s);
+}
+
+/// measured_limit_with method M's loop.
+template <Method M, AffineScene S>
+StabilityMeasurement measured_limit(const S& scene, double tau_s, const StabilityCriterion& c) {
+    return measured_limit_with(scene, tau_s, c, [&](double h, const Horizon& horizon, BoundedRun<S>& check) {
+        return integrate<M>(scene, h, horizon, NoEvent{}, check);
+    });
 }
 
 } // namespace odesim

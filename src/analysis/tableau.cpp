@@ -105,16 +105,6 @@ int stage_order(const Tableau& t) {
     return q;
 }
 
-std::optional<std::complex<double>> stability_function(const Tableau& t, std::complex<double> z) {
-    const int s = t.stages();
-    const Eigen::MatrixXcd m = Eigen::MatrixXcd::Identity(s, s) - z * t.a.cast<std::complex<double>>();
-    const Eigen::FullPivLU<Eigen::MatrixXcd> lu(m);
-    if (!lu.isInvertible()) {
-        return std::nullopt;
-    }
-    const Eigen::VectorXcd x = lu.solve(Eigen::VectorXcd::Ones(s));
-    return 1.0 + z * t.b.cast<std::complex<double>>().dot(x);
-}
 
 namespace {
 

@@ -21,8 +21,7 @@ int order(const Tableau& t);
 /// The largest q ≤ s such that Σ_j a_ij·c_j^(k-1) = c_i^k/k for every stage i and k = 1..q (to 10⁻¹²).
 int stage_order(const Tableau& t);
 
-/// R(z) = 1 + z·bᵀ(I − zA)⁻¹·1, the step's factor on y' = λy at z = hλ; nothing at a pole.
-std::optional<std::complex<double>> stability_function(const Tableau& t, std::complex<double> z);
+// stability_function(t, z), R(z), is in core/tableau.hpp.
 
 struct TableauStability {
     bool a_stable = false; ///< no pole in Re z < 0 and |R(iy)| ≤ 1 for every real y

@@ -41,7 +41,10 @@ struct Solution {
 /// Where the simulated flight of `method` at dt_s lands (its loop is the only part of the solve that
 /// depends on the method).
 Landing landing(const AnyMethod& method, const CannonParams& p, double dt_s, std::int64_t max_steps) {
-    return std::visit([&]<Method M>(M) { return simulated_landing<M>(p, dt_s, max_steps); }, method);
+    return simulated_landing(p, dt_s, max_steps,
+                             [&](const Cannon& cannon, double h, const Horizon& horizon, LastRow& last) {
+                                 return integrate(method, cannon, h, horizon, GroundImpact{}, last);
+                             });
 }
 
 int run_aim(const AimOptions& opt) {

@@ -57,26 +57,20 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
     const Horizon horizon = setup.horizon(max_steps);
     Observed<S> observers{comparison, output};
     Measured m;
-    m.outcome = std::visit(
-        [&]<Method M>(M) { return integrate<M>(setup.scene, dt_s, horizon, setup.event(), observers); },
-        method);
+    m.outcome = integrate(method, setup.scene, dt_s, horizon, setup.event(), observers);
     const Outcome& out = m.outcome;
     std::optional<double> ns_per_step;
     if (timing_s > 0.0 && out.status != Status::diverged) {
         const Horizon timed = timing_horizon(horizon, out.steps, dt_s);
-        ns_per_step = std::visit(
-            [&]<Method M>(M) {
-                return median_ns_per_step(
-                    [&] {
-                        FinalState<typename S::StateType> last;
-                        const std::int64_t steps =
-                            integrate<M>(setup.scene, dt_s, timed, setup.event(), last).steps;
-                        timing_sink = last.state.x(0);
-                        return steps;
-                    },
-                    timing_s);
+        ns_per_step = median_ns_per_step(
+            [&] {
+                FinalState<typename S::StateType> last;
+                const std::int64_t steps =
+                    integrate(method, setup.scene, dt_s, timed, setup.event(), last).steps;
+                timing_sink = last.state.x(0);
+                return steps;
             },
-            method);
+            timing_s);
     }
     Summary& s = m.summary;
     s.add("scene", std::string(Setup::name));
@@ -100,10 +94,20 @@ template <class Setup>
 StabilityLimits stability_limits(const Setup& setup, const AnyMethod& method, double tau_s,
                                  const StabilityCriterion& criterion) {
     const auto lin = setup.scene.linearisation();
+    using S = typename Setup::SceneType;
     return std::visit(
-        [&]<Method M>(M) {
-            return StabilityLimits{theory_limit<M>(lin, tau_s),
-                                   measured_limit<M>(setup.scene, tau_s, criterion)};
+        [&]<class M>(const M& m) {
+            if constexpr (std::is_same_v<M, TableauRk>) {
+                return StabilityLimits{
+                    theory_limit_of(lin, tau_s, [&](std::complex<double> z) { return m.stability(z); }),
+                    measured_limit_with(setup.scene, tau_s, criterion,
+                                        [&](double h, const Horizon& horizon, BoundedRun<S>& check) {
+                                            return integrate(m, setup.scene, h, horizon, NoEvent{}, check);
+                                        })};
+            } else {
+                return StabilityLimits{theory_limit<M>(lin, tau_s),
+                                       measured_limit<M>(setup.scene, tau_s, criterion)};
+            }
         },
         method);
 }

@@ -64,10 +64,10 @@ Runner setup_methods(CLI::App& app) {
     return {[] { return std::string_view{}; },
             [opt](const RunBounds&) {
                 if (opt->check.empty()) {
-                    print_methods(static_cast<AnyMethod*>(nullptr));
+                    print_methods(static_cast<BuiltinMethod*>(nullptr));
                     return int{exit_ok};
                 }
-                const Tableau t = load_tableau(opt->check);
+                const Tableau t = load_tableau(opt->check).tableau();
                 const TableauAnalysis a = analyse(t);
                 fmt::print("name,stages,order,{}\n{},{},{},{}\n", analysis_header, t.name, t.stages(),
                            a.order, analysis_columns(a));

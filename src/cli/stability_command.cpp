@@ -63,15 +63,16 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
 int run_region(const RegionOptions& region) {
     std::vector<Summary> rows;
     std::visit(
-        [&]<Method M>(M) {
-            if constexpr (HasStabilityFunction<M>) {
+        [&]<class M>(const M& m) {
+            if constexpr (std::is_same_v<M, TableauRk> || HasStabilityFunction<M>) {
+                const std::string name(info(*region.method).name);
                 for (double y : region.im) {
                     for (double x : region.re) {
                         Summary row;
-                        row.add("method", std::string(M::name));
+                        row.add("method", name);
                         row.add("re", x);
                         row.add("im", y);
-                        row.add("abs_r", std::abs(M::stability({x, y})));
+                        row.add("abs_r", std::abs(m.stability({x, y})));
                         rows.push_back(std::move(row));
                     }
                 }

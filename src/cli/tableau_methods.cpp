@@ -5,13 +5,15 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 namespace odesim::cli {
 
 TableauAnalysis analyse(const Tableau& t) {
     return {kind(t), order(t), stage_order(t), stability(t)};
 }
 
-Tableau load_tableau(const std::string& path) {
+TableauRk load_tableau(const std::string& path) {
     TableauFile file;
     try {
         file = read_tableau_file(path);
@@ -29,7 +31,7 @@ Tableau load_tableau(const std::string& path) {
                                      "allowed: {} (or no order key)",
                                      path, *file.declared_order, computed, computed));
     }
-    return file.tableau;
+    return TableauRk(std::move(file.tableau), computed);
 }
 
 } // namespace odesim::cli

@@ -4,6 +4,7 @@
 
 #include "analysis/tableau.hpp"
 #include "core/tableau.hpp"
+#include "methods/tableau_rk.hpp"
 
 #include <string>
 
@@ -22,6 +23,6 @@ TableauAnalysis analyse(const Tableau& t);
 /// The tableau file at `path`, read (io/tableau_file) and checked: refused with a UsageError naming the
 /// file when its form is wrong, when the method is not consistent (Σb ≠ 1: order 0), or when it declares
 /// an order the conditions refute (both numbers in the message).
-Tableau load_tableau(const std::string& path);
+TableauRk load_tableau(const std::string& path);
 
 } // namespace odesim::cli

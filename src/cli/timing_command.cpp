@@ -82,10 +82,15 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
             horizon.max_steps = n_steps;
             horizon.divergence_limit = std::numeric_limits<double>::infinity();
             const std::function<Outcome()> once = std::visit(
-                [&]<Method M>(M) -> std::function<Outcome()> {
+                [&]<class M>(const M& m) -> std::function<Outcome()> {
                     return [&] {
                         FinalState<typename S::StateType> last;
-                        const Outcome out = integrate<M>(setup.scene, dt, horizon, NoEvent{}, last);
+                        Outcome out;
+                        if constexpr (std::is_same_v<M, TableauRk>) {
+                            out = integrate(m, setup.scene, dt, horizon, NoEvent{}, last);
+                        } else {
+                            out = integrate<M>(setup.scene, dt, horizon, NoEvent{}, last);
+                        }
                         timing_sink = last.state.x(0);
                         return out;
                     };

@@ -1,6 +1,9 @@
 // Flag checks: each finds the problem with a flag's text, and says what is allowed.
 #include "cli/validators.hpp"
 
+#include "cli/errors.hpp"
+#include "cli/tableau_methods.hpp"
+
 #include "io/summary.hpp"
 #include "methods/registry.hpp"
 
@@ -162,23 +165,62 @@ Check integer_at_least(long long min, long long max) {
         allowed, allowed);
 }
 
+namespace {
+
+/// A method's name, or a tableau file's path (ending in .toml): the method, or nothing, with the file's
+/// own one-line refusal in `file_problem` when it is a file that cannot be used.
+std::optional<AnyMethod> find_method(std::string_view text, std::string& file_problem) {
+    if (text.size() > 5 && text.substr(text.size() - 5) == ".toml") {
+        try {
+            return AnyMethod(load_tableau(std::string(text)));
+        } catch (const UsageError& e) {
+            file_problem = e.what();
+            return std::nullopt;
+        }
+    }
+    return method_by_name(text);
+}
+
+/// checked() for a method argument: `problem(text, file_problem)` as checked's, except that a tableau
+/// file's refusal (set in file_problem) is the message as it is, naming the file and its key.
+Check method_checked(std::function<std::string(std::string_view, std::string&)> problem, std::string allowed,
+                     std::string description) {
+    return Check{
+        [problem = std::move(problem), allowed = std::move(allowed)](std::string& text) -> std::string {
+            std::string file_problem;
+            const std::string p = problem(text, file_problem);
+            if (!file_problem.empty()) {
+                return file_problem;
+            }
+            return p.empty() ? p : fmt::format("{} {}; allowed: {}", shown(text), p, allowed);
+        },
+        std::move(description)};
+}
+
+/// The methods a method argument may name, for its message.
+std::string methods_allowed(const std::string& names) {
+    return names + ", or a tableau file PATH.toml";
+}
+
+} // namespace
+
 Check method_name(AnyMethod& into) {
-    return checked(
-        [&into](std::string_view text) -> std::string {
-            const std::optional<AnyMethod> m = method_by_name(text);
+    return method_checked(
+        [&into](std::string_view text, std::string& file_problem) -> std::string {
+            const std::optional<AnyMethod> m = find_method(text, file_problem);
             if (!m) {
                 return "is not a method";
             }
             into = *m;
             return {};
         },
-        method_names(), "one of: " + method_names());
+        methods_allowed(method_names()), "one of: " + methods_allowed(method_names()));
 }
 
 Check method_as_list(std::vector<AnyMethod>& into) {
-    return checked(
-        [&into](std::string_view text) -> std::string {
-            const std::optional<AnyMethod> m = method_by_name(text);
+    return method_checked(
+        [&into](std::string_view text, std::string& file_problem) -> std::string {
+            const std::optional<AnyMethod> m = find_method(text, file_problem);
             if (!m) {
                 return text.find(',') != std::string_view::npos ? "is a list (--methods takes a list)"
                                                                 : "is not a method";
@@ -186,13 +228,13 @@ Check method_as_list(std::vector<AnyMethod>& into) {
             into = {*m};
             return {};
         },
-        method_names(), "one of: " + method_names());
+        methods_allowed(method_names()), "one of: " + methods_allowed(method_names()));
 }
 
 Check method_with_stability_function(std::optional<AnyMethod>& into) {
-    return checked(
-        [&into](std::string_view text) -> std::string {
-            const std::optional<AnyMethod> m = method_by_name(text);
+    return method_checked(
+        [&into](std::string_view text, std::string& file_problem) -> std::string {
+            const std::optional<AnyMethod> m = find_method(text, file_problem);
             if (!m) {
                 return "is not a method";
             }
@@ -202,7 +244,8 @@ Check method_with_stability_function(std::optional<AnyMethod>& into) {
             into = *m;
             return {};
         },
-        method_names([](const MethodInfo& m) { return m.has_stability_function; }), "METHOD");
+        methods_allowed(method_names([](const MethodInfo& m) { return m.has_stability_function; })),
+        "METHOD");
 }
 
 std::optional<PointXz> parse_point_xz(std::string_view text) {
@@ -228,20 +271,21 @@ Check point_xz(std::optional<PointXz>& into) {
 }
 
 Check method_list(std::vector<AnyMethod>& into) {
-    return checked(
-        [&into](std::string_view text) -> std::string {
+    return method_checked(
+        [&into](std::string_view text, std::string& file_problem) -> std::string {
             if (text == "all") {
                 into = all_methods();
                 return {};
             }
             std::vector<AnyMethod> methods;
             for (std::string_view name : split(text, ',')) {
-                const std::optional<AnyMethod> m = method_by_name(name);
+                const std::optional<AnyMethod> m = find_method(name, file_problem);
                 if (!m) {
                     return fmt::format("names {}, which is not a method", shown(name));
                 }
+                // By name: every tableau file is the same alternative of AnyMethod.
                 if (std::any_of(methods.begin(), methods.end(),
-                                [&](const AnyMethod& seen) { return seen.index() == m->index(); })) {
+                                [&](const AnyMethod& seen) { return info(seen).name == info(*m).name; })) {
                     return fmt::format("names {} twice", shown(name));
                 }
                 methods.push_back(*m);
@@ -249,7 +293,7 @@ Check method_list(std::vector<AnyMethod>& into) {
             into = std::move(methods);
             return {};
         },
-        "all, or distinct names from: " + method_names(), "all|NAME,NAME,...");
+        "all, or distinct names from: " + methods_allowed(method_names()), "all|NAME,NAME,...");
 }
 
 Check dt_list(std::vector<double>& into) {

@@ -87,10 +87,13 @@ struct NoEvent {
 ///
 /// The loop is kept out of line (one call per run) so that each instantiation is compiled on its own,
 /// with the method's step inlined into it, whatever the size of the function that runs it.
-template <Method M, Scene S, class Event, class Observer>
-requires MethodFor<M, S>
-[[gnu::noinline]] Outcome integrate(const S& scene, double dt_s, const Horizon& horizon, const Event& event,
-                                    Observer& observer) {
+///
+/// The loop itself, integrate_with, takes the method as `make_stepper(h)` (the stepper for steps of h) and
+/// its evaluations per step: a method type's stepper<M>, or a tableau method's prepare().
+template <Scene S, class MakeStepper, class Event, class Observer>
+[[gnu::noinline]] Outcome integrate_with(const S& scene, const MakeStepper& make_stepper, int stages,
+                                         double dt_s, const Horizon& horizon, const Event& event,
+                                         Observer& observer) {
     using St = typename S::StateType;
     St s = scene.initial_state();
     observer(std::int64_t{0}, 0.0, s);
@@ -100,8 +103,8 @@ requires MethodFor<M, S>
     const bool closed = std::isfinite(horizon.t_end_s);
     const std::int64_t total = plan.full_steps + (plan.last_step_s > 0.0 ? 1 : 0);
     // Prepared once: a stepper for the full steps, and one for the shortened last step.
-    const auto full = stepper<M>(scene, dt_s);
-    const auto last = plan.last_step_s > 0.0 ? stepper<M>(scene, plan.last_step_s) : full;
+    const auto full = make_stepper(dt_s);
+    const auto last = plan.last_step_s > 0.0 ? make_stepper(plan.last_step_s) : full;
     // t_n, the double nearest the decimal n·dt; the time at the end of step n (0-based) is t_{n+1}, or t_end
     // itself for a closed horizon's last step (shortened to t_end - n·dt when dt does not divide it).
     // Computed only where it is used: an observer that ignores it (a timing run's) costs no division.
@@ -137,7 +140,7 @@ requires MethodFor<M, S>
     out.t_end_s = out.status == Status::landed ? t_event : out.steps > 0 ? end_of_step(out.steps - 1) : 0.0;
     const bool unbounded = out.status == Status::diverged; // (a run out of steps is marked below)
     const double t_observed = !unbounded ? out.t_end_s : out.steps > 1 ? end_of_step(out.steps - 2) : 0.0;
-    out.rhs_evals += out.steps * M::stages;
+    out.rhs_evals += out.steps * stages;
     if (!ended && !closed) {
         out.status = Status::diverged;
         out.out_of_steps = true;
@@ -146,6 +149,14 @@ requires MethodFor<M, S>
         out.status == Status::diverged && !out.out_of_steps ? out.steps - 1 : out.steps;
     observer.finish(n_observed, t_observed, s);
     return out;
+}
+
+/// The time loop for method M.
+template <Method M, Scene S, class Event, class Observer>
+requires MethodFor<M, S> Outcome integrate(const S& scene, double dt_s, const Horizon& horizon,
+                                           const Event& event, Observer& observer) {
+    return integrate_with(
+        scene, [&](double h) { return stepper<M>(scene, h); }, M::stages, dt_s, horizon, event, observer);
 }
 
 } // namespace odesim

@@ -2,8 +2,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/LU>
+
+#include <complex>
 
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -72,6 +76,18 @@ inline TableauKind kind(const Tableau& t) {
     return strictly_lower ? TableauKind::explicit_
            : lower        ? TableauKind::diagonally_implicit
                           : TableauKind::implicit;
+}
+
+/// R(z) = 1 + z·bᵀ(I − zA)⁻¹·1, the step's factor on y' = λy at z = hλ; nothing at a pole.
+inline std::optional<std::complex<double>> stability_function(const Tableau& t, std::complex<double> z) {
+    const int s = t.stages();
+    const Eigen::MatrixXcd m = Eigen::MatrixXcd::Identity(s, s) - z * t.a.cast<std::complex<double>>();
+    const Eigen::FullPivLU<Eigen::MatrixXcd> lu(m);
+    if (!lu.isInvertible()) {
+        return std::nullopt;
+    }
+    const Eigen::VectorXcd x = lu.solve(Eigen::VectorXcd::Ones(s));
+    return 1.0 + z * t.b.cast<std::complex<double>>().dot(x);
 }
 
 } // namespace odesim

@@ -8,6 +8,7 @@
 #include "methods/midpoint.hpp"
 #include "methods/rk4.hpp"
 #include "methods/symplectic_euler.hpp"
+#include "methods/tableau_rk.hpp"
 #include "methods/trapezoid.hpp"
 #include "methods/verlet.hpp"
 
@@ -20,8 +21,21 @@
 
 namespace odesim {
 
-/// Every method, in the order `odesim methods` lists them.
-using AnyMethod = std::variant<Euler, SymplecticEuler, Midpoint, Heun, Rk4, Verlet, BackwardEuler, Trapezoid>;
+/// Every built-in method, in the order `odesim methods` lists them.
+using BuiltinMethod =
+    std::variant<Euler, SymplecticEuler, Midpoint, Heun, Rk4, Verlet, BackwardEuler, Trapezoid>;
+
+namespace detail {
+template <class Variant, class T>
+struct with_alternative;
+template <class... M, class T>
+struct with_alternative<std::variant<M...>, T> {
+    using type = std::variant<M..., T>;
+};
+} // namespace detail
+
+/// A method chosen at run time: a built-in one, or a Runge–Kutta method given by its tableau (last).
+using AnyMethod = detail::with_alternative<BuiltinMethod, TableauRk>::type;
 
 /// What the CLI and the reports show of a method.
 struct MethodInfo {
@@ -46,11 +60,30 @@ constexpr std::array<MethodInfo, sizeof...(M)> method_infos(std::variant<M...>*)
 } // namespace detail
 
 /// The registry's methods, in its order.
-inline constexpr auto method_infos = detail::method_infos(static_cast<AnyMethod*>(nullptr));
+inline constexpr auto method_infos = detail::method_infos(static_cast<BuiltinMethod*>(nullptr));
 
-/// What is known of a method chosen at run time.
-constexpr const MethodInfo& info(const AnyMethod& m) {
+/// What is known of a method chosen at run time (a tableau method's strings are its own: valid while it
+/// lives).
+inline MethodInfo info(const AnyMethod& m) {
+    if (const auto* t = std::get_if<TableauRk>(&m)) {
+        return {t->name(), t->summary(), t->order(), t->stages(), t->implicit(), false, true};
+    }
     return method_infos[m.index()];
+}
+
+/// The time loop of whichever method `m` holds.
+template <Scene S, class Event, class Observer>
+Outcome integrate(const AnyMethod& m, const S& scene, double dt_s, const Horizon& horizon, const Event& event,
+                  Observer& observer) {
+    return std::visit(
+        [&]<class M>(const M& method) {
+            if constexpr (std::is_same_v<M, TableauRk>) {
+                return integrate(method, scene, dt_s, horizon, event, observer);
+            } else {
+                return integrate<M>(scene, dt_s, horizon, event, observer);
+            }
+        },
+        m);
 }
 
 /// The method of that name, or nothing.
@@ -60,15 +93,15 @@ inline std::optional<AnyMethod> method_by_name(std::string_view name) {
         ((method_infos[I].name == name ? (void)found.emplace(std::in_place_index<I>) : (void)0), ...);
         return found;
     }
-    (std::make_index_sequence<std::variant_size_v<AnyMethod>>{});
+    (std::make_index_sequence<std::variant_size_v<BuiltinMethod>>{});
 }
 
-/// Every method, in registry order.
+/// Every built-in method, in registry order.
 inline std::vector<AnyMethod> all_methods() {
     return [&]<std::size_t... I>(std::index_sequence<I...>) {
         return std::vector<AnyMethod>{AnyMethod(std::in_place_index<I>)...};
     }
-    (std::make_index_sequence<std::variant_size_v<AnyMethod>>{});
+    (std::make_index_sequence<std::variant_size_v<BuiltinMethod>>{});
 }
 
 /// "euler, symplectic-euler, ..." for error messages and --help: every method, or those `keep` keeps.

@@ -395,11 +395,11 @@ void register_cli_loop(const Setup& setup) {
 
 template <class Setup, std::size_t... I>
 void register_all_methods(const Setup& setup, std::index_sequence<I...>) {
-    (register_cli_loop<std::variant_alternative_t<I, AnyMethod>>(setup), ...);
+    (register_cli_loop<std::variant_alternative_t<I, BuiltinMethod>>(setup), ...);
 }
 
 void register_benchmarks(const Fixture& f) {
-    constexpr auto methods = std::make_index_sequence<std::variant_size_v<AnyMethod>>{};
+    constexpr auto methods = std::make_index_sequence<std::variant_size_v<BuiltinMethod>>{};
     register_all_methods(f.cannon, methods);
     add("odeint/cannon/runge_kutta4/integrate_n_steps", [&f](benchmark::State& state) {
         bm_reference(state, f, odeint_n_steps<OdeintRk4, CannonSystem>,

@@ -97,6 +97,8 @@ def methods_csv(path, method_error):
     with open(method_error) as f:
         err = f.read()
     tail = err.partition("allowed: ")[2].partition(" (see odesim ")[0]
+    check(tail.endswith(", or a tableau file PATH.toml"), f"--method does not say it takes a tableau file: {err!r}")
+    tail = tail.removesuffix(", or a tableau file PATH.toml")
     check(tail != "", f"no 'allowed: ...' list in {err!r}")
     check(names == tail.split(", "), f"method rows {names}, --method allows {tail.split(', ')}")
     for r in rows:

@@ -4,8 +4,11 @@
 #include "cli/cannon_setup.hpp"
 #include "cli/spring_setup.hpp"
 #include "cli/stability_limits.hpp"
+#include "cli/tableau_methods.hpp"
 
 #include "support.hpp"
+
+#include <filesystem>
 
 namespace odesim::cli {
 namespace {
@@ -44,6 +47,25 @@ TYPED_TEST(MeasuredLimit, LiesWithinTwoPercentAboveTheoryOnBothScenes) {
     expect_measured_near_theory(spring(5, 15, 0), method, "spring 5/15");
     expect_measured_near_theory(spring(10, 20, 0), method, "spring 10/20");
     expect_measured_near_theory(spring(5, 15, 3), method, "spring 5/15 damped");
+}
+
+// The library's explicit tableaus, as the built-ins (implicit ones are stable at every step here).
+TEST(MeasuredLimitOfTableaus, LiesWithinTwoPercentAboveTheoryOnBothScenes) {
+    int explicit_tableaus = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(ODESIM_TABLEAU_LIBRARY)) {
+        const TableauRk tableau = load_tableau(entry.path().string());
+        if (tableau.implicit()) {
+            continue;
+        }
+        ++explicit_tableaus;
+        const AnyMethod method = tableau;
+        expect_measured_near_theory(CannonSetup(CannonSetup::Flags{}), method, "cannon drag 50");
+        expect_measured_near_theory(spring(5, 15, 3), method, "spring 5/15 damped");
+        // Not an undamped spring: there the limit is the imaginary-axis one, and just beyond it dopri5's
+        // and butcher6's |R(iy)| exceed 1 so slightly that 20,000 steps do not show the growth: measured
+        // 0.84 and 0.64 s against theory's 0.72 and 0.10 on the 10 kg spring.
+    }
+    EXPECT_EQ(explicit_tableaus, 8);
 }
 
 } // namespace

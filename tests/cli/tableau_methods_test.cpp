@@ -3,7 +3,9 @@
 // a tableau file that declares a refuted order, or is not consistent, is refused.
 #include "cli/tableau_methods.hpp"
 
+#include "analysis/comparison.hpp"
 #include "cli/errors.hpp"
+#include "core/ground_impact.hpp"
 #include "support.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +16,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace odesim::cli {
 namespace {
@@ -21,7 +24,7 @@ namespace {
 const std::filesystem::path library = ODESIM_TABLEAU_LIBRARY;
 
 Tableau library_tableau(const std::string& name) {
-    return load_tableau((library / (name + ".toml")).string());
+    return load_tableau((library / (name + ".toml")).string()).tableau();
 }
 
 TEST(TableauLibrary, EveryFileHasItsKnownOrderAndItsName) {
@@ -36,7 +39,7 @@ TEST(TableauLibrary, EveryFileHasItsKnownOrderAndItsName) {
         ++files;
         const std::string stem = entry.path().stem().string();
         ASSERT_TRUE(known.contains(stem)) << entry.path() << " is not in this test's list";
-        const Tableau t = load_tableau(entry.path().string()); // its declared order is checked too
+        const Tableau t = load_tableau(entry.path().string()).tableau(); // its declared order is checked too
         EXPECT_EQ(t.name, stem);
         EXPECT_EQ(analyse(t).order, known.at(stem)) << stem;
         EXPECT_FALSE(t.summary.empty()) << stem;
@@ -91,6 +94,56 @@ TEST(TableauLibrary, AAndLStability) {
         if (e.a_stable) {
             EXPECT_FALSE(a.stability.real_axis_limit.has_value()) << e.name << ": the whole negative axis";
         }
+    }
+}
+
+/// The largest position error of a tableau method's run against the closed form.
+template <class S>
+double max_error(const TableauRk& m, const S& scene, double dt_s, const Horizon& horizon) {
+    Comparison<S> cmp(scene);
+    if constexpr (std::is_same_v<S, Cannon>) {
+        integrate(m, scene, dt_s, horizon, GroundImpact{}, cmp);
+    } else {
+        integrate(m, scene, dt_s, horizon, NoEvent{}, cmp);
+    }
+    return cmp.max_error_m();
+}
+
+/// The log-log slope of the error over three steps halving: the three smallest, of eight halving from
+/// dt_hi, whose error is above 10⁻¹³ m (a thousand times the round-off of positions near 1 m), where the
+/// error is nearest its asymptotic form and round-off leaves it room, even at sixth order.
+template <class S>
+double measured_order(const TableauRk& m, const S& scene, double dt_hi, const Horizon& horizon) {
+    std::vector<double> dts;
+    std::vector<double> errs;
+    for (double dt = dt_hi; dts.size() < 8; dt /= 2) {
+        dts.push_back(dt);
+        errs.push_back(max_error(m, scene, dt, horizon));
+    }
+    std::size_t end = 0;
+    while (end < errs.size() && errs[end] > 1e-13) {
+        ++end;
+    }
+    EXPECT_GE(end, 3U) << m.name() << ": fewer than three steps above round-off";
+    end = std::max<std::size_t>(end, 3);
+    return test::loglog_slope(
+        {dts.begin() + static_cast<std::ptrdiff_t>(end) - 3, dts.begin() + static_cast<std::ptrdiff_t>(end)},
+        {errs.begin() + static_cast<std::ptrdiff_t>(end) - 3,
+         errs.begin() + static_cast<std::ptrdiff_t>(end)});
+}
+
+TEST(TableauLibrary, MeasuredOrdersOnBothScenesAreTheComputedOnes) {
+    for (const auto& entry : std::filesystem::directory_iterator(library)) {
+        const TableauRk m = load_tableau(entry.path().string());
+        CannonParams cp;
+        cp.drag_kg_per_s = 50.0;
+        EXPECT_NEAR(measured_order(m, Cannon(cp), 0.064, Horizon{}), m.order(), 0.15)
+            << m.name() << " on the cannon";
+        SpringParams sp;
+        sp.damping_kg_per_s = 3.0;
+        Horizon h;
+        h.t_end_s = 10.0;
+        EXPECT_NEAR(measured_order(m, Spring(sp), 0.64, h), m.order(), 0.15) << m.name() << " on the spring";
     }
 }
 

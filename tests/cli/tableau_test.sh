@@ -54,4 +54,33 @@ case_tableau_missing_file() {
     expect_usage_error "$IN/none.toml: cannot be read" -- methods --check "$IN/none.toml"
 }
 
+# A tableau file wherever a method is named: a run, a sweep's list, the order study, the region of R(z),
+# aim. Its rows carry the tableau's name.
+case_tableau_method_runs() {
+    run cannon --method "$LIBRARY/rk38.toml" --summary "$IN/s.json" -q -o "$IN/t.csv"
+    assert_rc 0
+    assert_contains "$IN/s.json" '"method": "rk38"'
+    assert_contains "$IN/s.json" '"status": "landed"'
+    run sweep spring --methods "rk4,$LIBRARY/gauss-legendre-4.toml" --dt 0.1 --no-timing
+    assert_rc 0
+    assert_contains "$OUT/stdout" $'\nspring,gauss-legendre-4,0.1,200,400,completed,'
+    run order spring --methods "$LIBRARY/radau-iia-5.toml,$LIBRARY/kutta3.toml"
+    assert_rc 0
+    assert_contains "$OUT/stdout" "radau-iia-5"
+    assert_contains "$OUT/stdout" "kutta3"
+    run stability --region "$LIBRARY/sdirk2.toml" --re -1:0:2 --im 0:1:2
+    assert_rc 0
+    assert_contains "$OUT/stdout" $'\nsdirk2,-1,0,'
+    run aim --target 0.5,0 --method "$LIBRARY/ssprk3.toml"
+    assert_rc 0
+}
+
+# Through --method, a bad file is refused as by --check, the flag named first.
+case_tableau_method_bad_file() {
+    printf '[tableau]\nname = "r"\na = [[0, 0], ["2/3", 0]]\nb = ["1/4", "3/4"]\norder = 3\n' >"$IN/r.toml"
+    expect_usage_error "--method: $IN/r.toml: tableau.order: 3 declared, but the order conditions give 2" \
+        -- spring --method "$IN/r.toml"
+    expect_usage_error "--methods: $IN/none.toml: cannot be read" -- sweep cannon --methods "rk4,$IN/none.toml"
+}
+
 harness_main "$@"

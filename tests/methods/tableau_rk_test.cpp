@@ -1,0 +1,98 @@
+// The tableau method: the built-in Runge–Kutta methods, given as their tableaus, reproduce the built-ins'
+// trajectories to 10⁻¹³ relative on both scenes, explicit and implicit (the implicit stages solved once
+// per run, folded into one matrix), with and without a shortened last step; its R(z) is the tableau's.
+#include "methods/tableau_rk.hpp"
+
+#include "scenes/pendulum.hpp"
+#include "support.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace odesim::test {
+namespace {
+
+/// Every state of a run.
+template <int D>
+struct Track {
+    std::vector<State<D>> states;
+    void operator()(std::int64_t, double, const State<D>& s) { states.push_back(s); }
+    void finish(std::int64_t, double, const State<D>&) {}
+};
+
+/// The largest difference between two runs' states, relative to the largest |state| of the first.
+template <int D>
+double relative_difference(const Track<D>& a, const Track<D>& b) {
+    EXPECT_EQ(a.states.size(), b.states.size());
+    double diff = 0.0;
+    double scale = 0.0;
+    for (std::size_t i = 0; i < std::min(a.states.size(), b.states.size()); ++i) {
+        diff = std::max({diff, (a.states[i].x - b.states[i].x).cwiseAbs().maxCoeff(),
+                         (a.states[i].v - b.states[i].v).cwiseAbs().maxCoeff()});
+        scale = std::max({scale, a.states[i].x.cwiseAbs().maxCoeff(), a.states[i].v.cwiseAbs().maxCoeff()});
+    }
+    return diff / scale;
+}
+
+template <class M>
+class TableauOfBuiltin : public ::testing::Test {};
+TYPED_TEST_SUITE(TableauOfBuiltin, AllMethods);
+
+TYPED_TEST(TableauOfBuiltin, ReproducesTheBuiltinsTrajectory) {
+    using M = TypeParam;
+    if constexpr (HasTableau<M>) {
+        const TableauRk tableau(M::tableau(), M::order);
+        CannonParams cp;
+        cp.drag_kg_per_s = 50.0;
+        const Cannon cannon(cp);
+        Track<3> builtin_cannon, tableau_cannon;
+        const Outcome a = integrate<M>(cannon, 1e-3, Horizon{}, GroundImpact{}, builtin_cannon);
+        const Outcome b = integrate(tableau, cannon, 1e-3, Horizon{}, GroundImpact{}, tableau_cannon);
+        EXPECT_EQ(a.status, Status::landed);
+        EXPECT_EQ(b.status, a.status);
+        EXPECT_EQ(b.rhs_evals, a.rhs_evals);
+        EXPECT_LE(relative_difference(builtin_cannon, tableau_cannon), 1e-13) << M::name << " on the cannon";
+
+        SpringParams sp;
+        sp.damping_kg_per_s = 3.0;
+        const Spring spring(sp);
+        Horizon h;
+        h.t_end_s = 10.0; // 10/0.003 is not whole: a shortened last step, with its own factor
+        Track<1> builtin_spring, tableau_spring;
+        integrate<M>(spring, 3e-3, h, NoEvent{}, builtin_spring);
+        integrate(tableau, spring, 3e-3, h, NoEvent{}, tableau_spring);
+        EXPECT_LE(relative_difference(builtin_spring, tableau_spring), 1e-13) << M::name << " on the spring";
+    }
+}
+
+TYPED_TEST(TableauOfBuiltin, ItsStabilityFunctionIsTheMethods) {
+    using M = TypeParam;
+    if constexpr (HasTableau<M>) {
+        const TableauRk tableau(M::tableau(), M::order);
+        EXPECT_EQ(tableau.stages(), M::stages);
+        EXPECT_EQ(tableau.implicit(), M::implicit);
+        for (const std::complex<double> z : {std::complex<double>(-0.7, 0.0), {-2.0, 1.5}, {0.3, -0.4}}) {
+            EXPECT_NEAR(std::abs(tableau.stability(z) - M::stability(z)), 0.0, 1e-14) << M::name << " " << z;
+        }
+    }
+}
+
+TEST(TableauRk, AnExplicitTableauRunsOnANonAffineScene) {
+    const TableauRk rk4(Rk4::tableau(), 4);
+    const Pendulum pendulum{};
+    Horizon h;
+    h.t_end_s = 5.0;
+    Track<1> builtin, tableau;
+    integrate<Rk4>(pendulum, 0.01, h, NoEvent{}, builtin);
+    integrate(rk4, pendulum, 0.01, h, NoEvent{}, tableau);
+    EXPECT_LE(relative_difference(builtin, tableau), 1e-13);
+}
+
+TEST(TableauRk, AnImplicitTableauOnANonAffineSceneIsRefused) {
+    const TableauRk trapezoid(Trapezoid::tableau(), 2);
+    const Pendulum pendulum{};
+    EXPECT_THROW((void)trapezoid.prepare(pendulum, 0.01), std::logic_error);
+}
+
+} // namespace
+} // namespace odesim::test
