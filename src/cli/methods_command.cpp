@@ -1,4 +1,5 @@
-// `odesim methods`: the registry as CSV, with the tableau analysis of every method that has a tableau;
+// `odesim methods`: the registry and the tableau library as CSV, with the tableau analysis of every method
+// that has a tableau;
 // `odesim methods --check FILE`: that analysis of a tableau file.
 #include "cli/command.hpp"
 #include "cli/errors.hpp"
@@ -43,12 +44,17 @@ std::string analysis_columns() {
     }
 }
 
+/// The built-in methods, then the library's tableaus.
 template <Method... M>
 void print_methods(std::variant<M...>*) {
-    fmt::print("name,order,stages,implicit,symplectic,{},description\n", analysis_header);
-    (fmt::print("{},{},{},{},{},{},\"{}\"\n", M::name, M::order, M::stages, M::implicit, M::symplectic,
-                analysis_columns<M>(), M::summary),
+    fmt::print("name,order,stages,implicit,symplectic,{},source,description\n", analysis_header);
+    (fmt::print("{},{},{},{},{},{},built-in,\"{}\"\n", M::name, M::order, M::stages, M::implicit,
+                M::symplectic, analysis_columns<M>(), M::summary),
      ...);
+    for (const TableauRk& t : library_tableaus()) {
+        fmt::print("{},{},{},{},false,{},library,\"{}\"\n", t.name(), t.order(), t.stages(), t.implicit(),
+                   analysis_columns(analyse(t.tableau())), t.summary());
+    }
 }
 
 struct MethodsOptions {

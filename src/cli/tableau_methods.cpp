@@ -2,9 +2,11 @@
 
 #include "cli/errors.hpp"
 #include "io/tableau_file.hpp"
+#include "methods/tableau_library.hpp"
 
 #include <fmt/format.h>
 
+#include <stdexcept>
 #include <utility>
 
 namespace odesim::cli {
@@ -13,13 +15,10 @@ TableauAnalysis analyse(const Tableau& t) {
     return {kind(t), order(t), stage_order(t), stability(t)};
 }
 
-TableauRk load_tableau(const std::string& path) {
-    TableauFile file;
-    try {
-        file = read_tableau_file(path);
-    } catch (const TableauFileError& e) {
-        throw UsageError(e.what());
-    }
+namespace {
+
+/// A tableau file read, checked against its order conditions; `source` names it in messages.
+TableauRk checked(TableauFile file, const std::string& path) {
     const int computed = order(file.tableau);
     if (computed == 0) {
         throw UsageError(fmt::format("{}: tableau.b: the weights sum to {}, so the method is not consistent "
@@ -32,6 +31,47 @@ TableauRk load_tableau(const std::string& path) {
                                      path, *file.declared_order, computed, computed));
     }
     return TableauRk(std::move(file.tableau), computed);
+}
+
+} // namespace
+
+TableauRk load_tableau(const std::string& path) {
+    try {
+        return checked(read_tableau_file(path), path);
+    } catch (const TableauFileError& e) {
+        throw UsageError(e.what());
+    }
+}
+
+std::optional<TableauRk> library_tableau(std::string_view name) {
+    for (const LibraryTableau& entry : tableau_library()) {
+        if (entry.name == name) {
+            // A library file that fails its checks is a bug of the build, not of the command line.
+            const std::string source = fmt::format("src/methods/tableaus/{}.toml", entry.name);
+            try {
+                return checked(parse_tableau_file(entry.text, source), source);
+            } catch (const std::exception& e) {
+                throw std::logic_error(e.what());
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+std::vector<TableauRk> library_tableaus() {
+    std::vector<TableauRk> all;
+    for (const LibraryTableau& entry : tableau_library()) {
+        all.push_back(*library_tableau(entry.name));
+    }
+    return all;
+}
+
+std::string library_names() {
+    std::string names;
+    for (const LibraryTableau& entry : tableau_library()) {
+        names += fmt::format("{}{}", names.empty() ? "" : ", ", entry.name);
+    }
+    return names;
 }
 
 } // namespace odesim::cli

@@ -6,7 +6,10 @@
 #include "core/tableau.hpp"
 #include "methods/tableau_rk.hpp"
 
+#include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace odesim::cli {
 
@@ -24,5 +27,15 @@ TableauAnalysis analyse(const Tableau& t);
 /// file when its form is wrong, when the method is not consistent (Σb ≠ 1: order 0), or when it declares
 /// an order the conditions refute (both numbers in the message).
 TableauRk load_tableau(const std::string& path);
+
+/// The library tableau of that name (src/methods/tableaus/NAME.toml, compiled in), checked as a file is;
+/// nothing when there is none.
+std::optional<TableauRk> library_tableau(std::string_view name);
+
+/// Every library tableau, by name.
+std::vector<TableauRk> library_tableaus();
+
+/// "butcher6, dopri5, ...": the library's names, for messages.
+std::string library_names();
 
 } // namespace odesim::cli

@@ -167,7 +167,8 @@ Check integer_at_least(long long min, long long max) {
 
 namespace {
 
-/// A method's name, or a tableau file's path (ending in .toml): the method, or nothing, with the file's
+/// A built-in method's name, a library tableau's, or a tableau file's path (ending in .toml): the method,
+/// or nothing, with the file's
 /// own one-line refusal in `file_problem` when it is a file that cannot be used.
 std::optional<AnyMethod> find_method(std::string_view text, std::string& file_problem) {
     if (text.size() > 5 && text.substr(text.size() - 5) == ".toml") {
@@ -178,7 +179,13 @@ std::optional<AnyMethod> find_method(std::string_view text, std::string& file_pr
             return std::nullopt;
         }
     }
-    return method_by_name(text);
+    if (std::optional<AnyMethod> builtin = method_by_name(text)) {
+        return builtin;
+    }
+    if (std::optional<TableauRk> library = library_tableau(text)) {
+        return AnyMethod(std::move(*library));
+    }
+    return std::nullopt;
 }
 
 /// checked() for a method argument: `problem(text, file_problem)` as checked's, except that a tableau
@@ -197,9 +204,9 @@ Check method_checked(std::function<std::string(std::string_view, std::string&)> 
         std::move(description)};
 }
 
-/// The methods a method argument may name, for its message.
+/// The methods a method argument may name, for its message: the built-ins given, the library's, a file.
 std::string methods_allowed(const std::string& names) {
-    return names + ", or a tableau file PATH.toml";
+    return names + "; from the library: " + library_names() + "; or a tableau file PATH.toml";
 }
 
 } // namespace

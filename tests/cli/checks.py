@@ -62,10 +62,11 @@ def close(a, b, rel=1e-9):
 
 
 def method_rows(methods_csv):
-    """The rows of `odesim methods` (saved by load_methods in harness.sh), by method name, in its order."""
+    """The built-in methods' rows of `odesim methods` (saved by load_methods in harness.sh), by name, in its
+    order: what `--methods all` and the studies' default run."""
     header, rows = read_csv(methods_csv)
-    check(header[:1] == ["name"], f"{methods_csv}: header {header}")
-    return {r[0]: dict(zip(header, r)) for r in rows}
+    check(header[:1] == ["name"] and "source" in header, f"{methods_csv}: header {header}")
+    return {r[0]: dict(zip(header, r)) for r in rows if dict(zip(header, r))["source"] == "built-in"}
 
 
 CHECKS = {}
@@ -86,7 +87,7 @@ def methods_csv(path, method_error):
     """`odesim methods` (path) against the methods `--method` allows (the stderr of a bad --method)."""
     header, rows = read_csv(path)
     check(header == ["name", "order", "stages", "implicit", "symplectic", "kind", "stage_order", "real_axis_limit",
-                     "imag_axis_limit", "a_stable", "l_stable", "description"], f"header {header}")
+                     "imag_axis_limit", "a_stable", "l_stable", "source", "description"], f"header {header}")
     names = [r[0] for r in rows]
     with open(path, newline="") as f:
         lines = f.read().split("\n")
@@ -97,12 +98,17 @@ def methods_csv(path, method_error):
     with open(method_error) as f:
         err = f.read()
     tail = err.partition("allowed: ")[2].partition(" (see odesim ")[0]
-    check(tail.endswith(", or a tableau file PATH.toml"), f"--method does not say it takes a tableau file: {err!r}")
-    tail = tail.removesuffix(", or a tableau file PATH.toml")
-    check(tail != "", f"no 'allowed: ...' list in {err!r}")
-    check(names == tail.split(", "), f"method rows {names}, --method allows {tail.split(', ')}")
+    builtin, _, rest = tail.partition("; from the library: ")
+    library, _, rest = rest.partition("; ")
+    check(rest == "or a tableau file PATH.toml", f"--method does not say it takes a tableau file: {err!r}")
+    check(builtin != "" and library != "", f"no 'allowed: BUILT-INS; from the library: ...' in {err!r}")
+    allowed = builtin.split(", ") + library.split(", ")
+    check(names == allowed, f"method rows {names}, --method allows {allowed}")
+    check([r[11] for r in rows] == ["built-in"] * len(builtin.split(", ")) + ["library"] * len(library.split(", ")),
+          "the built-ins first, then the library")
     for r in rows:
-        check(len(r) == 12, f"row {r} has {len(r)} cells")
+        check(len(r) == 13, f"row {r} has {len(r)} cells")
+        check(r[11] in ("built-in", "library"), f"source of {r}")
         check(int(r[1]) >= 1 and int(r[2]) >= 1, f"order/stages of {r}")
         check(r[3] in ("true", "false") and r[4] in ("true", "false"), f"implicit/symplectic of {r}")
         check(r[5] in ("explicit", "diagonally-implicit", "implicit"), f"kind of {r}")
@@ -113,7 +119,7 @@ def methods_csv(path, method_error):
             check(1 <= int(r[6]) <= int(r[1]), f"stage order of {r}")
             check(r[9] in ("true", "false") and r[10] in ("true", "false"), f"A/L-stable of {r}")
             check((r[7] == "") == (r[9] == "true"), f"{r}: a bounded real-axis interval exactly when not A-stable")
-        check(r[11] != "", f"no description in {r}")
+        check(r[12] != "", f"no description in {r}")
     by = {r[0]: r for r in rows}
     # Known properties of particular methods.
     check(by["rk4"][1] == "4" and by["euler"][1] == "1", "orders of rk4 / euler")

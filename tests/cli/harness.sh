@@ -138,8 +138,9 @@ expect_usage_error() { expect_error 2 "$@"; }
 check_table() { py table "$1" "$2" "$3"; }
 
 # load_methods: `odesim methods` (a CSV with a header row, the method's name first) saved as $METHODS_CSV;
-# METHODS the method names in its order, PARTITIONED those of them that are symplectic (the partitioned
-# methods: no stability function R(z), which `stability --region` refuses). Cases take the methods
+# METHODS the built-in methods' names in its order (what --methods all and the studies run), PARTITIONED
+# those of them that are symplectic (the partitioned methods: no stability function R(z), which
+# `stability --region` refuses). Cases take the methods
 # from here rather than listing them, so that a new method needs no test edited.
 load_methods() {
     run methods
@@ -150,8 +151,9 @@ load_methods() {
     PARTITIONED=()
     local name symplectic
     {
-        IFS= read -r _ # the header: name,order,stages,implicit,symplectic,description
-        while IFS=, read -r name _ _ _ symplectic _; do
+        IFS= read -r _ # the header: name,order,stages,implicit,symplectic,...,source,description
+        while IFS=, read -r name _ _ _ symplectic _ _ _ _ _ _ source _; do
+            [[ "$source" == built-in ]] || continue # the library's tableaus: not in --methods all
             METHODS+=("$name")
             [[ "$symplectic" != true ]] || PARTITIONED+=("$name")
         done

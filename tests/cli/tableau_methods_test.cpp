@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -23,7 +24,7 @@ namespace {
 
 const std::filesystem::path library = ODESIM_TABLEAU_LIBRARY;
 
-Tableau library_tableau(const std::string& name) {
+Tableau library_file(const std::string& name) {
     return load_tableau((library / (name + ".toml")).string()).tableau();
 }
 
@@ -47,24 +48,43 @@ TEST(TableauLibrary, EveryFileHasItsKnownOrderAndItsName) {
     EXPECT_EQ(files, static_cast<int>(known.size()));
 }
 
+TEST(TableauLibrary, TheCompiledInLibraryIsTheFiles) {
+    const std::vector<TableauRk> compiled = library_tableaus();
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(library)) {
+        files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    ASSERT_EQ(compiled.size(), files.size());
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        const TableauRk from_file = load_tableau(files[i].string());
+        EXPECT_EQ(compiled[i].name(), from_file.name());
+        EXPECT_EQ(compiled[i].tableau().a, from_file.tableau().a) << from_file.name();
+        EXPECT_EQ(compiled[i].tableau().b, from_file.tableau().b) << from_file.name();
+        EXPECT_EQ(compiled[i].tableau().c, from_file.tableau().c) << from_file.name();
+        ASSERT_TRUE(library_tableau(from_file.name()).has_value());
+    }
+    EXPECT_FALSE(library_tableau("rk4").has_value()) << "a built-in, not a library tableau";
+}
+
 TEST(TableauLibrary, KnownStableIntervals) {
     const double sqrt3 = std::sqrt(3.0);
     const double two_sqrt2 = 2.0 * std::sqrt(2.0);
     for (const char* name : {"kutta3", "heun3", "ssprk3"}) {
-        const TableauAnalysis a = analyse(library_tableau(name));
+        const TableauAnalysis a = analyse(library_file(name));
         EXPECT_NEAR(*a.stability.real_axis_limit, 2.5127, 5e-5) << name;
         EXPECT_NEAR(*a.stability.imag_axis_limit, sqrt3, 1e-9) << name;
     }
     for (const char* name : {"rk38", "ralston4"}) {
-        const TableauAnalysis a = analyse(library_tableau(name));
+        const TableauAnalysis a = analyse(library_file(name));
         EXPECT_NEAR(*a.stability.real_axis_limit, 2.7853, 5e-5) << name;
         EXPECT_NEAR(*a.stability.imag_axis_limit, two_sqrt2, 1e-9) << name;
     }
-    EXPECT_NEAR(*analyse(library_tableau("dopri5")).stability.real_axis_limit, 3.3066, 5e-5);
+    EXPECT_NEAR(*analyse(library_file("dopri5")).stability.real_axis_limit, 3.3066, 5e-5);
 }
 
 TEST(TableauLibrary, Dopri5IsTheQuinticTaylorPolynomialPlusZ6Over600) {
-    const Tableau t = library_tableau("dopri5");
+    const Tableau t = library_file("dopri5");
     for (const std::complex<double> z :
          {std::complex<double>(-1.0, 0.0), {-2.5, 1.0}, {0.3, -0.7}, {-3.0, 2.0}}) {
         std::complex<double> taylor = 0.0;
@@ -88,7 +108,7 @@ TEST(TableauLibrary, AAndLStability) {
                             Expect{"radau-iia-3", true, true}, Expect{"radau-iia-5", true, true},
                             Expect{"lobatto-iiic-2", true, true}, Expect{"sdirk2", true, true},
                             Expect{"sdirk3", true, false}, Expect{"rk38", false, false}}) {
-        const TableauAnalysis a = analyse(library_tableau(e.name));
+        const TableauAnalysis a = analyse(library_file(e.name));
         EXPECT_EQ(a.stability.a_stable, e.a_stable) << e.name;
         EXPECT_EQ(a.stability.l_stable, e.l_stable) << e.name;
         if (e.a_stable) {
