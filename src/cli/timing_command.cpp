@@ -81,21 +81,13 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
             horizon.t_end_s = static_cast<double>(n_steps) * dt;
             horizon.max_steps = n_steps;
             horizon.divergence_limit = std::numeric_limits<double>::infinity();
-            const std::function<Outcome()> once = std::visit(
-                [&]<class M>(const M& m) -> std::function<Outcome()> {
-                    return [&] {
-                        FinalState<typename S::StateType> last;
-                        Outcome out;
-                        if constexpr (std::is_same_v<M, TableauRk>) {
-                            out = integrate(m, setup.scene, dt, horizon, NoEvent{}, last);
-                        } else {
-                            out = integrate<M>(setup.scene, dt, horizon, NoEvent{}, last);
-                        }
-                        timing_sink = last.state.x(0);
-                        return out;
-                    };
-                },
-                method);
+            // (The method is picked inside: one dispatch per run of n_steps steps.)
+            const std::function<Outcome()> once = [&] {
+                FinalState<typename S::StateType> last;
+                const Outcome out = integrate(method, setup.scene, dt, horizon, NoEvent{}, last);
+                timing_sink = last.state.x(0);
+                return out;
+            };
             rows.push_back(timing_row(Setup::name, info(method), dt, once, min_time_s, !opt.no_timing));
         }
     }

@@ -86,7 +86,7 @@ public:
     template <Scene S> // prepared only for an AffineScene (prepare() computes G from the linearisation)
     struct ImplicitStepper {
         static constexpr int d = S::dim;
-        Eigen::Matrix<double, 2 * d, 2 * d> g;
+        Eigen::Matrix<double, 2 * d, 2 * d> g = Eigen::Matrix<double, 2 * d, 2 * d>::Zero();
         ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
             Eigen::Matrix<double, 2 * d, 1> f;
             f << s.v, scene.acceleration(s.x, s.v);
@@ -144,6 +144,9 @@ private:
     std::shared_ptr<const Data> data_;
 
     static std::shared_ptr<const Data> make_data(Tableau t, int order) {
+        if (t.stages() < 1 || t.stages() > max_stages) {
+            throw std::invalid_argument("a tableau of 1 to 16 stages");
+        }
         const TableauKind k = odesim::kind(t);
         return std::make_shared<const Data>(Data{std::move(t), order, k});
     }

@@ -137,16 +137,16 @@ void set_row_counters(benchmark::State& state, std::size_t rows) {
 // --- (a) odesim's loop, as the CLI runs it ---------------------------------------------------------------
 
 /// The loop `odesim cannon|spring --dt 1e-5 --method M` times for its ns_per_step (cli/measure_loops.hpp):
-/// integrate<M> over the setup's horizon (the CLI's default --max-steps) with its event (the cannon's
-/// ground impact) and the divergence check, the final state kept.
-template <Method M, class Setup>
-void bm_cli_loop(benchmark::State& state, const Setup& setup) {
+/// one whole run, run(horizon, observer), over the setup's horizon (the CLI's default --max-steps) with
+/// its event (the cannon's ground impact) and the divergence check, the final state kept.
+template <class Setup, class Run>
+void bm_loop(benchmark::State& state, const Setup& setup, const Run& run) {
     using St = typename Setup::SceneType::StateType;
     const Horizon horizon = setup.horizon(cli::RunOptions{}.max_steps);
     Outcome out;
     for (auto _ : state) {
         FinalState<St> last;
-        out = integrate<M>(setup.scene, dt_s, horizon, setup.event(), last);
+        out = run(horizon, last);
         benchmark::DoNotOptimize(last.state);
         benchmark::ClobberMemory();
     }
@@ -155,6 +155,14 @@ void bm_cli_loop(benchmark::State& state, const Setup& setup) {
         return;
     }
     set_step_counters(state, out.steps, static_cast<double>(out.rhs_evals) / static_cast<double>(out.steps));
+}
+
+/// bm_loop of integrate<M>.
+template <Method M, class Setup>
+void bm_cli_loop(benchmark::State& state, const Setup& setup) {
+    bm_loop(state, setup, [&](const Horizon& horizon, auto& last) {
+        return integrate<M>(setup.scene, dt_s, horizon, setup.event(), last);
+    });
 }
 
 // --- (b), (c) the references -----------------------------------------------------------------------------
@@ -424,6 +432,13 @@ void register_benchmarks(const Fixture& f) {
     add("hand/cannon/rk4", [&f](benchmark::State& state) {
         bm_reference(state, f, hand_rk4<CannonSystem>, hand_rk4<CountingSystem>);
     });
+    // RK4 given by its tableau, as `--method FILE.toml` runs it.
+    add("cli/cannon/tableau-rk4", [&f](benchmark::State& state) {
+        static const TableauRk tableau_rk4(Rk4::tableau(), Rk4::order);
+        bm_loop(state, f.cannon, [&](const Horizon& horizon, auto& last) {
+            return integrate(tableau_rk4, f.cannon.scene, dt_s, horizon, f.cannon.event(), last);
+        });
+    });
     register_all_methods(f.spring, methods);
     add("csv/cannon/trajectory_csv", [&f](benchmark::State& state) { bm_trajectory_csv(state, f); });
     add("csv/cannon/bare_fmt", [&f](benchmark::State& state) { bm_bare_fmt(state, f); });
@@ -452,6 +467,7 @@ const std::vector<RatioSpec> ratios{
     {"trapezoid / midpoint, spring", "cli/spring/trapezoid", {"cli/spring/midpoint"}, 1.5},
     {"verlet / midpoint, spring", "cli/spring/verlet", {"cli/spring/midpoint"}, 1.5},
     {"our CSV / bare fmt::format_to, per row", "csv/cannon/trajectory_csv", {"csv/cannon/bare_fmt"}, 1.2},
+    {"tableau RK4 / built-in rk4, cannon", "cli/cannon/tableau-rk4", {"cli/cannon/rk4"}, 1.5},
 };
 
 // --- the cost model
