@@ -17,7 +17,7 @@ TableauAnalysis analyse(const Tableau& t) {
 
 namespace {
 
-/// A tableau file read, checked against its order conditions; `source` names it in messages.
+/// A tableau file read, checked against its order conditions; `path` names it in messages.
 TableauRk checked(TableauFile file, const std::string& path) {
     const int computed = order(file.tableau);
     if (computed == 0) {

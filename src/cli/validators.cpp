@@ -168,8 +168,8 @@ Check integer_at_least(long long min, long long max) {
 namespace {
 
 /// A built-in method's name, a library tableau's, or a tableau file's path (ending in .toml): the method,
-/// or nothing, with the file's
-/// own one-line refusal in `file_problem` when it is a file that cannot be used.
+/// or nothing, with the file's own one-line refusal in `file_problem` when it is a file that cannot be
+/// used.
 std::optional<AnyMethod> find_method(std::string_view text, std::string& file_problem) {
     if (text.size() > 5 && text.substr(text.size() - 5) == ".toml") {
         try {
