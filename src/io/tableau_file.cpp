@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -86,7 +86,6 @@ private:
         DefineInfixOprt("-", negate);
         DefineInfixOprt("+", identity);
     }
-    void OnDetectVar(mu::string_type*, int&, int&) override {}
 };
 
 std::string_view type_name(const toml::node& node) {

@@ -6,25 +6,16 @@
 
 #include <cmath>
 #include <complex>
+#include <initializer_list>
 #include <vector>
 
 namespace odesim {
 namespace {
 
-Tableau make(const char* name, std::vector<std::vector<double>> a, std::vector<double> b) {
-    Tableau t;
-    t.name = name;
-    const int s = static_cast<int>(b.size());
-    t.a = Eigen::MatrixXd::Zero(s, s);
-    t.b = Eigen::VectorXd(s);
-    for (int i = 0; i < s; ++i) {
-        for (int j = 0; j < s; ++j) {
-            t.a(i, j) = a[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
-        }
-        t.b(i) = b[static_cast<std::size_t>(i)];
-    }
-    t.c = t.a.rowwise().sum(); // the row sums, as a file without c gets
-    return t;
+/// A tableau from its rows, c the row sums of a (as a file without c gets).
+Tableau make(const char* name, std::initializer_list<std::initializer_list<double>> a,
+             std::initializer_list<double> b) {
+    return make_tableau(name, "", a, b);
 }
 
 const double r3 = std::sqrt(3.0);

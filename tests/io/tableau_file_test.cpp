@@ -127,20 +127,18 @@ TEST(TableauFile, RefusesEachBadFormNamingFileKeyAndProblem) {
 }
 
 TEST(TableauFile, SixteenStagesAreAllowed) {
-    std::string b = "[1";
     // 16 × 16 zeros and b = (1, 0, ..., 0): the largest allowed.
     std::string rows = "[";
+    std::string b = "[";
     for (int i = 0; i < 16; ++i) {
         rows += i ? ", [" : "[";
         for (int j = 0; j < 16; ++j) {
             rows += j ? ", 0" : "0";
         }
         rows += "]";
+        b += i ? ", 0" : "1";
     }
     rows += "]";
-    for (int i = 1; i < 16; ++i) {
-        b += ", 0";
-    }
     b += "]";
     EXPECT_EQ(parse_tableau_file(with(rows, b), "t.toml").tableau.stages(), 16);
 }
