@@ -129,7 +129,26 @@ set_source_files_properties(src/cli/app.cpp src/cli/flags.cpp src/cli/config_fil
 target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 fmt::fmt Boost::headers
                       PRIVATE muparser::muparser tomlplusplus::tomlplusplus odesim_warnings)
 
-target_compile_definitions(odesim_core PRIVATE ODESIM_VERSION="${PROJECT_VERSION}")
+include(GNUInstallDirs)
+# The commit odesim is built from, for --version: regenerated at every build, rewritten only when it changes.
+add_custom_target(odesim_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/build_commit.cpp
+          -P ${PROJECT_SOURCE_DIR}/src/cli/build_commit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/build_commit.cpp
+  COMMENT "" VERBATIM)
+target_sources(odesim_core PRIVATE ${CMAKE_BINARY_DIR}/generated/build_commit.cpp)
+add_dependencies(odesim_core odesim_commit)
+# --config NAME finds the installed scenarios from the binary's folder by this relative path (relocatable:
+# any --prefix), or scenarios/ next to the binary in a build tree, where they are copied at configure time.
+file(RELATIVE_PATH odesim_scenarios_from_bin /prefix/${CMAKE_INSTALL_BINDIR}
+     /prefix/${CMAKE_INSTALL_DATADIR}/odesim/scenarios)
+target_compile_definitions(odesim_core PRIVATE ODESIM_VERSION="${PROJECT_VERSION}"
+                           ODESIM_SCENARIOS_FROM_BIN="${odesim_scenarios_from_bin}")
+file(GLOB odesim_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.toml)
+foreach(odesim_scenario IN LISTS odesim_scenarios)
+  get_filename_component(odesim_scenario_file ${odesim_scenario} NAME)
+  configure_file(${odesim_scenario} ${CMAKE_BINARY_DIR}/scenarios/${odesim_scenario_file} COPYONLY)
+endforeach()
 if(ODESIM_FUZZ)
   # Coverage feedback for the fuzzer from the code it runs (the tests' own objects need none); the
   # fuzzer's main is linked only into odesim_fuzz.
@@ -138,6 +157,47 @@ endif()
 
 add_executable(odesim src/main.cpp)
 target_link_libraries(odesim PRIVATE odesim_core odesim_warnings)
+
+# The man page, from the --help of odesim and of every subcommand (help2man, through scripts/manpage):
+# one source for the help and the page. Left out, with a warning, where help2man is missing.
+find_program(ODESIM_HELP2MAN help2man)
+if(ODESIM_HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/odesim.1
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/manpage $<TARGET_FILE:odesim> ${CMAKE_BINARY_DIR}/odesim.1
+    DEPENDS odesim ${PROJECT_SOURCE_DIR}/scripts/manpage VERBATIM)
+  add_custom_target(odesim_man ALL DEPENDS ${CMAKE_BINARY_DIR}/odesim.1)
+  install(FILES ${CMAKE_BINARY_DIR}/odesim.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(WARNING "help2man not found: no man page (scripts/setup.sh installs it)")
+endif()
+
+# cmake --install build --prefix PREFIX (after a build: neither it nor cpack builds anything first)
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+install(TARGETS odesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES scripts/completion.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME odesim)
+install(FILES ${odesim_scenarios} DESTINATION ${CMAKE_INSTALL_DATADIR}/odesim/scenarios)
+file(GLOB odesim_plots CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/plots/*.gp)
+install(FILES ${odesim_plots} DESTINATION ${CMAKE_INSTALL_DATADIR}/odesim/plots)
+
+# cpack -G DEB (in build/): odesim_VERSION_amd64.deb, installing under /usr. Its Depends are the shared
+# libraries the binary links (dpkg-shlibdeps finds their packages); gnuplot and GNU parallel, which the
+# plot scripts and scripts/sweep use, are suggested.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME odesim)
+set(CPACK_PACKAGE_VENDOR odesim)
+set(CPACK_PACKAGE_CONTACT "odesim developers <odesim@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "fixed-step ODE integrators compared on a cannon and a spring")
+set(CPACK_PACKAGE_DESCRIPTION "A command-line batch simulator of a 3D cannon and a 1D spring that compares
+fixed-step ODE integrators (eight built in, Butcher tableau files for more) against the closed-form
+solutions: trajectory CSV, error and cost summaries, convergence, stability and timing studies.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "gnuplot, parallel")
+include(CPack)
 
 enable_testing()
 add_subdirectory(tests)

@@ -8,10 +8,12 @@ odesim_build_coverage="$odesim_root/build-coverage"  # g++ --coverage, for gcovr
 # Compilers (clang for build/ and build-sanitize/, whose runtime the sanitizers and the fuzzer need;
 # g++ for gcov's coverage), libraries, the benchmark (Google Benchmark), scripts/sweep and its test
 # (GNU parallel), the CLI tests (python3, standard library only), scripts/build-times (GNU time), the
-# plots and the README's examples (gnuplot, without X).
+# plots and the README's examples (gnuplot, without X), the man page (help2man) and what tests/install
+# uses to check the install and the Debian package (man-db's man -l; dpkg-dev's dpkg-shlibdeps, which cpack
+# runs for the package's Depends).
 odesim_packages=(g++ cmake make libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev
                  libbenchmark-dev libtomlplusplus-dev libmuparser-dev clang libclang-rt-dev parallel python3 time
-                 gnuplot-nox)
+                 gnuplot-nox help2man man-db dpkg-dev)
 
 odesim_install_missing() {
     local missing=()

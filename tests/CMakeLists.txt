@@ -69,6 +69,7 @@ else()
 endif()
 
 add_subdirectory(cli)
+add_subdirectory(install)
 add_subdirectory(corpus)
 add_subdirectory(readme)
 if(NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE)

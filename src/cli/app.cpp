@@ -31,8 +31,8 @@ std::string footer_help() {
     const std::string sections = scene_names(" or ", "[{}]");
     return fmt::format(
         "--config FILE (anywhere on the line) reads a scenario: a TOML file with a {}\n"
-        "section of flag = value lines, e.g. scenarios/cannon-drag-free.toml; flags on the command line "
-        "override it.\n"
+        "section of flag = value lines, or an installed one by name (--config cannon-drag-free).\n"
+        "Flags on the command line override it.\n"
         "Exit codes: 0 success, 1 I/O failure, 2 usage or invalid input, 3 diverged, 4 unreachable target.",
         sections);
 }
@@ -80,7 +80,9 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
     add_version_flag(app);
     app.require_subcommand(1);
     std::string config_path;
-    app.add_option("--config", config_path, "read flags from a scenario file (TOML)")->type_name("PATH");
+    app.add_option("--config", config_path,
+                   "read flags from a scenario: a TOML file, or an installed one's name")
+        ->type_name("FILE|NAME");
 
     // Declaring every subcommand's flags was two thirds of a default run's instructions. When the named
     // subcommand is unknown (check_words reports it), everything is declared, as the tests' Declare::all

@@ -42,7 +42,10 @@ struct Command {
 /// Every subcommand, in --help's order: a run subcommand per scene, then the studies and the rest.
 std::span<const Command> commands();
 
-/// The version every level of the CLI reports.
+/// The version every level of the CLI reports: the project's version and the commit built.
 std::string version_text();
+
+/// The commit this binary was built from (`git describe --always --dirty`), "unknown" outside a checkout.
+const char* build_commit();
 
 } // namespace odesim::cli

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
 
 namespace odesim::cli {
 
@@ -17,9 +18,63 @@ bool printable(std::string_view s) {
         return u >= 0x20 && u != 0x7f;
     });
 }
+/// A bare name stands for an installed scenario: no folder, no extension.
+bool is_scenario_name(std::string_view value) {
+    return !value.empty() && value.find('/') == std::string_view::npos && !value.ends_with(".toml");
+}
+
+/// The path of the scenario `value` names: `value` itself when it is a path, else NAME.toml in the first
+/// of scenario_folders() that has it. Throws UsageError, listing the names there are, when none has it.
+std::string scenario_path(const std::string& value) {
+    if (!is_scenario_name(value)) {
+        return value;
+    }
+    std::set<std::string> names;
+    std::error_code ec;
+    for (const std::filesystem::path& folder : scenario_folders()) {
+        const std::filesystem::path file = folder / (value + ".toml");
+        if (std::filesystem::is_regular_file(file, ec)) {
+            return file.string();
+        }
+        for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+            if (entry.path().extension() == ".toml") {
+                names.insert(entry.path().stem().string());
+            }
+        }
+    }
+    if (names.empty()) {
+        throw UsageError(fmt::format("--config: no scenario named '{}' (none is installed beside this "
+                                     "odesim); allowed: the path of a scenario file",
+                                     value));
+    }
+    std::string list;
+    for (const std::string& name : names) {
+        list += (list.empty() ? "" : ", ") + name;
+    }
+    throw UsageError(fmt::format("--config: no scenario named '{}'; allowed: {}, or the path of a "
+                                 "scenario file",
+                                 value, list));
+}
 } // namespace
 
-void apply_config(CLI::App& command, std::string_view scene, const std::string& path) {
+std::vector<std::filesystem::path> scenario_folders() {
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) {
+        return {};
+    }
+    const std::filesystem::path bin = exe.parent_path();
+    std::vector<std::filesystem::path> folders;
+    for (const std::filesystem::path& folder : {bin / ODESIM_SCENARIOS_FROM_BIN, bin / "scenarios"}) {
+        if (std::filesystem::is_directory(folder, ec)) {
+            folders.push_back(folder.lexically_normal());
+        }
+    }
+    return folders;
+}
+
+void apply_config(CLI::App& command, std::string_view scene, const std::string& value) {
+    const std::string path = scenario_path(value);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
         throw UsageError(

@@ -1,10 +1,10 @@
-// The version string every level of the CLI reports (from the CMake project version).
+// The version string every level of the CLI reports: the CMake project version and the commit built.
 #include "cli/command.hpp"
 
 namespace odesim::cli {
 
 std::string version_text() {
-    return "odesim " ODESIM_VERSION;
+    return std::string("odesim " ODESIM_VERSION " (commit ") + build_commit() + ")";
 }
 
 } // namespace odesim::cli

@@ -62,7 +62,7 @@ foreach(cli_file IN LISTS cli_topic_files)
     set_tests_properties(cli.${cli_case} PROPERTIES
                          LABELS cli
                          TIMEOUT ${cli_timeout_s}
-                         ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION};${cli_sanitizer_env}")
+                         ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION};ODESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};${cli_sanitizer_env}")
   endforeach()
 endforeach()
 

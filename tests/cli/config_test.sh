@@ -37,6 +37,27 @@ case_scenario_values_applied() {
     py scenario_values_spring_10kg "$RUN/s.json"
 }
 
+# --config NAME: a bare name reads NAME.toml from the scenarios next to the binary (the build tree's copy of
+# scenarios/; installed, PREFIX/share/odesim/scenarios, which tests/install checks), exactly as the path.
+case_scenario_by_name() {
+    local f name sub
+    for f in "$SCENARIOS"/*.toml; do
+        name=${f##*/}
+        name=${name%.toml}
+        sub=${name%%-*}
+        run_to by-path.csv "$sub" --config "$f" -q
+        assert_rc 0
+        run_to by-name.csv "$sub" --config "$name" -q
+        assert_rc 0
+        assert_empty "$OUT/stderr"
+        cmp -s "$OUT/by-path.csv" "$OUT/by-name.csv" || fail "--config $name and --config $f differ"
+    done
+}
+case_bad_config_unknown_name() {
+    expect_usage_error --config "no scenario named 'cannon-nope'" cannon-default cannon-drag-free spring-5kg \
+        -- cannon --config cannon-nope "${OUTS[@]}"
+}
+
 # check_override ARGS...: cannon-drag-free.toml with --mass 4, wherever the two stand in ARGS.
 check_override() {
     run "$@" -q --summary s.json

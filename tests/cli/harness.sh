@@ -8,7 +8,8 @@
 #
 # Every case runs in its own fresh temporary folder: the binary's working directory is $RUN (which the
 # error cases require to stay empty), inputs the case writes go to $IN, captured output to $OUT.
-# Environment: PYTHON (default python3), ODESIM_VERSION_EXPECTED (default: only the version's shape is checked).
+# Environment: PYTHON (default python3), ODESIM_VERSION_EXPECTED (default: only the version's shape is checked),
+# ODESIM_SOURCE_DIR (when a git checkout: --version must name its commit).
 # The checks of output files are Python functions in checks.py, next to this file (run through `py`).
 set -u
 shopt -s nullglob dotglob

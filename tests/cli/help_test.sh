@@ -52,17 +52,22 @@ case_help_methods() {
 # ---------------------------------------------------------------------------------------------------------
 # Version
 
-# check_version [SUBCOMMAND]: `odesim [SUBCOMMAND] --version` prints one line, odesim X.Y.Z.
+# check_version [SUBCOMMAND]: `odesim [SUBCOMMAND] --version` prints one line, odesim X.Y.Z (commit C): the
+# project's version and, when the sources are a git checkout, the commit they are at.
 check_version() {
     run "$@" --version
     assert_rc 0
     assert_empty "$OUT/stderr"
     assert_one_line "$OUT/stdout"
-    local line
+    local line commit
     line=$(cat "$OUT/stdout")
-    [[ "$line" =~ ^odesim\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "version line '$line' is not 'odesim X.Y.Z'"
+    [[ "$line" =~ ^odesim\ [0-9]+\.[0-9]+\.[0-9]+\ \(commit\ [^\ ]+\)$ ]] ||
+        fail "version line '$line' is not 'odesim X.Y.Z (commit C)'"
     if [[ -n "${ODESIM_VERSION_EXPECTED:-}" ]]; then
-        [[ "$line" == "odesim $ODESIM_VERSION_EXPECTED" ]] || fail "version '$line', expected 'odesim $ODESIM_VERSION_EXPECTED'"
+        [[ "$line" == "odesim $ODESIM_VERSION_EXPECTED "* ]] || fail "version '$line', expected 'odesim $ODESIM_VERSION_EXPECTED'"
+    fi
+    if [[ -n "${ODESIM_SOURCE_DIR:-}" ]] && commit=$(git -C "$ODESIM_SOURCE_DIR" describe --always --dirty --abbrev=12 2>/dev/null); then
+        [[ "$line" == *"(commit $commit)" ]] || fail "version '$line', expected the sources' commit $commit"
     fi
 }
 case_version_top() { check_version; }

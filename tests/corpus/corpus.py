@@ -63,6 +63,7 @@ MASKED_NAMES = ("ns_per_step", "ns_per_sim_s", "repeats", "min_us", "median_us",
 NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 NAMES_RE = "|".join(MASKED_NAMES)
 TEXT_LINE_RE = re.compile(r"^(\s+(?:%s)\s+)%s$" % (NAMES_RE, NUMBER), re.M)     # stderr summary block
+COMMIT_RE = re.compile(r"^(odesim \S+ \(commit )[^)\n]+\)$", re.M)                 # --version: the build's commit
 JSON_KEY_RE = re.compile(r'("(?:%s)"\s*:\s*)%s' % (NAMES_RE, NUMBER))            # JSON summaries
 NUMBER_RE = re.compile(NUMBER)
 PREFIX_RE = re.compile(r"^\[(\w+):([^\]]*)\]\s*")
@@ -200,6 +201,7 @@ def split_csv_fields(line):
 
 def mask(text):
     text = TEXT_LINE_RE.sub(lambda m: m.group(1) + MASK, text)
+    text = COMMIT_RE.sub(lambda m: m.group(1) + MASK + ")", text)
     text = JSON_KEY_RE.sub(lambda m: m.group(1) + '"' + MASK + '"', text)
     lines = text.split("\n")
     header = split_csv_fields(lines[0])

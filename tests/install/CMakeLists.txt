@@ -1,0 +1,10 @@
+# The installed odesim (issue 15): cmake --install into a temporary prefix, the installed binary run from
+# another folder with a scenario by name, the man page rendered, the bash completion sourced and asked, and
+# the Debian package built with cpack and its contents listed. Release only: the sanitized build installs
+# nothing different and cpack would package its instrumented binary.
+if(NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE AND ODESIM_HELP2MAN)
+  add_test(NAME install.prefix_man_completion_deb
+           COMMAND ${ODESIM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
+                   $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+  set_tests_properties(install.prefix_man_completion_deb PROPERTIES LABELS install TIMEOUT 120)
+endif()
