@@ -303,8 +303,10 @@ p()
 p('## Plots')
 p()
 plots = [
-    ('Work-precision, cannon (drag 50 kg/s), all methods', 'workprecision_cannon.png', 'sweep_cannon'),
-    ('Work-precision, spring 5 kg / 15 N/m, all methods', 'workprecision_spring.png', 'sweep_spring'),
+    ('Work-precision, cannon (drag 50 kg/s), the built-in methods', 'workprecision_cannon.png', 'sweep_cannon'),
+    ('Work-precision, spring 5 kg / 15 N/m, the built-in methods', 'workprecision_spring.png', 'sweep_spring'),
+    ('Work-precision of the tableau library, cannon (drag 50 kg/s)', 'workprecision_library_cannon.png', 'sweep_library_cannon'),
+    ('Work-precision of the tableau library, spring 5 kg / 15 N/m', 'workprecision_library_spring.png', 'sweep_library_spring'),
     ('Convergence, cannon, with reference slopes 1, 2, 4', 'convergence_cannon.png', 'sweep_cannon'),
     ('Convergence, spring, with reference slopes 1, 2, 4', 'convergence_spring.png', 'sweep_spring'),
     ('Stability regions with the spring\'s dt*lambda (seed blow-up steps, measured RK4 limit)', 'stability_region_spring.png', 'region'),
@@ -322,7 +324,7 @@ p('Heun coincides with midpoint on these linear scenes (README: same stability p
   'measurement) per simulated second; at the largest steps the cannon lands within one or two steps and a '
   'fixed cost per run dominates, so those curves bend back. The data behind the plots:')
 p()
-keys = ['sweep_cannon', 'sweep_spring', 'region', 'traj_cannon', 'traj_spring', 'traj_cannon_exact',
+keys = ['sweep_cannon', 'sweep_spring', 'sweep_library_cannon', 'sweep_library_spring', 'region', 'traj_cannon', 'traj_spring', 'traj_cannon_exact',
         'traj_spring_exact', 'err_cannon', 'err_spring']
 p(block('\n'.join(c for k in keys for c in cmds[k])))
 for title, f, key in plots:

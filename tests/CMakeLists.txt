@@ -35,7 +35,8 @@ add_executable(odesim_tests
   scenes/spring_test.cpp
 )
 target_include_directories(odesim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(odesim_tests PRIVATE ODESIM_TABLEAU_LIBRARY="${PROJECT_SOURCE_DIR}/src/methods/tableaus")
+target_compile_definitions(odesim_tests PRIVATE ODESIM_TABLEAU_LIBRARY="${PROJECT_SOURCE_DIR}/src/methods/tableaus"
+                           ODESIM_TEST_TABLEAUS="${CMAKE_CURRENT_SOURCE_DIR}/methods/tableaus")
 target_link_libraries(odesim_tests PRIVATE odesim_core odesim_warnings GTest::gtest_main)
 target_precompile_headers(odesim_tests PRIVATE ${ODESIM_HEAVY_HEADERS} <gtest/gtest.h>)
 # The tests that call CLI11 are compiled as one translation unit, as its includers in src/ are.

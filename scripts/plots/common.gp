@@ -5,7 +5,8 @@
 #   width, height   pixels (default 1000 x 650)
 #   ttl     plot title (each script has its own default)
 # Exposes:
-#   method_lt(name)      line type of a method (same colour/dash/point in every plot)
+#   method_lt(name)      line type of a built-in method (same colour/dash/point in every plot); 9 for others
+#   other_lt(i)          line type of the i-th curve that is not a built-in method (21 to 40)
 #   csv_header(file)     the header line of a CSV file
 #   csv_methods(file)    space-separated distinct values of column 2 (method), in file order
 #   eval stdin_copy('in')  if the variable in is '-' or '< cat', copy stdin to a temporary file and
@@ -39,8 +40,17 @@ set linetype 8 lc rgb '#e377c2' dt 1 pt 3  ps 0.9 lw 2    # trapezoid
 set linetype 9 lc rgb '#7f7f7f' dt 1 pt 1  ps 0.9 lw 2    # anything else
 set linetype 10 lc rgb '#000000' dt 1 pt 6 ps 0.9 lw 1.5  # exact solution
 set linetype 11 lc rgb '#555555' dt 3 lw 1.2              # reference lines
+# Curves that are none of the methods above (the tableau library's, a user's file): line types 21 to 40,
+# ten colours, solid then dashed, each with its own point.
+other_colours = "#1b9e77 #d95f02 #7570b3 #e7298a #66a61e #e6ab02 #a6761d #666666 #1f78b4 #b15928"
+do for [i=1:20] {
+    other_dash = (i - 1) / 10 + 1  # a variable: "dt (" would open a dash pattern
+    set linetype (20 + i) lc rgb word(other_colours, (i - 1) % 10 + 1) dt other_dash pt (i % 13 + 1) ps 0.9 lw 2
+}
 method_lt(m) = (sum [i=1:words(method_names)] (word(method_names, i) eq m ? i : 0)) > 0 ? \
                (sum [i=1:words(method_names)] (word(method_names, i) eq m ? i : 0)) : 9
+
+other_lt(i) = 20 + (i - 1) % 20 + 1
 
 csv_header(f) = system(sprintf("head -n 1 '%s'", f))
 csv_methods(f) = system(sprintf("awk -F, 'NR > 1 && !seen[$2]++ { printf \"%%s \", $2 }' '%s'", f))
@@ -55,4 +65,4 @@ file_base(i) = words(file_bases) >= i ? word(file_bases, i) : system(sprintf("ba
 file_title(i) = (exists("titles") && words(titles) >= i) ? word(titles, i) : file_base(i)
 # line type of curve i of files: its title's method, else its file name's method, else a distinct default
 curve_lt(i) = method_lt(file_title(i)) < 9 ? method_lt(file_title(i)) : \
-              method_lt(file_base(i)) < 9 ? method_lt(file_base(i)) : 20 + i
+              method_lt(file_base(i)) < 9 ? method_lt(file_base(i)) : other_lt(i)

@@ -21,6 +21,6 @@ set key outside right top box opaque
 ok(m) = strcol(2) eq m && strcol(6) ne 'diverged' && column('max_abs_error_m') > 0
 
 set output out
-plot for [m in methods] in using (ok(m) ? column('ns_per_sim_s') : NaN):(ok(m) ? column('max_abs_error_m') : NaN) \
-     with linespoints lt method_lt(m) title m
+plot for [i=1:words(methods)] in using (ok(word(methods, i)) ? column('ns_per_sim_s') : NaN):(ok(word(methods, i)) ? column('max_abs_error_m') : NaN) \
+     with linespoints lt (method_lt(word(methods, i)) < 9 ? method_lt(word(methods, i)) : other_lt(i)) title word(methods, i)
 system(cleanup)

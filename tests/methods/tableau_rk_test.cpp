@@ -1,12 +1,16 @@
-// The tableau method: the built-in Runge–Kutta methods, given as their tableaus, reproduce the built-ins'
-// trajectories to 10⁻¹³ relative on both scenes, explicit and implicit (the implicit stages solved once
-// per run, folded into one matrix), with and without a shortened last step; its R(z) is the tableau's.
+// The tableau method: the built-in Runge–Kutta methods, given as their tableaus (and as tableau files, in
+// tableaus/), reproduce the built-ins' trajectories to 10⁻¹³ relative on both scenes, explicit and
+// implicit (the implicit stages solved once per run, folded into one matrix), with and without a shortened
+// last step; its R(z) is the tableau's.
 #include "methods/tableau_rk.hpp"
 
+#include "cli/tableau_methods.hpp"
 #include "scenes/pendulum.hpp"
 #include "support.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 namespace odesim::test {
@@ -34,6 +38,32 @@ double relative_difference(const Track<D>& a, const Track<D>& b) {
     return diff / scale;
 }
 
+/// `tableau` runs as the built-in M does, to 10⁻¹³ relative: the cannon with drag to its landing, and the
+/// damped spring over a horizon that leaves a shortened last step (with its own factor, when implicit).
+template <class M>
+void expect_runs_like_the_builtin(const TableauRk& tableau) {
+    CannonParams cp;
+    cp.drag_kg_per_s = 50.0;
+    const Cannon cannon(cp);
+    Track<3> builtin_cannon, tableau_cannon;
+    const Outcome a = integrate<M>(cannon, 1e-3, Horizon{}, GroundImpact{}, builtin_cannon);
+    const Outcome b = integrate(tableau, cannon, 1e-3, Horizon{}, GroundImpact{}, tableau_cannon);
+    EXPECT_EQ(a.status, Status::landed);
+    EXPECT_EQ(b.status, a.status);
+    EXPECT_EQ(b.rhs_evals, a.rhs_evals);
+    EXPECT_LE(relative_difference(builtin_cannon, tableau_cannon), 1e-13) << M::name << " on the cannon";
+
+    SpringParams sp;
+    sp.damping_kg_per_s = 3.0;
+    const Spring spring(sp);
+    Horizon h;
+    h.t_end_s = 10.0; // 10/0.003 is not whole
+    Track<1> builtin_spring, tableau_spring;
+    integrate<M>(spring, 3e-3, h, NoEvent{}, builtin_spring);
+    integrate(tableau, spring, 3e-3, h, NoEvent{}, tableau_spring);
+    EXPECT_LE(relative_difference(builtin_spring, tableau_spring), 1e-13) << M::name << " on the spring";
+}
+
 template <class M>
 class TableauOfBuiltin : public ::testing::Test {};
 TYPED_TEST_SUITE(TableauOfBuiltin, AllMethods);
@@ -41,27 +71,22 @@ TYPED_TEST_SUITE(TableauOfBuiltin, AllMethods);
 TYPED_TEST(TableauOfBuiltin, ReproducesTheBuiltinsTrajectory) {
     using M = TypeParam;
     if constexpr (HasTableau<M>) {
-        const TableauRk tableau(M::tableau(), M::order);
-        CannonParams cp;
-        cp.drag_kg_per_s = 50.0;
-        const Cannon cannon(cp);
-        Track<3> builtin_cannon, tableau_cannon;
-        const Outcome a = integrate<M>(cannon, 1e-3, Horizon{}, GroundImpact{}, builtin_cannon);
-        const Outcome b = integrate(tableau, cannon, 1e-3, Horizon{}, GroundImpact{}, tableau_cannon);
-        EXPECT_EQ(a.status, Status::landed);
-        EXPECT_EQ(b.status, a.status);
-        EXPECT_EQ(b.rhs_evals, a.rhs_evals);
-        EXPECT_LE(relative_difference(builtin_cannon, tableau_cannon), 1e-13) << M::name << " on the cannon";
+        expect_runs_like_the_builtin<M>(TableauRk(M::tableau(), M::order));
+    }
+}
 
-        SpringParams sp;
-        sp.damping_kg_per_s = 3.0;
-        const Spring spring(sp);
-        Horizon h;
-        h.t_end_s = 10.0; // 10/0.003 is not whole: a shortened last step, with its own factor
-        Track<1> builtin_spring, tableau_spring;
-        integrate<M>(spring, 3e-3, h, NoEvent{}, builtin_spring);
-        integrate(tableau, spring, 3e-3, h, NoEvent{}, tableau_spring);
-        EXPECT_LE(relative_difference(builtin_spring, tableau_spring), 1e-13) << M::name << " on the spring";
+// Each built-in Runge–Kutta method written as a user writes a tableau file (tests/methods/tableaus/NAME.toml,
+// coefficients as arithmetic), read through the CLI's path: the same runs as the built-in.
+TYPED_TEST(TableauOfBuiltin, ReproducedFromItsTableauFile) {
+    using M = TypeParam;
+    if constexpr (HasTableau<M>) {
+        const std::string path = std::string(ODESIM_TEST_TABLEAUS "/") + std::string(M::name) + ".toml";
+        ASSERT_TRUE(std::filesystem::is_regular_file(path)) << "no tableau file " << path << " for " << M::name;
+        const TableauRk file = cli::load_tableau(path);
+        EXPECT_EQ(file.name(), M::name);
+        EXPECT_EQ(file.order(), M::order);
+        EXPECT_EQ(file.implicit(), M::implicit);
+        expect_runs_like_the_builtin<M>(file);
     }
 }
 
