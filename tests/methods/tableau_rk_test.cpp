@@ -81,7 +81,8 @@ TYPED_TEST(TableauOfBuiltin, ReproducedFromItsTableauFile) {
     using M = TypeParam;
     if constexpr (HasTableau<M>) {
         const std::string path = std::string(ODESIM_TEST_TABLEAUS "/") + std::string(M::name) + ".toml";
-        ASSERT_TRUE(std::filesystem::is_regular_file(path)) << "no tableau file " << path << " for " << M::name;
+        ASSERT_TRUE(std::filesystem::is_regular_file(path))
+            << "no tableau file " << path << " for " << M::name;
         const TableauRk file = cli::load_tableau(path);
         EXPECT_EQ(file.name(), M::name);
         EXPECT_EQ(file.order(), M::order);
