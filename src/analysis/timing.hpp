@@ -7,7 +7,7 @@
 namespace odesim {
 
 /// Where timed runs leave a result, so that the compiler must compute it.
-inline volatile double timing_sink = 0.0;
+inline thread_local volatile double timing_sink = 0.0; // per thread: a sweep times runs on several
 
 /// Times `run_once` (a callable that integrates once, without output, and returns its step count; called
 /// through std::function, which costs one indirect call a run: compiled once, in timing.cpp).

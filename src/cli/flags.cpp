@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+
 namespace odesim::cli {
 
 namespace {
@@ -121,6 +123,28 @@ void add_method_with_stability_function(CLI::App& app, std::string_view name, st
 void add_grid(CLI::App& app, std::string_view name, std::vector<double>& into, const std::string& help,
               const char* default_text) {
     add_parsed(app, name, help, linear_grid(into))->default_str(default_text);
+}
+
+void add_values(CLI::App& app, std::string_view name, std::vector<double>& into, const std::string& help,
+                Interval allowed, const std::string& default_text) {
+    add_parsed(app, name, help, value_list(allowed, into))->default_str(default_text);
+}
+
+void add_jobs(CLI::App& app, std::int64_t& into) {
+    app.add_option("--jobs", into, "threads that run the points (the output is the same for every N)")
+        ->check(validator(integer_at_least(1, 4096)))
+        ->default_str("all cores");
+}
+
+std::vector<std::string> given_in_order(const CLI::App& app) {
+    std::vector<std::string> names;
+    for (const CLI::Option* opt : app.parse_order()) {
+        const std::string name = opt->get_name(); // the long name, with its dashes
+        if (std::find(names.begin(), names.end(), name) == names.end()) {
+            names.push_back(name);
+        }
+    }
+    return names;
 }
 
 } // namespace odesim::cli

@@ -91,4 +91,15 @@ std::vector<double> linear_grid_values(std::string_view text);
 void add_grid(CLI::App& app, std::string_view name, std::vector<double>& into, const std::string& help,
               const char* default_text);
 
+/// A sweep's scene flag: a value, a list or a range LO:HI:N[:log] (validators.hpp's value_list), each value
+/// in `allowed`, stored in `into` (left empty when the flag is not given); --help shows `default_text`.
+void add_values(CLI::App& app, std::string_view name, std::vector<double>& into, const std::string& help,
+                Interval allowed, const std::string& default_text);
+
+/// --jobs N, N in [1, 4096], into `into`; left as it is (the caller's "one per core") when not given.
+void add_jobs(CLI::App& app, std::int64_t& into);
+
+/// The long names ("--drag") of the options given on `app`'s command line, in the order given.
+std::vector<std::string> given_in_order(const CLI::App& app);
+
 } // namespace odesim::cli

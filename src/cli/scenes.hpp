@@ -12,6 +12,8 @@
 #include <string>
 #include <string_view>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 
 namespace odesim::cli {
 
@@ -34,8 +36,10 @@ template <SceneSetup... S>
 class SceneChoiceOf<SceneList<S...>> {
 public:
     /// Gives `parent` a subcommand per scene ("<parent's description> of the <scene>"), each with the
-    /// scene's flags and then what `configure` adds.
-    void add_subcommands(CLI::App& parent, const std::function<void(CLI::App&)>& configure);
+    /// scene's flags and then what `configure` adds. With `grid` (the sweep), each number flag takes a
+    /// value, a list or a range (SceneGrid), read with visit_grid.
+    void add_subcommands(CLI::App& parent, const std::function<void(CLI::App&)>& configure,
+                         bool grid = false);
 
     /// The name of the scene whose subcommand was given, or "" for none.
     std::string_view given() const {
@@ -56,8 +60,27 @@ public:
         return code;
     }
 
+    /// run(std::type_identity<Setup>{}, grid) with the grid of the scene given (its order set from the
+    /// command line), or nothing when none was.
+    template <class Run>
+    std::optional<int> visit_grid(Run&& run) {
+        std::optional<int> code;
+        std::size_t i = 0;
+        auto one = [&]<SceneSetup Setup>(std::type_identity<Setup>) {
+            const CLI::App& app = *apps_[i++];
+            if (!code && cli::given(app)) {
+                auto& grid = std::get<SceneGrid<typename Setup::Flags>>(grids_);
+                grid.order_by(given_in_order(app), Setup::flags());
+                code = run(std::type_identity<Setup>{}, std::as_const(grid));
+            }
+        };
+        (one(std::type_identity<S>{}), ...);
+        return code;
+    }
+
 private:
     std::tuple<typename S::Flags...> flags_;
+    std::tuple<SceneGrid<typename S::Flags>...> grids_;
     std::array<CLI::App*, sizeof...(S)> apps_{};
 };
 

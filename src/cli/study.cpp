@@ -23,12 +23,18 @@ std::string scene_names(std::string_view separator, std::string_view each) {
 
 template <SceneSetup... S>
 void SceneChoiceOf<SceneList<S...>>::add_subcommands(CLI::App& parent,
-                                                     const std::function<void(CLI::App&)>& configure) {
+                                                     const std::function<void(CLI::App&)>& configure,
+                                                     bool grid) {
     std::size_t i = 0;
     auto add = [&]<SceneSetup Setup>(std::type_identity<Setup>) {
         CLI::App& app = add_subcommand(parent, Setup::name,
                                        fmt::format("{} of the {}", description(parent), Setup::name));
-        add_scene_flags<Setup>(app, std::get<typename Setup::Flags>(flags_));
+        if (grid) {
+            add_scene_grid_flags<typename Setup::Flags>(
+                app, std::get<SceneGrid<typename Setup::Flags>>(grids_), Setup::flags());
+        } else {
+            add_scene_flags<Setup>(app, std::get<typename Setup::Flags>(flags_));
+        }
         configure(app);
         apps_[i++] = &app;
     };
@@ -39,23 +45,28 @@ template class SceneChoiceOf<Scenes>;
 void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
                const std::function<void(CLI::App&)>& configure) {
     at_most_one_subcommand(study); // which scene: checked by the study, with a message naming it
-    opt.scene.add_subcommands(study, [&](CLI::App& app) {
-        if (flags.methods) {
-            add_methods(app, opt.methods);
-        }
-        if (flags.dt) {
-            add_steps(app, opt.steps, flags.dt_default);
-        }
-        add_path(app, "-o,--output", opt.output_path, "CSV path; - is stdout");
-        add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
-        add_switch(app, "-q,--quiet", opt.quiet, "as on a run; a study writes nothing on stderr but errors");
-        add_switch(app, "--no-timing", opt.no_timing,
-                   "time nothing: the timing columns (ns_per_step, ...) are left empty, so that identical "
-                   "runs give identical CSV (a study without them accepts it as is)");
-        if (configure) {
-            configure(app);
-        }
-    });
+    opt.scene.add_subcommands(
+        study,
+        [&](CLI::App& app) {
+            if (flags.methods) {
+                add_methods(app, opt.methods);
+            }
+            if (flags.dt) {
+                add_steps(app, opt.steps, flags.dt_default);
+            }
+            add_path(app, "-o,--output", opt.output_path, "CSV path; - is stdout");
+            add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
+            add_switch(app, "-q,--quiet", opt.quiet,
+                       "as on a run; a study writes nothing on stderr but errors");
+            add_switch(
+                app, "--no-timing", opt.no_timing,
+                "time nothing: the timing columns (ns_per_step, ...) are left empty, so that identical "
+                "runs give identical CSV (a study without them accepts it as is)");
+            if (configure) {
+                configure(app);
+            }
+        },
+        flags.grid);
 }
 
 void check_points(std::size_t n, const char* flag, const RunBounds& bounds) {

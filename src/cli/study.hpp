@@ -36,6 +36,7 @@ struct StudyFlags {
     bool methods = true;    ///< --methods
     bool dt = true;         ///< --dt and --dt-range (mutually exclusive)
     std::string dt_default; ///< what --help shows as the steps' default: the study's own
+    bool grid = false;      ///< the scene's number flags take lists and ranges (the sweep's grid)
 };
 
 /// Gives the study subcommand `study` a subcommand per scene, carrying the scene's flags, -o,

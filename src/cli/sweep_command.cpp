@@ -1,8 +1,20 @@
-// `odesim sweep cannon|spring`: one tidy row per (method, dt): error, cost and the scene's parameters,
-// the data of a work-precision diagram.
+// `odesim sweep cannon|spring`: one tidy row per point of a grid — every value of every scene flag given as
+// a list or a range, times the methods, times the steps — with error, cost and the scene's parameters: the
+// data of a work-precision diagram, or of a parameter study. The points run on a pool of threads; the rows
+// are written in grid order as they finish, through a window of bounded size.
 #include "cli/command.hpp"
+#include "cli/flags.hpp"
 #include "cli/measure.hpp"
 #include "cli/study.hpp"
+#include "io/output_file.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 namespace odesim::cli {
 
@@ -14,38 +26,217 @@ const std::vector<double> seed_steps{0.01, 0.05, 0.1};
 /// Timing per row: at least this long (s), so a sweep of the seed's cases stays well under a second.
 constexpr double sweep_timing_s = 0.005;
 
+/// Rows finished ahead of the one being written, at most (per worker): what bounds the sweep's memory.
+constexpr std::size_t window_per_job = 1024;
+
+/// The row keys every sweep row has before the scene's key and its parameters, and the note after them.
+constexpr const char* row_keys[] = {"scene",
+                                    "method",
+                                    "dt_s",
+                                    "steps",
+                                    "rhs_evals",
+                                    "status",
+                                    "mean_rel_error_pct",
+                                    "max_abs_error_m",
+                                    "rms_error_m",
+                                    "final_error_m",
+                                    "ns_per_step"};
+
+/// One grid point: a scene point, a method, a step.
+struct GridPoint {
+    std::size_t scene;
+    std::size_t method;
+    std::size_t step;
+};
+
 template <SceneSetup Setup>
-int run_sweep(const Setup& setup, const StudyOptions& opt) {
+class Sweep {
+public:
+    using Flags = typename Setup::Flags;
     using S = typename Setup::SceneType;
-    const std::vector<double>& steps = opt.steps_or(seed_steps);
-    check_steps(setup, steps, opt.max_steps);
-    std::vector<Summary> rows;
-    for (const AnyMethod& method : opt.methods) {
-        for (double dt : steps) {
-            Comparison<S> comparison(setup.scene);
-            RunOutput<S> none;
-            const Measured m = measure(setup, method, dt, opt.max_steps, comparison, none,
-                                       opt.no_timing ? 0.0 : sweep_timing_s);
-            Summary row;
-            for (const char* key :
-                 {"scene", "method", "dt_s", "steps", "rhs_evals", "status", "mean_rel_error_pct",
-                  "max_abs_error_m", "rms_error_m", "final_error_m", "ns_per_step"}) {
-                copy_field(row, m.summary, key);
-            }
-            // cost of one simulated second: the run's time over the time it covered
-            const SummaryValue* ns = m.summary.find("ns_per_step");
-            std::optional<double> ns_per_sim_s;
-            if (std::holds_alternative<double>(*ns) && m.outcome.t_end_s > 0.0) {
-                ns_per_sim_s =
-                    std::get<double>(*ns) * static_cast<double>(m.outcome.steps) / m.outcome.t_end_s;
-            }
-            row.add("ns_per_sim_s", ns_per_sim_s);
-            copy_field(row, m.summary, Setup::sweep_key);
-            add_parameter_columns(row, setup);
-            rows.push_back(std::move(row));
-        }
+
+    Sweep(const SceneGrid<Flags>& grid, const StudyOptions& opt, const std::vector<double>& steps)
+        : grid_(grid), opt_(opt), steps_(steps) {}
+
+    std::size_t rows() const { return grid_.points() * opt_.methods.size() * steps_.size(); }
+
+    /// Row r in grid order: the scene point varies slowest, then the method, then the step.
+    GridPoint point(std::size_t r) const {
+        const std::size_t t = steps_.size();
+        const std::size_t m = opt_.methods.size();
+        return {r / (m * t), (r / t) % m, r % t};
     }
-    write_table(rows, opt.output_path);
+
+    /// The CSV line of row r (with the header line first for row 0). `setup` caches the scene point's
+    /// setup between the rows of one worker.
+    std::string line(std::size_t r, std::optional<std::pair<std::size_t, Setup>>& setup) const {
+        const GridPoint p = point(r);
+        if (!setup || setup->first != p.scene) {
+            setup.emplace(p.scene, Setup(grid_.at(p.scene, Setup::flags())));
+        }
+        const Summary row = measure_row(setup->second, opt_.methods[p.method], steps_[p.step]);
+        const std::string csv = to_csv(row);
+        return r == 0 ? csv : csv.substr(csv.find('\n') + 1);
+    }
+
+private:
+    const SceneGrid<Flags>& grid_;
+    const StudyOptions& opt_;
+    const std::vector<double>& steps_;
+
+    /// Why a single run would refuse this step on this scene point (longer than the run, more steps than
+    /// --max-steps), or "" when it would not.
+    std::string refusal(const Setup& setup, double dt) const {
+        if (dt > setup.span_s()) {
+            return fmt::format("--dt: {} s is longer than {}", dt, setup.span_text());
+        }
+        try {
+            check_step_count(setup.span_s(), setup.span_text(), dt, opt_.max_steps);
+        } catch (const UsageError& e) {
+            return e.what();
+        }
+        return {};
+    }
+
+    Summary measure_row(const Setup& setup, const AnyMethod& method, double dt) const {
+        Summary row;
+        const std::string refused = refusal(setup, dt);
+        if (!refused.empty()) {
+            for (const char* key : row_keys) {
+                const std::string_view k = key;
+                row.add(key, k == "scene"    ? SummaryValue(std::string(Setup::name))
+                             : k == "method" ? SummaryValue(std::string(info(method).name))
+                             : k == "dt_s"   ? SummaryValue(dt)
+                             : k == "status" ? SummaryValue(std::string("refused"))
+                                             : SummaryValue{});
+            }
+            row.add("ns_per_sim_s", SummaryValue{});
+            row.add(std::string(Setup::sweep_key), SummaryValue{});
+            add_parameter_columns(row, setup);
+            row.add("note", refused);
+            return row;
+        }
+        Comparison<S> comparison(setup.scene);
+        RunOutput<S> none;
+        const Measured m = measure(setup, method, dt, opt_.max_steps, comparison, none,
+                                   opt_.no_timing ? 0.0 : sweep_timing_s);
+        for (const char* key : row_keys) {
+            copy_field(row, m.summary, key);
+        }
+        // cost of one simulated second: the run's time over the time it covered
+        const SummaryValue* ns = m.summary.find("ns_per_step");
+        std::optional<double> ns_per_sim_s;
+        if (std::holds_alternative<double>(*ns) && m.outcome.t_end_s > 0.0) {
+            ns_per_sim_s = std::get<double>(*ns) * static_cast<double>(m.outcome.steps) / m.outcome.t_end_s;
+        }
+        row.add("ns_per_sim_s", ns_per_sim_s);
+        copy_field(row, m.summary, Setup::sweep_key);
+        add_parameter_columns(row, setup);
+        row.add("note", SummaryValue{});
+        return row;
+    }
+};
+
+/// Rows a worker computes at a time: one hand-over to the writer per block rather than per row.
+constexpr std::size_t block_rows = 64;
+
+/// Computes the rows on `jobs` threads and writes them in order to `out`: a worker takes the next block of
+/// rows unless it is more than the window ahead of the block being written; the writer (this thread)
+/// writes each block as it is ready. The first exception of a worker stops the sweep and is rethrown here.
+template <class Rows>
+void run_in_order(const Rows& rows, std::size_t jobs, OutputFile& out) {
+    const std::size_t n = rows.rows();
+    const std::size_t blocks = (n + block_rows - 1) / block_rows;
+    const std::size_t window = std::min(blocks, window_per_job * jobs / block_rows + 1);
+    std::vector<std::optional<std::string>> ready(std::max<std::size_t>(window, 1));
+    std::mutex mutex;
+    std::condition_variable block_done;
+    std::condition_variable block_written;
+    std::size_t written = 0; // blocks written
+    std::size_t next = 0;    // the next block to compute
+    bool stop = false;
+    std::exception_ptr failure;
+
+    auto work = [&] {
+        std::optional<std::pair<std::size_t, typename Rows::SetupCache>> cache;
+        for (;;) {
+            std::size_t b = 0;
+            {
+                std::unique_lock lock(mutex);
+                block_written.wait(lock, [&] { return stop || next >= blocks || next < written + window; });
+                if (stop || next >= blocks) {
+                    return;
+                }
+                b = next++;
+            }
+            try {
+                std::string text;
+                for (std::size_t r = b * block_rows; r < std::min(n, (b + 1) * block_rows); ++r) {
+                    text += rows.line(r, cache);
+                }
+                std::lock_guard lock(mutex);
+                ready[b % ready.size()] = std::move(text);
+            } catch (...) {
+                std::lock_guard lock(mutex);
+                if (!failure) {
+                    failure = std::current_exception();
+                }
+                stop = true;
+            }
+            block_done.notify_one();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t i = 0; i < std::min(jobs, blocks); ++i) {
+        pool.emplace_back(work);
+    }
+    for (std::size_t b = 0; b < blocks; ++b) {
+        std::string text;
+        {
+            std::unique_lock lock(mutex);
+            block_done.wait(lock, [&] { return stop || ready[b % ready.size()].has_value(); });
+            if (stop) {
+                break;
+            }
+            text = std::move(*ready[b % ready.size()]);
+            ready[b % ready.size()].reset();
+            written = b + 1;
+        }
+        block_written.notify_all();
+        out.write(text.data(), text.size());
+    }
+    {
+        std::lock_guard lock(mutex);
+        stop = true;
+    }
+    block_written.notify_all();
+    for (std::thread& t : pool) {
+        t.join();
+    }
+    if (failure) {
+        std::rethrow_exception(failure);
+    }
+}
+
+template <SceneSetup Setup>
+struct SweepRows : Sweep<Setup> {
+    using Sweep<Setup>::Sweep;
+    using SetupCache = Setup;
+};
+
+template <SceneSetup Setup>
+int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& opt, std::int64_t jobs,
+              const RunBounds& bounds) {
+    const std::vector<double>& steps = opt.steps_or(seed_steps);
+    for (std::size_t i : grid.order) {
+        check_points(grid.values[i].size(), std::string(Setup::flags()[i].name).c_str(), bounds);
+    }
+    const SweepRows<Setup> rows(grid, opt, steps);
+    OutputFile out(opt.output_path);
+    const std::size_t threads =
+        jobs > 0 ? static_cast<std::size_t>(jobs) : std::max(1U, std::thread::hardware_concurrency());
+    run_in_order(rows, threads, out);
+    out.commit();
     return exit_ok;
 }
 
@@ -53,9 +244,18 @@ int run_sweep(const Setup& setup, const StudyOptions& opt) {
 
 Runner setup_sweep(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
-    add_study(app, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ","))});
-    return study_runner(opt, [opt](const RunBounds&) {
-        return with_scene(*opt, "sweep", [&](const auto& setup) { return run_sweep(setup, *opt); });
+    auto jobs = std::make_shared<std::int64_t>(0); // 0: one per core
+    add_study(app, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ",")), .grid = true},
+              [jobs](CLI::App& sub) { add_jobs(sub, *jobs); });
+    return study_runner(opt, [opt, jobs](const RunBounds& bounds) {
+        if (const std::optional<int> code =
+                opt->scene.visit_grid([&]<SceneSetup Setup>(std::type_identity<Setup>, const auto& grid) {
+                    return run_sweep<Setup>(grid, *opt, *jobs, bounds);
+                })) {
+            return *code;
+        }
+        throw UsageError(
+            fmt::format("sweep: a scene is required; allowed: odesim sweep {} [flags]", scene_names("|")));
     });
 }
 

@@ -388,6 +388,70 @@ std::vector<double> linear_grid_values(std::string_view text) {
     return values;
 }
 
+namespace {
+bool inside(const Interval& allowed, double v) {
+    return (!allowed.lo || (allowed.lo_open ? v > *allowed.lo : v >= *allowed.lo)) &&
+           (!allowed.hi || (allowed.hi_open ? v < *allowed.hi : v <= *allowed.hi));
+}
+
+/// Problem of a sweep flag's text (a value, a list, LO:HI:N or LO:HI:N:log); without one, its values are
+/// stored in `into`.
+std::string value_list_problem(std::string_view text, const Interval& allowed, std::vector<double>& into) {
+    std::vector<double> values;
+    if (text.find(':') != std::string_view::npos) {
+        std::string_view range = text;
+        bool log = false;
+        if (range.size() > 4 && range.substr(range.size() - 4) == ":log") {
+            log = true;
+            range.remove_suffix(4);
+        }
+        Grid g;
+        const std::string problem = grid_problem(range, max_linear_grid, &g);
+        if (!problem.empty()) {
+            return problem == "is not LO:HI:N" ? "is not LO:HI:N or LO:HI:N:log" : problem;
+        }
+        if (log && g.lo <= 0.0) {
+            return "needs 0 < LO (log-spaced)";
+        }
+        if (!inside(allowed, g.lo) || !inside(allowed, g.hi)) {
+            return fmt::format("reaches beyond {}", describe(allowed));
+        }
+        for (long long i = 0; i < g.n; ++i) {
+            const double f = static_cast<double>(i) / static_cast<double>(g.n - 1);
+            const double v = log ? g.lo * std::pow(g.hi / g.lo, f) : g.lo + (g.hi - g.lo) * f;
+            const bool zero = std::abs(v) < 1e-12 * std::max(std::abs(g.lo), std::abs(g.hi));
+            values.push_back(i == 0 ? g.lo : i == g.n - 1 ? g.hi : zero ? 0.0 : to_12_digits(v));
+        }
+    } else {
+        for (std::string_view item : split(text, ',')) {
+            const std::optional<double> v = parse_finite(item);
+            if (!v) {
+                return fmt::format("has {}, which is not a finite number", shown(item));
+            }
+            if (!inside(allowed, *v)) {
+                return fmt::format("has {}, which is out of range", shown(item));
+            }
+            if (std::find(values.begin(), values.end(), *v) != values.end()) {
+                return fmt::format("lists {} twice", shown(item));
+            }
+            values.push_back(*v);
+        }
+    }
+    into = std::move(values);
+    return {};
+}
+} // namespace
+
+Check value_list(Interval allowed, std::vector<double>& into) {
+    const std::string what =
+        fmt::format("a value, distinct values V,V,... or a range LO:HI:N (evenly spaced) "
+                    "or LO:HI:N:log (log-spaced), N in [2, {}], each {}",
+                    max_linear_grid, describe(allowed));
+    return checked(
+        [allowed, &into](std::string_view text) { return value_list_problem(text, allowed, into); }, what,
+        fmt::format("V|V,V,...|LO:HI:N[:log] ({})", describe(allowed)));
+}
+
 Check summary_path() {
     return checked(
         [](std::string_view text) -> std::string {

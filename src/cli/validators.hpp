@@ -67,6 +67,11 @@ Check dt_range(std::vector<double>& into);
 /// and HI as given, the others to 12 significant digits (0 where they are 0 but for round-off).
 Check linear_grid(std::vector<double>& into);
 
+/// A sweep's scene flag: one value, distinct values "V,V,...", or a range "LO:HI:N" (N in [2, 2000] evenly
+/// spaced, both ends included) or "LO:HI:N:log" (log-spaced, 0 < LO); each value in `allowed`; the values
+/// stored in `into`, generated ones to 12 significant digits.
+Check value_list(Interval allowed, std::vector<double>& into);
+
 /// A path ending in .json or .csv.
 Check summary_path();
 

@@ -66,7 +66,8 @@ case_bad_dt_list_negative() { expect_usage_error --dt -0.1 -- sweep spring --dt 
 case_bad_dt_list_nan() { expect_usage_error --dt nan -- order cannon --dt 0.001,nan -o out.csv; }
 case_bad_dt_list_huge() { expect_usage_error --dt 1e300 -- sweep spring --dt 0.1,1e300 -o out.csv; }
 case_bad_dt_list_semicolons() { expect_usage_error --dt "0.1;0.2" -- sweep cannon --dt "0.1;0.2" -o out.csv; }
-case_bad_dt_list_longer_than_duration() { expect_usage_error --dt 30 -- sweep spring --dt 0.1,30 -o out.csv; }
+# (A sweep keeps such a step as a refused row: grid_test.sh.)
+case_bad_dt_list_longer_than_duration() { expect_usage_error --dt 30 -- order spring --dt 0.1,30 -o out.csv; }
 case_bad_dt_range_reversed() { expect_usage_error --dt-range 0.1:0.01:5 "LO < HI" -- sweep cannon --dt-range 0.1:0.01:5 -o out.csv; }
 case_bad_dt_range_two_fields() { expect_usage_error --dt-range 0.01:0.1 -- order cannon --dt-range 0.01:0.1 -o out.csv; }
 case_bad_dt_range_empty() { expect_usage_error --dt-range "''" -- order cannon --dt-range "" -o out.csv; }

@@ -373,7 +373,8 @@ case_bad_aim_dt_longer_than_flight() { expect_usage_error --dt 5 flight -- aim -
 case_bad_max_steps_cannon() { expect_usage_error --max-steps 10 -- cannon --max-steps 10 "${OUTS[@]}"; }
 case_bad_max_steps_spring() { expect_usage_error --max-steps 10 -- spring --max-steps 10 "${OUTS[@]}"; }
 case_bad_max_steps_default() { expect_usage_error --max-steps 1000000000 -- spring --dt 1e-9 "${OUTS[@]}"; }
-case_bad_max_steps_sweep() { expect_usage_error --max-steps 100 -- sweep cannon --dt 0.001,0.01 --max-steps 100 -o out.csv; }
+# (A sweep keeps such a step as a refused row: grid_test.sh.)
+case_bad_max_steps_order() { expect_usage_error --max-steps 100 -- order cannon --dt 0.001,0.01 --max-steps 100 -o out.csv; }
 case_bad_max_steps_aim() { expect_usage_error --max-steps 100 -- aim --target 100,0 --dt 0.001 --max-steps 100 -o out.csv; }
 
 harness_main "$@"

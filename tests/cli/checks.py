@@ -528,6 +528,49 @@ def sweep_cannon_columns(path):
 
 
 @cli_check
+def grid_rows_are_single_runs(odesim, scene, path, *flags):
+    """Every row of a sweep grid is the single run it stands for: `odesim SCENE` with the row's value of
+    each FLAG (the grid's flags), its method and step gives the same steps, status and errors, digit for
+    digit (both untimed)."""
+    import subprocess
+    import tempfile
+    h, rows = read_csv(path)
+    col = {k: i for i, k in enumerate(h)}
+    columns = {"--drag": "drag_kg_per_s", "--elevation": "elevation_deg", "--powder": "powder_kg",
+               "--mass": "mass_kg", "--k": "k_n_per_m", "--damping": "damping_kg_per_s"}
+    check(len(rows) > 0, "no rows")
+    keys = ["steps", "rhs_evals", "status", "mean_rel_error_pct", "max_abs_error_m", "rms_error_m",
+            "final_error_m"]
+    with tempfile.TemporaryDirectory() as tmp:
+        for r in rows:
+            args = [odesim, scene, "--method", r[col["method"]], "--dt", r[col["dt_s"]], "--no-timing",
+                    "-q", "-o", "/dev/null", "--summary", tmp + "/s.csv"]
+            for f in flags:
+                args += [f, r[col[columns[f]]]]
+            subprocess.run(args, check=True)
+            sh, srows = read_csv(tmp + "/s.csv")
+            scol = {k: i for i, k in enumerate(sh)}
+            for k in keys:
+                check(srows[0][scol[k]] == r[col[k]],
+                      f"{k}: grid row {r[col[k]]!r}, single run {srows[0][scol[k]]!r} ({' '.join(args[1:])})")
+
+
+@cli_check
+def grid_refused_rows(path, note):
+    """The rows whose status is refused carry a note containing NOTE and no results; the others none."""
+    h, rows = read_csv(path)
+    col = {k: i for i, k in enumerate(h)}
+    refused = [r for r in rows if r[col["status"]] == "refused"]
+    check(len(refused) > 0, "no refused row")
+    for r in rows:
+        if r[col["status"]] == "refused":
+            check(note in r[col["note"]], f"note {r[col['note']]!r} lacks {note!r}")
+            check(r[col["steps"]] == "" and r[col["max_abs_error_m"]] == "", f"refused row with results {r}")
+        else:
+            check(r[col["note"]] == "", f"note on a row that ran: {r}")
+
+
+@cli_check
 def sweep_spring_range(path, methods_csv):
     """sweep spring --methods all --dt-range 0.001:0.1:5: every method of `odesim methods` at 5 steps."""
     names = list(method_rows(methods_csv))
