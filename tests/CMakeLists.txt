@@ -21,6 +21,7 @@ add_executable(odesim_tests
   core/ground_impact_test.cpp
   core/integrate_test.cpp
   core/step_times_test.cpp
+  io/ordered_rows_test.cpp
   io/output_file_test.cpp
   io/progress_test.cpp
   io/trajectory_csv_test.cpp
@@ -35,6 +36,18 @@ add_executable(odesim_tests
   scenes/spring_test.cpp
 )
 target_include_directories(odesim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The sweep's thread pool (io/ordered_rows.hpp) under ThreadSanitizer: its test alone, built with clang's
+# -fsanitize=thread in the Release build (ThreadSanitizer cannot share a build with AddressSanitizer);
+# any data race it reports fails the test.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE)
+  add_executable(odesim_tsan_tests io/ordered_rows_test.cpp)
+  target_include_directories(odesim_tsan_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(odesim_tsan_tests PRIVATE -fsanitize=thread -O1 -g)
+  target_link_options(odesim_tsan_tests PRIVATE -fsanitize=thread)
+  target_link_libraries(odesim_tsan_tests PRIVATE odesim_warnings GTest::gtest_main)
+  add_test(NAME tsan.ordered_rows COMMAND odesim_tsan_tests)
+  set_tests_properties(tsan.ordered_rows PROPERTIES LABELS tsan ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1")
+endif()
 target_compile_definitions(odesim_tests PRIVATE ODESIM_TABLEAU_LIBRARY="${PROJECT_SOURCE_DIR}/src/methods/tableaus"
                            ODESIM_TEST_TABLEAUS="${CMAKE_CURRENT_SOURCE_DIR}/methods/tableaus")
 target_link_libraries(odesim_tests PRIVATE odesim_core odesim_warnings GTest::gtest_main)

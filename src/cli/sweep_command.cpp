@@ -6,15 +6,13 @@
 #include "cli/flags.hpp"
 #include "cli/measure.hpp"
 #include "cli/study.hpp"
+#include "io/ordered_rows.hpp"
 #include "io/output_file.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
 
 namespace odesim::cli {
 
@@ -25,9 +23,6 @@ const std::vector<double> seed_steps{0.01, 0.05, 0.1};
 
 /// Timing per row: at least this long (s), so a sweep of the seed's cases stays well under a second.
 constexpr double sweep_timing_s = 0.005;
-
-/// Rows finished ahead of the one being written, at most (per worker): what bounds the sweep's memory.
-constexpr std::size_t window_per_job = 1024;
 
 /// The row keys every sweep row has before the scene's key and its parameters, and the note after them.
 constexpr const char* row_keys[] = {"scene",
@@ -137,91 +132,10 @@ private:
     }
 };
 
-/// Rows a worker computes at a time: one hand-over to the writer per block rather than per row.
-constexpr std::size_t block_rows = 64;
-
-/// Computes the rows on `jobs` threads and writes them in order to `out`: a worker takes the next block of
-/// rows unless it is more than the window ahead of the block being written; the writer (this thread)
-/// writes each block as it is ready. The first exception of a worker stops the sweep and is rethrown here.
-template <class Rows>
-void run_in_order(const Rows& rows, std::size_t jobs, OutputFile& out) {
-    const std::size_t n = rows.rows();
-    const std::size_t blocks = (n + block_rows - 1) / block_rows;
-    const std::size_t window = std::min(blocks, window_per_job * jobs / block_rows + 1);
-    std::vector<std::optional<std::string>> ready(std::max<std::size_t>(window, 1));
-    std::mutex mutex;
-    std::condition_variable block_done;
-    std::condition_variable block_written;
-    std::size_t written = 0; // blocks written
-    std::size_t next = 0;    // the next block to compute
-    bool stop = false;
-    std::exception_ptr failure;
-
-    auto work = [&] {
-        std::optional<std::pair<std::size_t, typename Rows::SetupCache>> cache;
-        for (;;) {
-            std::size_t b = 0;
-            {
-                std::unique_lock lock(mutex);
-                block_written.wait(lock, [&] { return stop || next >= blocks || next < written + window; });
-                if (stop || next >= blocks) {
-                    return;
-                }
-                b = next++;
-            }
-            try {
-                std::string text;
-                for (std::size_t r = b * block_rows; r < std::min(n, (b + 1) * block_rows); ++r) {
-                    text += rows.line(r, cache);
-                }
-                std::lock_guard lock(mutex);
-                ready[b % ready.size()] = std::move(text);
-            } catch (...) {
-                std::lock_guard lock(mutex);
-                if (!failure) {
-                    failure = std::current_exception();
-                }
-                stop = true;
-            }
-            block_done.notify_one();
-        }
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t i = 0; i < std::min(jobs, blocks); ++i) {
-        pool.emplace_back(work);
-    }
-    for (std::size_t b = 0; b < blocks; ++b) {
-        std::string text;
-        {
-            std::unique_lock lock(mutex);
-            block_done.wait(lock, [&] { return stop || ready[b % ready.size()].has_value(); });
-            if (stop) {
-                break;
-            }
-            text = std::move(*ready[b % ready.size()]);
-            ready[b % ready.size()].reset();
-            written = b + 1;
-        }
-        block_written.notify_all();
-        out.write(text.data(), text.size());
-    }
-    {
-        std::lock_guard lock(mutex);
-        stop = true;
-    }
-    block_written.notify_all();
-    for (std::thread& t : pool) {
-        t.join();
-    }
-    if (failure) {
-        std::rethrow_exception(failure);
-    }
-}
-
 template <SceneSetup Setup>
 struct SweepRows : Sweep<Setup> {
     using Sweep<Setup>::Sweep;
-    using SetupCache = Setup;
+    using Cache = std::optional<std::pair<std::size_t, Setup>>;
 };
 
 template <SceneSetup Setup>
@@ -235,7 +149,7 @@ int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& 
     OutputFile out(opt.output_path);
     const std::size_t threads =
         jobs > 0 ? static_cast<std::size_t>(jobs) : std::max(1U, std::thread::hardware_concurrency());
-    run_in_order(rows, threads, out);
+    write_in_order(rows, threads, out);
     out.commit();
     return exit_ok;
 }
