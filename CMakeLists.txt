@@ -81,6 +81,7 @@ add_library(odesim_core STATIC
   src/cli/order_command.cpp
   src/cli/timing_command.cpp
   src/cli/stability_command.cpp
+  src/cli/instability_warning.cpp
   src/cli/aim_command.cpp
   src/cli/methods_command.cpp
   src/cli/version.cpp

@@ -5,6 +5,7 @@
 #include "cli/command.hpp"
 #include "cli/flags.hpp"
 #include "cli/run_options.hpp"
+#include "cli/stability_limits.hpp"
 #include "cli/study.hpp"
 
 #include <fmt/format.h>
@@ -47,6 +48,20 @@ Landing landing(const AnyMethod& method, const CannonParams& p, double dt_s, std
                              });
 }
 
+/// The warning of a run whose step its method cannot hold, for a flight of flight_s (or, when 0, the exact
+/// flight of the shot as given): the scene's eigenvalues do not depend on the aim.
+void warn_if_unstable(const AimOptions& opt, double flight_s) {
+    const CannonSetup setup(opt.scene);
+    const StepStability st = step_stability(setup, opt.method, opt.dt_s);
+    const double span_s = flight_s > 0.0 ? flight_s : setup.flight_s;
+    const auto steps = static_cast<std::int64_t>(std::ceil(span_s / opt.dt_s));
+    const std::string warning = instability_warning(info(opt.method).name, opt.dt_s, st, steps,
+                                                    info(opt.method).has_stability_function);
+    if (!warning.empty()) {
+        fmt::print(stderr, "{}\n", warning);
+    }
+}
+
 int run_aim(const AimOptions& opt) {
     const PointXz target = *opt.scene.target; // a required flag
     const double target_m = std::hypot(target[0], target[1]);
@@ -76,6 +91,7 @@ int run_aim(const AimOptions& opt) {
             fmt::print(stderr,
                        "odesim: unreachable: target at {} m, maximum range {} m at elevation {:.4f} deg\n",
                        target_m, best.range_m, best.at);
+            warn_if_unstable(opt, 0.0);
             return exit_unreachable;
         } else {
             const bool low = opt.arc != "high";
@@ -108,6 +124,7 @@ int run_aim(const AimOptions& opt) {
                        "odesim: unreachable: target at {} m, beyond the {} m of {} kg of powder at elevation "
                        "{} deg\n",
                        target_m, range_hi, hi, base.elevation_deg);
+            warn_if_unstable(opt, 0.0);
             return exit_unreachable;
         }
         if (const std::optional<double> powder = solve(simulated, target_m, lo, hi)) {
@@ -121,6 +138,7 @@ int run_aim(const AimOptions& opt) {
     }
 
     std::vector<Summary> rows;
+    double longest_flight_s = 0.0;
     for (const Solution& s : found) {
         CannonParams p = base;
         p.elevation_deg = s.elevation_deg;
@@ -138,8 +156,10 @@ int run_aim(const AimOptions& opt) {
         row.add("exact_elevation_deg", s.exact_elevation_deg);
         row.add("exact_powder_kg", s.exact_powder_kg);
         rows.push_back(std::move(row));
+        longest_flight_s = std::max(longest_flight_s, l.time_s);
     }
     write_table(rows, opt.output_path);
+    warn_if_unstable(opt, longest_flight_s);
     return exit_ok;
 }
 

@@ -86,5 +86,6 @@ template Measured measure(const CannonSetup&, const AnyMethod&, double, std::int
                           RunOutput<Cannon>&, double);
 template StabilityLimits stability_limits(const CannonSetup&, const AnyMethod&, double,
                                           const StabilityCriterion&);
+template StepStability step_stability(const CannonSetup&, const AnyMethod&, double);
 
 } // namespace odesim::cli

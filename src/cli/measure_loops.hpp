@@ -112,4 +112,24 @@ StabilityLimits stability_limits(const Setup& setup, const AnyMethod& method, do
         method);
 }
 
+template <class Setup>
+StepStability step_stability(const Setup& setup, const AnyMethod& method, double dt_s) {
+    const auto lin = setup.scene.linearisation();
+    const double tau = characteristic_time_s(lin, setup.span_s() / 10);
+    return std::visit(
+        [&]<class M>(const M& m) {
+            if constexpr (std::is_same_v<M, TableauRk>) {
+                double r = 0.0;
+                for (const std::complex<double> l : eigenvalues(lin)) {
+                    r = std::max(r, std::abs(m.stability(dt_s * l)));
+                }
+                return StepStability{
+                    r, theory_limit_of(lin, tau, [&](std::complex<double> z) { return m.stability(z); })};
+            } else {
+                return StepStability{amplification_radius<M>(lin, dt_s), theory_limit<M>(lin, tau)};
+            }
+        },
+        method);
+}
+
 } // namespace odesim::cli

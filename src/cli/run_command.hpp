@@ -6,6 +6,7 @@
 #include "cli/measure.hpp"
 #include "cli/run_options.hpp"
 #include "cli/scene_setup.hpp"
+#include "cli/stability_limits.hpp"
 #include "io/output_file.hpp"
 
 #include <fmt/format.h>
@@ -45,6 +46,14 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
     RunOutput<S> output{&csv, &progress, wanted || opt.exact};
     Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output,
                          wanted && !opt.no_timing ? summary_timing_s : 0.0);
+    // What the theory says of this step: in the summary, and a warning where it matters over the run.
+    const StepStability st = step_stability(setup, opt.method, opt.dt_s);
+    m.summary.add("amplification_per_step", st.amplification_per_step);
+    m.summary.add("stable_dt_max_s",
+                  only_if(st.theory.kind != StabilityKind::unconditional,
+                          st.theory.kind == StabilityKind::finite ? st.theory.dt_max_s : 0.0));
+    const std::string warning = instability_warning(info(opt.method).name, opt.dt_s, st, m.outcome.steps,
+                                                    info(opt.method).has_stability_function);
     add_parameter_columns(m.summary, setup); // what ran, as a sweep's rows say it
 
     std::optional<OutputFile> summary_file;
@@ -61,6 +70,9 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
     out.commit();
     if (summary_file) {
         summary_file->commit();
+    }
+    if (!warning.empty()) {
+        fmt::print(stderr, "{}\n", warning); // --quiet silences the summary, not this
     }
     if (m.outcome.status == Status::diverged) {
         if (m.outcome.out_of_steps) {

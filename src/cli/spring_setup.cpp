@@ -52,5 +52,6 @@ template Measured measure(const SpringSetup&, const AnyMethod&, double, std::int
                           RunOutput<Spring>&, double);
 template StabilityLimits stability_limits(const SpringSetup&, const AnyMethod&, double,
                                           const StabilityCriterion&);
+template StepStability step_stability(const SpringSetup&, const AnyMethod&, double);
 
 } // namespace odesim::cli
