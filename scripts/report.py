@@ -311,6 +311,8 @@ plots = [
     ('Convergence, spring, with reference slopes 1, 2, 4', 'convergence_spring.png', 'sweep_spring'),
     ('Stability regions with the spring\'s dt*lambda (seed blow-up steps, measured RK4 limit)', 'stability_region_spring.png', 'region'),
     ('Stability regions with the cannon\'s dt*lambda (drag 50 kg/s)', 'stability_region_cannon.png', 'region'),
+    ('Measured stability maps of the built-in methods, with |R(z)| = 1', 'stability_map.png', 'map'),
+    ('Measured stability maps of the tableau library, with |R(z)| = 1', 'stability_map_library.png', 'map_library'),
     ('Trajectories, cannon (drag 50 kg/s), dt 0.05 s', 'trajectory_cannon.png', 'traj_cannon'),
     ('Trajectories, spring 5 kg, dt 0.05 s', 'trajectory_spring.png', 'traj_spring'),
     ('Error over time, cannon (drag 50 kg/s), dt 0.01 s', 'error_cannon.png', 'err_cannon'),
@@ -324,7 +326,7 @@ p('Heun coincides with midpoint on these linear scenes (README: same stability p
   'measurement) per simulated second; at the largest steps the cannon lands within one or two steps and a '
   'fixed cost per run dominates, so those curves bend back. The data behind the plots:')
 p()
-keys = ['sweep_cannon', 'sweep_spring', 'sweep_library_cannon', 'sweep_library_spring', 'region', 'traj_cannon', 'traj_spring', 'traj_cannon_exact',
+keys = ['sweep_cannon', 'sweep_spring', 'sweep_library_cannon', 'sweep_library_spring', 'region', 'map', 'map_library', 'traj_cannon', 'traj_spring', 'traj_cannon_exact',
         'traj_spring_exact', 'err_cannon', 'err_spring']
 p(block('\n'.join(c for k in keys for c in cmds[k])))
 for title, f, key in plots:

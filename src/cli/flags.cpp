@@ -84,6 +84,11 @@ void add_method(CLI::App& app, AnyMethod& into, const std::string& help) {
     add_parsed(app, "--method", help, method_name(into))->default_str(std::string(info(into).name));
 }
 
+void add_optional_method(CLI::App& app, std::string_view name, std::optional<AnyMethod>& into,
+                         const std::string& help) {
+    add_parsed(app, name, help, optional_method_name(into));
+}
+
 void add_methods(CLI::App& app, std::vector<AnyMethod>& into) {
     CLI::Option* list = add_parsed(app, "--methods",
                                    "all, or a comma-separated list of methods (odesim methods "

@@ -70,6 +70,9 @@ void add_choice(CLI::App& app, std::string_view name, std::string& into, const s
 void add_switch(CLI::App& app, std::string_view names, bool& into, const std::string& help);
 /// --method: a method of the registry; its initial value is the default.
 void add_method(CLI::App& app, AnyMethod& into, const std::string& help);
+/// A method named by the flag `name`, of any kind; none by default.
+void add_optional_method(CLI::App& app, std::string_view name, std::optional<AnyMethod>& into,
+                         const std::string& help);
 /// --methods: all (the default), or a list of distinct methods; or --method NAME, a list of one.
 void add_methods(CLI::App& app, std::vector<AnyMethod>& into);
 /// --dt (a list) and --dt-range (LO:HI:N, log-spaced), one or the other, into the same steps; --help shows

@@ -1,12 +1,18 @@
 // `odesim stability cannon|spring`: the largest stable step of each method, from theory (its stability
 // function on the scene's eigenvalues) and measured (bisection on bounded runs), side by side;
-// `odesim stability --region METHOD`: |R(z)| on a grid of the complex plane.
+// `odesim stability --region METHOD`: |R(z)| on a grid of the complex plane; `odesim stability --map
+// METHOD`: the stable region measured, by running a spring at every z of a grid (analysis/stability_map).
+#include "analysis/stability_map.hpp"
 #include "cli/command.hpp"
 #include "cli/flags.hpp"
 #include "cli/stability_limits.hpp"
 #include "cli/study.hpp"
+#include "io/ordered_rows.hpp"
+#include "io/output_file.hpp"
 
 #include <fmt/format.h>
+
+#include <thread>
 
 namespace odesim::cli {
 
@@ -16,12 +22,71 @@ namespace {
 constexpr const char* default_re = "-5:3:161";
 constexpr const char* default_im = "-4:4:161";
 
+/// The grid of --map: the left upper quarter, where a damped spring's eigenvalues lie.
+constexpr const char* default_map_re = "-4:0:201";
+constexpr const char* default_map_im = "0:4:201";
+
 struct RegionOptions {
     std::optional<AnyMethod> method; ///< none: no region
-    std::vector<double> re = linear_grid_values(default_re);
-    std::vector<double> im = linear_grid_values(default_im);
+    std::optional<AnyMethod> map;    ///< none: no map
+    std::vector<double> re;          ///< empty: not given (each has its default)
+    std::vector<double> im;
+    std::int64_t steps = 1000; ///< of each map point's run
     std::string output_path = "-";
 };
+
+/// The rows of a measured map, one per z (Im slowest), for write_in_order.
+struct MapRows {
+    const AnyMethod& method;
+    std::string name;
+    const std::vector<double>& re;
+    const std::vector<double>& im;
+    std::int64_t steps;
+    using Cache = int; // nothing to keep between rows
+
+    std::size_t rows() const { return re.size() * im.size(); }
+    std::string line(std::size_t r, Cache& /*unused*/) const {
+        const std::complex<double> z(re[r % re.size()], im[r / re.size()]);
+        const MapPoint p =
+            measure_map_point(z, steps, [&](const Spring& spring, const Horizon& h, TenthsObserver& obs) {
+                return integrate(method, spring, 1.0, h, NoEvent{}, obs);
+            });
+        std::string theory;
+        std::visit(
+            [&]<class M>(const M& m) {
+                if constexpr (std::is_same_v<M, TableauRk> || HasStabilityFunction<M>) {
+                    const double r_abs = std::abs(m.stability(z));
+                    theory = std::isfinite(r_abs) ? fmt::format("{}", r_abs) : "";
+                }
+            },
+            method);
+        const std::string head = r == 0 ? "method,re,im,bounded,growth_per_step,theory_abs_r\n" : "";
+        return fmt::format("{}{},{},{},{},{},{}\n", head, name, z.real(), z.imag(), p.bounded,
+                           p.growth_per_step, theory);
+    }
+};
+
+/// The measured map of --map, every point on its own run, on every core.
+int run_map(const RegionOptions& opt) {
+    const std::vector<double> re = opt.re.empty() ? linear_grid_values(default_map_re) : opt.re;
+    const std::vector<double> im = opt.im.empty() ? linear_grid_values(default_map_im) : opt.im;
+    if (re.back() > 0.0) {
+        throw UsageError(
+            fmt::format("--re: {} reaches Re z > 0; allowed: a map's grid with HI <= 0 (a damped "
+                        "spring's eigenvalues)",
+                        re.back()));
+    }
+    if (im.front() < 0.0) {
+        throw UsageError(fmt::format("--im: {} reaches Im z < 0; allowed: a map's grid with LO >= 0 (the "
+                                     "map is symmetric)",
+                                     im.front()));
+    }
+    const MapRows rows{*opt.map, std::string(info(*opt.map).name), re, im, opt.steps};
+    OutputFile out(opt.output_path);
+    write_in_order(rows, std::max(1U, std::thread::hardware_concurrency()), out);
+    out.commit();
+    return exit_ok;
+}
 
 template <SceneSetup Setup>
 int run_stability(const Setup& setup, const StudyOptions& opt) {
@@ -60,7 +125,13 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
 }
 
 /// |R(z)| of the region's method on its grid.
-int run_region(const RegionOptions& region) {
+int run_region(RegionOptions region) {
+    if (region.re.empty()) {
+        region.re = linear_grid_values(default_re);
+    }
+    if (region.im.empty()) {
+        region.im = linear_grid_values(default_im);
+    }
     std::vector<Summary> rows;
     std::visit(
         [&]<class M>(const M& m) {
@@ -92,13 +163,38 @@ Runner setup_stability(CLI::App& app) {
     add_study(app, *opt, {.methods = true, .dt = false}, {});
     add_method_with_stability_function(app, "--region", region->method,
                                        "print |R(z)| on a grid for this Runge-Kutta method");
-    add_grid(app, "--re", region->re, "real axis of the grid, LO:HI:N", default_re);
-    add_grid(app, "--im", region->im, "imaginary axis of the grid, LO:HI:N", default_im);
-    add_path(app, "-o,--output", region->output_path, "CSV path for --region; - is stdout");
-    for (const char* grid : {"--re", "--im"}) {
-        needs(app, grid, "--region"); // the grid of the region, and of nothing else
-    }
-    return study_runner(opt, [opt, region](const RunBounds& bounds) {
+    add_optional_method(
+        app, "--map", region->map,
+        "measure the stable region of this method (any): a damped spring run at every z of a grid");
+    add_grid(app, "--re", region->re,
+             fmt::format("real axis of the grid, LO:HI:N (--map: {})", default_map_re), default_re);
+    add_grid(app, "--im", region->im,
+             fmt::format("imaginary axis of the grid, LO:HI:N (--map: {})", default_map_im), default_im);
+    add_whole(app, "--steps", region->steps, "--map: steps of each point's run", 10, 1'000'000'000);
+    add_path(app, "-o,--output", region->output_path, "CSV path for --region or --map; - is stdout");
+    return study_runner(opt, [opt, region, &app](const RunBounds& bounds) {
+        const std::vector<std::string> given = given_in_order(app);
+        auto was_given = [&](std::string_view name) {
+            return std::find(given.begin(), given.end(), name) != given.end();
+        };
+        for (const char* flag : {"--re", "--im", "--steps"}) {
+            if (was_given(flag) && !region->method && !region->map) {
+                throw UsageError(fmt::format("{} requires --region or --map", flag));
+            }
+        }
+        if (region->method && region->map) {
+            throw UsageError("--region excludes --map; allowed: one of them");
+        }
+        if (region->map) {
+            check_points(region->re.size(), "--re", bounds);
+            check_points(region->im.size(), "--im", bounds);
+            if (!opt->scene.given().empty()) {
+                throw UsageError(fmt::format("--map: a map is of a method, not a scene; allowed: odesim "
+                                             "stability --map METHOD, or odesim stability {}",
+                                             scene_names("|")));
+            }
+            return run_map(*region);
+        }
         if (region->method) {
             check_points(region->re.size(), "--re", bounds);
             check_points(region->im.size(), "--im", bounds);

@@ -224,6 +224,15 @@ Check method_name(AnyMethod& into) {
         methods_allowed(method_names()), "one of: " + methods_allowed(method_names()));
 }
 
+Check optional_method_name(std::optional<AnyMethod>& into) {
+    return method_checked(
+        [&into](std::string_view text, std::string& file_problem) -> std::string {
+            into = find_method(text, file_problem);
+            return into ? "" : "is not a method";
+        },
+        methods_allowed(method_names()), "METHOD");
+}
+
 Check method_as_list(std::vector<AnyMethod>& into) {
     return method_checked(
         [&into](std::string_view text, std::string& file_problem) -> std::string {

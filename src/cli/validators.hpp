@@ -39,6 +39,9 @@ Check integer_at_least(long long min, long long max = std::numeric_limits<long l
 /// The name of a method of the registry, stored in `into`.
 Check method_name(AnyMethod& into);
 
+/// The name of a method of the registry (or a library tableau, or a tableau file), stored in `into`.
+Check optional_method_name(std::optional<AnyMethod>& into);
+
 /// The name of a method with a scalar stability function R(z) (not a partitioned one), stored in `into`.
 Check method_with_stability_function(std::optional<AnyMethod>& into);
 

@@ -33,7 +33,7 @@ case_bad_flag_no_value_before_flag() { expect_usage_error "--drag: no value" -- 
 case_bad_short_flag_no_value() { expect_usage_error "-o: no value" -- cannon --summary s.json -qo; }
 case_bad_extra_argument() { expect_usage_error "'extra': not an argument odesim cannon takes" "(see odesim cannon --help)" -- cannon extra "${OUTS[@]}"; }
 case_bad_argument_after_dashes() { expect_usage_error "'x': odesim spring takes no argument after --" -- spring "${OUTS[@]}" -- x; }
-case_bad_region_grid_without_region() { expect_usage_error "--re requires --region" "(see odesim stability --help)" -- stability --re -1:1:5 -o out.csv; }
+case_bad_region_grid_without_region() { expect_usage_error "--re requires --region or --map" "(see odesim stability --help)" -- stability --re -1:1:5 -o out.csv; }
 case_bad_hit_radius_without_target() { expect_usage_error "--hit-radius requires --target" "(see odesim cannon --help)" -- cannon --hit-radius 2 "${OUTS[@]}"; }
 case_bad_method_and_methods() { expect_usage_error "--methods excludes --method" -- sweep cannon --method rk4 --methods euler -o out.csv; }
 case_bad_method_list_for_method() { expect_usage_error "--method: 'rk4,euler' is a list (--methods takes a list)" -- order spring --method rk4,euler -o out.csv; }
