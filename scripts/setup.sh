@@ -10,10 +10,10 @@ odesim_build_coverage="$odesim_root/build-coverage"  # g++ --coverage, for gcovr
 # (GNU parallel), the CLI tests (python3, standard library only), scripts/build-times (GNU time), the
 # plots and the README's examples (gnuplot, without X), the man page (help2man) and what tests/install
 # uses to check the install and the Debian package (man-db's man -l; dpkg-dev's dpkg-shlibdeps, which cpack
-# runs for the package's Depends).
+# runs for the package's Depends), and the ssh server scripts/sweep's test runs its hosts through.
 odesim_packages=(g++ cmake make libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev
                  libbenchmark-dev libtomlplusplus-dev libmuparser-dev clang libclang-rt-dev parallel python3 time
-                 gnuplot-nox help2man man-db dpkg-dev)
+                 gnuplot-nox help2man man-db dpkg-dev openssh-server)
 
 odesim_install_missing() {
     local missing=()

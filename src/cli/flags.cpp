@@ -141,6 +141,14 @@ void add_jobs(CLI::App& app, std::int64_t& into) {
         ->default_str("all cores");
 }
 
+void add_chunk(CLI::App& app, std::array<std::int64_t, 2>& into) {
+    add_parsed(app, "--chunk",
+               "write only the K-th of N consecutive parts of the grid's rows, with the header (the N parts "
+               "concatenated, headers but the first dropped, are the whole sweep)",
+               chunk_of(into))
+        ->default_str("1/1");
+}
+
 std::vector<std::string> given_in_order(const CLI::App& app) {
     std::vector<std::string> names;
     for (const CLI::Option* opt : app.parse_order()) {

@@ -102,6 +102,9 @@ void add_values(CLI::App& app, std::string_view name, std::vector<double>& into,
 /// --jobs N, N in [1, 4096], into `into`; left as it is (the caller's "one per core") when not given.
 void add_jobs(CLI::App& app, std::int64_t& into);
 
+/// --chunk K/N (1 <= K <= N <= 10⁶), into `into` as {K, N}: the K-th of N consecutive parts of a grid's rows.
+void add_chunk(CLI::App& app, std::array<std::int64_t, 2>& into);
+
 /// The long names ("--drag") of the options given on `app`'s command line, in the order given.
 std::vector<std::string> given_in_order(const CLI::App& app);
 

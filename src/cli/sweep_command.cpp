@@ -10,6 +10,7 @@
 #include "io/output_file.hpp"
 
 #include <algorithm>
+#include <array>
 #include <optional>
 #include <thread>
 #include <utility>
@@ -53,7 +54,17 @@ public:
     Sweep(const SceneGrid<Flags>& grid, const StudyOptions& opt, const std::vector<double>& steps)
         : grid_(grid), opt_(opt), steps_(steps) {}
 
-    std::size_t rows() const { return grid_.points() * opt_.methods.size() * steps_.size(); }
+    /// Every row of the grid.
+    std::size_t grid_rows() const { return grid_.points() * opt_.methods.size() * steps_.size(); }
+
+    /// The rows this process writes: those of its chunk (--chunk K/N: rows [(K-1)·R/N, K·R/N) of the R
+    /// rows of the grid), or all.
+    void set_chunk(std::size_t k, std::size_t n) {
+        const std::size_t all = grid_rows();
+        begin_ = (k - 1) * all / n;
+        end_ = k * all / n;
+    }
+    std::size_t rows() const { return end_ - begin_; }
 
     /// Row r in grid order: the scene point varies slowest, then the method, then the step.
     GridPoint point(std::size_t r) const {
@@ -64,20 +75,23 @@ public:
 
     /// The CSV line of row r (with the header line first for row 0). `setup` caches the scene point's
     /// setup between the rows of one worker.
-    std::string line(std::size_t r, std::optional<std::pair<std::size_t, Setup>>& setup) const {
+    std::string line(std::size_t i, std::optional<std::pair<std::size_t, Setup>>& setup) const {
+        const std::size_t r = begin_ + i;
         const GridPoint p = point(r);
         if (!setup || setup->first != p.scene) {
             setup.emplace(p.scene, Setup(grid_.at(p.scene, Setup::flags())));
         }
         const Summary row = measure_row(setup->second, opt_.methods[p.method], steps_[p.step]);
         const std::string csv = to_csv(row);
-        return r == 0 ? csv : csv.substr(csv.find('\n') + 1);
+        return i == 0 ? csv : csv.substr(csv.find('\n') + 1); // the header with the first row written
     }
 
 private:
     const SceneGrid<Flags>& grid_;
     const StudyOptions& opt_;
     const std::vector<double>& steps_;
+    std::size_t begin_ = 0;
+    std::size_t end_ = grid_rows();
 
     /// Why a single run would refuse this step on this scene point (longer than the run, more steps than
     /// --max-steps), or "" when it would not.
@@ -138,17 +152,24 @@ struct SweepRows : Sweep<Setup> {
     using Cache = std::optional<std::pair<std::size_t, Setup>>;
 };
 
+/// The sweep's own flags, beside the study's.
+struct SweepFlags {
+    std::int64_t jobs = 0;                   ///< 0: one per core
+    std::array<std::int64_t, 2> chunk{1, 1}; ///< --chunk K/N
+};
+
 template <SceneSetup Setup>
-int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& opt, std::int64_t jobs,
+int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& opt, const SweepFlags& flags,
               const RunBounds& bounds) {
     const std::vector<double>& steps = opt.steps_or(seed_steps);
     for (std::size_t i : grid.order) {
         check_points(grid.values[i].size(), std::string(Setup::flags()[i].name).c_str(), bounds);
     }
-    const SweepRows<Setup> rows(grid, opt, steps);
+    SweepRows<Setup> rows(grid, opt, steps);
+    rows.set_chunk(static_cast<std::size_t>(flags.chunk[0]), static_cast<std::size_t>(flags.chunk[1]));
     OutputFile out(opt.output_path);
-    const std::size_t threads =
-        jobs > 0 ? static_cast<std::size_t>(jobs) : std::max(1U, std::thread::hardware_concurrency());
+    const std::size_t threads = flags.jobs > 0 ? static_cast<std::size_t>(flags.jobs)
+                                               : std::max(1U, std::thread::hardware_concurrency());
     write_in_order(rows, threads, out);
     out.commit();
     return exit_ok;
@@ -158,13 +179,16 @@ int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& 
 
 Runner setup_sweep(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
-    auto jobs = std::make_shared<std::int64_t>(0); // 0: one per core
+    auto flags = std::make_shared<SweepFlags>();
     add_study(app, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ",")), .grid = true},
-              [jobs](CLI::App& sub) { add_jobs(sub, *jobs); });
-    return study_runner(opt, [opt, jobs](const RunBounds& bounds) {
+              [flags](CLI::App& sub) {
+                  add_jobs(sub, flags->jobs);
+                  add_chunk(sub, flags->chunk);
+              });
+    return study_runner(opt, [opt, flags](const RunBounds& bounds) {
         if (const std::optional<int> code =
                 opt->scene.visit_grid([&]<SceneSetup Setup>(std::type_identity<Setup>, const auto& grid) {
-                    return run_sweep<Setup>(grid, *opt, *jobs, bounds);
+                    return run_sweep<Setup>(grid, *opt, *flags, bounds);
                 })) {
             return *code;
         }

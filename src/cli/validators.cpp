@@ -461,6 +461,24 @@ Check value_list(Interval allowed, std::vector<double>& into) {
         fmt::format("V|V,V,...|LO:HI:N[:log] ({})", describe(allowed)));
 }
 
+Check chunk_of(std::array<std::int64_t, 2>& into) {
+    return checked(
+        [&into](std::string_view text) -> std::string {
+            const std::vector<std::string_view> parts = split(text, '/');
+            if (parts.size() != 2) {
+                return "is not K/N";
+            }
+            const std::optional<long long> k = parse_whole(parts[0]);
+            const std::optional<long long> n = parse_whole(parts[1]);
+            if (!k || !n || *k < 1 || *n > 1'000'000 || *k > *n) {
+                return "is not K/N with 1 <= K <= N <= 1000000";
+            }
+            into = {*k, *n};
+            return {};
+        },
+        "K/N, whole numbers with 1 <= K <= N <= 1000000, e.g. 3/16", "K/N");
+}
+
 Check summary_path() {
     return checked(
         [](std::string_view text) -> std::string {

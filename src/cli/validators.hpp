@@ -75,6 +75,9 @@ Check linear_grid(std::vector<double>& into);
 /// stored in `into`, generated ones to 12 significant digits.
 Check value_list(Interval allowed, std::vector<double>& into);
 
+/// "K/N": whole numbers with 1 <= K <= N <= 10⁶, stored in `into` as {K, N}.
+Check chunk_of(std::array<std::int64_t, 2>& into);
+
 /// A path ending in .json or .csv.
 Check summary_path();
 

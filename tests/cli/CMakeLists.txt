@@ -67,8 +67,8 @@ foreach(cli_file IN LISTS cli_topic_files)
   endforeach()
 endforeach()
 
-# scripts/sweep end to end (GNU parallel): a spring grid against direct runs, --resume, refusals, divergence,
-# --sshlogin through a stand-in ssh. ODESIM keeps the script from building the project itself.
+# scripts/sweep end to end (GNU parallel): grids by chunk against the in-process sweep, --resume, refusals,
+# divergence, and --sshlogin through a real OpenSSH server on 127.0.0.1. ODESIM keeps the script from building.
 add_test(NAME cli.sweep_script
          COMMAND ${ODESIM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_script_test.sh
                  $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR}/scripts/sweep)

@@ -58,6 +58,31 @@ case_grid_jobs_same_bytes() {
     [[ $(wc -l <"$OUT/one.csv") -gt 800 ]] || fail "the grid is too small to mix the rows' order"
 }
 
+# --chunk K/N: the N parts, concatenated with the headers but the first dropped, are the whole sweep;
+# a part with no rows (more parts than rows) is empty.
+case_grid_chunks_concatenate_to_the_sweep() {
+    local args=(sweep cannon --drag 0,50 --elevation 20:70:3 --methods euler,rk4 --dt 0.01,0.05 --no-timing)
+    run_to all.csv "${args[@]}"
+    assert_rc 0
+    : >"$OUT/parts.csv"
+    local k
+    for k in 1 2 3 4 5; do
+        run_to part.csv "${args[@]}" --chunk "$k/5"
+        assert_rc 0
+        if [[ $k == 1 ]]; then cat "$OUT/part.csv" >>"$OUT/parts.csv"; else tail -n +2 "$OUT/part.csv" >>"$OUT/parts.csv"; fi
+    done
+    cmp -s "$OUT/all.csv" "$OUT/parts.csv" || fail "the five chunks differ from the whole sweep"
+    run sweep spring --method rk4 --dt 0.01 --chunk 1/3
+    assert_rc 0
+    assert_empty "$OUT/stdout"
+    run sweep spring --method rk4 --dt 0.01 --chunk 3/3
+    assert_rc 0
+    [[ $(wc -l <"$OUT/stdout") == 2 ]] || fail "the last of 3 chunks of 1 row is not the header and the row"
+}
+case_bad_grid_chunk() {
+    expect_usage_error --chunk "'4/3'" -- sweep spring --chunk 4/3 -o out.csv
+}
+
 # A step longer than a point's flight, or more steps than --max-steps: that row is refused, the grid runs on.
 case_grid_refused_rows_keep_their_place() {
     run sweep cannon --elevation 1,45 --method rk4 --dt 0.01,0.5 --no-timing
