@@ -74,5 +74,5 @@ add_test(NAME cli.sweep_script
                  $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR}/scripts/sweep)
 set_tests_properties(cli.sweep_script PROPERTIES
                      LABELS cli
-                     TIMEOUT 60
+                     TIMEOUT 120
                      ENVIRONMENT "ODESIM=$<TARGET_FILE:odesim>;${cli_sanitizer_env}")

@@ -377,6 +377,30 @@ def interrupted_run_keeps_old_output(odesim, run, name):
     check(open(os.path.join(run, "s.json")).read() == "{}\n", "s.json was changed")
 
 
+@cli_check
+def interrupted_sweep_leaves_no_file(odesim, run, name):
+    """A threaded sweep grid writing grid.csv, killed by SIG<name> mid-run: neither grid.csv nor its
+    temporary is left in the folder run."""
+    import os
+    import signal
+    import subprocess
+    import time
+    sig = getattr(signal, "SIG" + name)
+    # 10^6 flights: seconds of work on every core, so that it is interrupted mid-run.
+    p = subprocess.Popen([odesim, "sweep", "cannon", "--drag", "0:100:100", "--elevation", "1:89:100",
+                          "--powder", "1:4:100", "--method", "rk4", "--no-timing", "-o", "grid.csv"], cwd=run)
+    deadline = time.time() + 10
+    while not any(".tmp." in f for f in os.listdir(run)):
+        check(time.time() < deadline, "no temporary file appeared")
+        check(p.poll() is None, "the sweep ended before it could be interrupted")
+        time.sleep(0.01)
+    time.sleep(0.2)
+    p.send_signal(sig)
+    rc = p.wait(timeout=20)
+    check(rc == -sig, f"exit status {rc}, expected death by SIG{name}")
+    check(os.listdir(run) == [], f"left behind: {sorted(os.listdir(run))}")
+
+
 # ---------------------------------------------------------------------------------------------------------
 # Scenarios and config files (config_test.sh)
 

@@ -95,6 +95,14 @@ case_grid_refused_rows_keep_their_place() {
     py grid_refused_rows "$OUT/stdout" "--max-steps"
 }
 
+# SIGINT or SIGTERM while the threads run: no grid.csv, no temporary left.
+case_grid_interrupted_leaves_no_file() {
+    local sig
+    for sig in INT TERM; do
+        py interrupted_sweep_leaves_no_file "$ODESIM" "$RUN" "$sig"
+    done
+}
+
 # A value that is bad on its own, anywhere in a list or a range, is refused before any point runs.
 case_bad_grid_value_in_list() {
     expect_usage_error --drag "'-1'" "out of range" -- sweep cannon --drag 0,50,-1 -o out.csv
