@@ -51,12 +51,30 @@ public:
         std::array<double, max_stages * max_stages> ha{}; ///< h·a_ij, row-major
         std::array<double, max_stages> hb{};              ///< h·b_i
         ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
+            // The common stage counts with the count known to the compiler (its loops unrolled, the stages
+            // kept in registers); any other through the same code with the count read at run time.
+            switch (n) {
+            case 2:
+                return stages<2>(scene, s, 2);
+            case 3:
+                return stages<3>(scene, s, 3);
+            case 4:
+                return stages<4>(scene, s, 4);
+            case 7:
+                return stages<7>(scene, s, 7); // dopri5, butcher6
+            default:
+                return stages<max_stages>(scene, s, n);
+            }
+        }
+        /// The stages in turn, count of them (at most N).
+        template <int N>
+        ODESIM_PREPARED_STEP void stages(const S& scene, typename S::StateType& s, int count) const {
             constexpr int d = S::dim;
-            std::array<Vec<d>, max_stages> kx;
-            std::array<Vec<d>, max_stages> kv;
+            std::array<Vec<d>, N> kx;
+            std::array<Vec<d>, N> kv;
             Vec<d> dx = Vec<d>::Zero();
             Vec<d> dv = Vec<d>::Zero();
-            for (int i = 0; i < n; ++i) {
+            for (int i = 0; i < count; ++i) {
                 Vec<d> xi = s.x;
                 Vec<d> vi = s.v;
                 for (int j = 0; j < i; ++j) {
