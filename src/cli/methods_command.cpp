@@ -17,7 +17,7 @@
 namespace odesim::cli {
 namespace {
 
-/// The analysis columns of `odesim methods`, and the whole of a `--check` row after name and stages.
+/// The analysis columns of `odesim methods`.
 constexpr const char* analysis_header = "kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable";
 
 /// A stable interval's end, to 10 significant digits (the analysis finds it to 10⁻¹² relative); empty when
@@ -75,8 +75,12 @@ Runner setup_methods(CLI::App& app) {
                 }
                 const Tableau t = load_tableau(opt->check).tableau();
                 const TableauAnalysis a = analyse(t);
-                fmt::print("name,stages,order,{}\n{},{},{},{}\n", analysis_header, t.name, t.stages(),
-                           a.order, analysis_columns(a));
+                // name,stages,kind,order, then the analysis columns after kind
+                const std::string columns = analysis_columns(a);
+                fmt::print(
+                    "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable\n"
+                    "{},{},{},{},{}\n",
+                    t.name, t.stages(), to_string(a.kind), a.order, columns.substr(columns.find(',') + 1));
                 return int{exit_ok};
             }};
 }

@@ -136,7 +136,7 @@ def check_row(path, expected):
     """`odesim methods --check FILE` (path): its header, then exactly the row `expected`."""
     with open(path, newline="") as f:
         lines = f.read().split("\n")
-    check(lines[0] == "name,stages,order,kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable",
+    check(lines[0] == "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable",
           f"header {lines[0]!r}")
     check(lines[1:] == [expected, ""], f"rows {lines[1:]!r}, expected [{expected!r}]")
 

@@ -12,7 +12,7 @@ case_tableau_check_library_file() {
     run methods --check "$LIBRARY/gauss-legendre-6.toml"
     assert_rc 0
     assert_empty "$OUT/stderr"
-    py check_row "$OUT/stdout" "gauss-legendre-6,3,6,implicit,3,,,true,false"
+    py check_row "$OUT/stdout" "gauss-legendre-6,3,implicit,6,3,,,true,false"
     assert_run_dir_empty
 }
 
@@ -29,7 +29,7 @@ order = 2
 TOML
     run methods --check "$IN/mine.toml"
     assert_rc 0
-    py check_row "$OUT/stdout" "ralston,2,2,explicit,1,2,0,false,false"
+    py check_row "$OUT/stdout" "ralston,2,explicit,2,1,2,0,false,false"
 }
 
 # A declared order the conditions refute: both numbers, the file and the key.
