@@ -352,6 +352,22 @@ def closed_pipe_ends_quietly(odesim, mode):
     check(err == b"", f"stderr {err!r}")
 
 
+def _interrupt_once_writing(p, run, sig, name, settle_s):
+    """Sends sig to the process p once its temporary output file appears in run (and settle_s later);
+    checks that it dies by that signal."""
+    import os
+    import time
+    deadline = time.time() + 10
+    while not any(".tmp." in f for f in os.listdir(run)):
+        check(time.time() < deadline, "no temporary file appeared")
+        check(p.poll() is None, "the process ended before it could be interrupted")
+        time.sleep(0.01)
+    time.sleep(settle_s)
+    p.send_signal(sig)
+    rc = p.wait(timeout=20)
+    check(rc == -sig, f"exit status {rc}, expected death by SIG{name}")
+
+
 @cli_check
 def interrupted_run_keeps_old_output(odesim, run, name):
     """A run in the folder run, writing over out.csv and s.json, killed by SIG<name> mid-run."""
@@ -363,15 +379,7 @@ def interrupted_run_keeps_old_output(odesim, run, name):
     # About 10^8 steps: long enough to be interrupted mid-run.
     p = subprocess.Popen([odesim, "spring", "--dt", "1e-7", "--duration", "10", "--every", "1000", "-q",
                           "-o", "out.csv", "--summary", "s.json"], cwd=run)
-    deadline = time.time() + 10
-    while not any(".tmp." in f for f in os.listdir(run)):
-        check(time.time() < deadline, "no temporary file appeared")
-        check(p.poll() is None, "the run ended before it could be interrupted")
-        time.sleep(0.01)
-    time.sleep(0.05)
-    p.send_signal(sig)
-    rc = p.wait(timeout=20)
-    check(rc == -sig, f"exit status {rc}, expected death by SIG{name}")
+    _interrupt_once_writing(p, run, sig, name, settle_s=0.05)
     check(sorted(os.listdir(run)) == ["out.csv", "s.json"], f"left behind: {sorted(os.listdir(run))}")
     check(open(os.path.join(run, "out.csv")).read() == "old\n", "out.csv was changed")
     check(open(os.path.join(run, "s.json")).read() == "{}\n", "s.json was changed")
@@ -389,15 +397,7 @@ def interrupted_sweep_leaves_no_file(odesim, run, name):
     # 10^6 flights: seconds of work on every core, so that it is interrupted mid-run.
     p = subprocess.Popen([odesim, "sweep", "cannon", "--drag", "0:100:100", "--elevation", "1:89:100",
                           "--powder", "1:4:100", "--method", "rk4", "--no-timing", "-o", "grid.csv"], cwd=run)
-    deadline = time.time() + 10
-    while not any(".tmp." in f for f in os.listdir(run)):
-        check(time.time() < deadline, "no temporary file appeared")
-        check(p.poll() is None, "the sweep ended before it could be interrupted")
-        time.sleep(0.01)
-    time.sleep(0.2)
-    p.send_signal(sig)
-    rc = p.wait(timeout=20)
-    check(rc == -sig, f"exit status {rc}, expected death by SIG{name}")
+    _interrupt_once_writing(p, run, sig, name, settle_s=0.2)
     check(os.listdir(run) == [], f"left behind: {sorted(os.listdir(run))}")
 
 
