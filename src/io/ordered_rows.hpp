@@ -24,8 +24,8 @@ constexpr std::size_t block_rows = 64;
 /// a worker takes the next block of rows unless it is more than the window ahead of the block being
 /// written; the writer (the calling thread) writes each block as it is ready. `rows` gives rows() (how
 /// many), line(r, cache) (the text of row r, given a worker's own Rows::Cache, value-initialised) and must
-/// be safe to call from several threads at once. The first exception of a worker stops the others and is
-/// rethrown here, after every thread has ended.
+/// be safe to call from several threads at once. The first exception of a worker, or of out.write, stops
+/// the others and is rethrown here, after every thread has ended.
 template <class Rows, class Out>
 void write_in_order(const Rows& rows, std::size_t jobs, Out& out) {
     const std::size_t n = rows.rows();
@@ -86,7 +86,14 @@ void write_in_order(const Rows& rows, std::size_t jobs, Out& out) {
             written = b + 1;
         }
         block_written.notify_all();
-        out.write(text.data(), text.size());
+        try {
+            out.write(text.data(), text.size());
+        } catch (...) { // the writer's own failure (a full disk, say): the workers stop, then it is rethrown
+            std::lock_guard lock(mutex);
+            failure = std::current_exception();
+            stop = true;
+            break;
+        }
     }
     {
         std::lock_guard lock(mutex);

@@ -105,5 +105,25 @@ TEST(OrderedRows, AWorkersExceptionReachesTheCaller) {
     }
 }
 
+/// An output that fails on its third write, as a full disk would.
+struct FailingOut {
+    int writes = 0;
+    void write(const char*, std::size_t) {
+        if (++writes == 3) {
+            throw std::runtime_error("disk full");
+        }
+    }
+};
+
+TEST(OrderedRows, TheWritersExceptionStopsTheWorkersAndReachesTheCaller) {
+    for (const std::size_t jobs : {1U, 2U, 8U}) {
+        const NumberRows rows{100000};
+        FailingOut out;
+        EXPECT_THROW(write_in_order(rows, jobs, out), std::runtime_error) << jobs << " threads";
+        EXPECT_EQ(out.writes, 3);
+        EXPECT_LT(rows.calls.load(), std::size_t{100000}) << "the workers stop";
+    }
+}
+
 } // namespace
 } // namespace odesim::test
