@@ -38,6 +38,9 @@ constexpr const char* row_keys[] = {"scene",
                                     "final_error_m",
                                     "ns_per_step"};
 
+/// A grid's rows, at most: far beyond any run's patience, well within std::size_t's range.
+constexpr double max_grid_rows = 1e12;
+
 /// One grid point: a scene point, a method, a step.
 struct GridPoint {
     std::size_t scene;
@@ -73,8 +76,8 @@ public:
         return {r / (m * t), (r / t) % m, r % t};
     }
 
-    /// The CSV line of row r (with the header line first for row 0). `setup` caches the scene point's
-    /// setup between the rows of one worker.
+    /// The CSV line of the i-th row written (with the header line first for i = 0). `setup` caches the
+    /// scene point's setup between the rows of one worker.
     std::string line(std::size_t i, std::optional<std::pair<std::size_t, Setup>>& setup) const {
         const std::size_t r = begin_ + i;
         const GridPoint p = point(r);
@@ -162,8 +165,15 @@ template <SceneSetup Setup>
 int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& opt, const SweepFlags& flags,
               const RunBounds& bounds) {
     const std::vector<double>& steps = opt.steps_or(seed_steps);
+    double rows_in_grid = static_cast<double>(opt.methods.size() * steps.size()); // no overflow: a double
     for (std::size_t i : grid.order) {
         check_points(grid.values[i].size(), std::string(Setup::flags()[i].name).c_str(), bounds);
+        rows_in_grid *= static_cast<double>(grid.values[i].size());
+    }
+    if (rows_in_grid > max_grid_rows) {
+        throw UsageError(
+            fmt::format("sweep: the grid has {:.3g} rows; allowed: at most {:.0e} (fewer values)",
+                        rows_in_grid, max_grid_rows));
     }
     SweepRows<Setup> rows(grid, opt, steps);
     rows.set_chunk(static_cast<std::size_t>(flags.chunk[0]), static_cast<std::size_t>(flags.chunk[1]));

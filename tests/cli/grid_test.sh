@@ -116,6 +116,10 @@ case_bad_grid_range_log_from_zero() {
 case_bad_grid_value_twice() {
     expect_usage_error --k "twice" -- sweep spring --k 10,20,10 -o out.csv
 }
+case_bad_grid_too_many_rows() {
+    expect_usage_error "the grid has" "rows; allowed: at most 1e+12" -- sweep cannon --mass 1:2:2000 --powder 1:2:2000 \
+        --drag 0:1:2000 --elevation 1:80:2000 -o out.csv
+}
 case_bad_grid_jobs() {
     expect_usage_error --jobs "'0'" -- sweep spring --jobs 0 -o out.csv
 }
