@@ -188,6 +188,11 @@ Runner setup_stability(CLI::App& app) {
         if (region->map) {
             check_points(region->re.size(), "--re", bounds);
             check_points(region->im.size(), "--im", bounds);
+            if (region->steps > bounds.max_steps) {
+                throw UsageError(
+                    fmt::format("--steps: {} steps a point; allowed: at most {} in this bounded run",
+                                region->steps, bounds.max_steps));
+            }
             if (!opt->scene.given().empty()) {
                 throw UsageError(fmt::format("--map: a map is of a method, not a scene; allowed: odesim "
                                              "stability --map METHOD, or odesim stability {}",

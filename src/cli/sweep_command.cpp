@@ -175,6 +175,7 @@ int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& 
             fmt::format("sweep: the grid has {:.3g} rows; allowed: at most {:.0e} (fewer values)",
                         rows_in_grid, max_grid_rows));
     }
+    check_points(grid.points(), "sweep: the grid's scene points", bounds); // after: it cannot overflow now
     SweepRows<Setup> rows(grid, opt, steps);
     rows.set_chunk(static_cast<std::size_t>(flags.chunk[0]), static_cast<std::size_t>(flags.chunk[1]));
     OutputFile out(opt.output_path);
