@@ -40,7 +40,7 @@ target_include_directories(odesim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The sweep's thread pool (io/ordered_rows.hpp) under ThreadSanitizer: its test alone, built with clang's
 # -fsanitize=thread in the Release build (ThreadSanitizer cannot share a build with AddressSanitizer);
 # any data race it reports fails the test.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE AND NOT ODESIM_TSAN)
   add_executable(odesim_tsan_tests io/ordered_rows_test.cpp)
   target_include_directories(odesim_tsan_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(odesim_tsan_tests PRIVATE -fsanitize=thread -O1 -g)

@@ -102,4 +102,20 @@ case_stability_region() {
     py stability_region_rk4 "$OUT/stdout"
 }
 
+# stability --map: the header, one row per z (Im slowest), no theory for a partitioned method; Verlet is
+# bounded on the imaginary axis below 2 and not above it; RK4's rows carry |R(z)|.
+case_stability_map_verlet_and_rk4() {
+    run stability --map verlet --re -1:0:3 --im 0:3:4 --steps 200
+    assert_rc 0
+    check_table "$OUT/stdout" "method,re,im,bounded,growth_per_step,theory_abs_r" 12
+    py column_values "$OUT/stdout" im 0,0,0,1,1,1,2,2,2,3,3,3
+    py column_empty "$OUT/stdout" theory_abs_r
+    [[ $(awk -F, '$2 == 0 && ($3 == 1 || $3 == 3) { print $4 }' "$OUT/stdout" | paste -sd,) == "true,false" ]] ||
+        fail "verlet on the imaginary axis: bounded at Im z = 1, unbounded at 3"
+    run stability --map rk4 --re -3:0:4 --im 0:2:3 --steps 200
+    assert_rc 0
+    check_table "$OUT/stdout" "method,re,im,bounded,growth_per_step,theory_abs_r" 12
+    [[ $(awk -F, 'NR > 1 && $6 == "" { n++ } END { print n + 0 }' "$OUT/stdout") == 0 ]] || fail "rk4 rows without |R(z)|"
+}
+
 harness_main "$@"
