@@ -53,14 +53,20 @@ double characteristic_time_s(const Linearisation<D>& lin, double fallback_s) {
 /// Spectral radius of method M's step map on the scene's homogeneous linear part at step h:
 /// max |R(h·λ)| for Runge–Kutta methods; for the partitioned methods the radius of their amplification
 /// matrix on x'' = -ω²·x - γ·x' (both scenes are isotropic: Ax = -ω²·I, Av = -γ·I).
+/// max |R(h·λ)| over the eigenvalues λ, R(z) given by `stability`.
+template <class R>
+double max_abs_r(const std::vector<std::complex<double>>& lambdas, double h, const R& stability) {
+    double r = 0.0;
+    for (std::complex<double> l : lambdas) {
+        r = std::max(r, std::abs(stability(h * l)));
+    }
+    return r;
+}
+
 template <Method M, int D>
 double amplification_radius(const Linearisation<D>& lin, double h) {
     if constexpr (HasStabilityFunction<M>) {
-        double r = 0.0;
-        for (std::complex<double> l : eigenvalues(lin)) {
-            r = std::max(r, std::abs(M::stability(h * l)));
-        }
-        return r;
+        return max_abs_r(eigenvalues(lin), h, [](std::complex<double> z) { return M::stability(z); });
     } else {
         const double omega2 = -lin.dadx(0, 0);
         const double gamma = -lin.dadv(0, 0);
@@ -94,15 +100,7 @@ StabilityTheory theory_limit_of(const Linearisation<D>& lin, double tau_s, const
             }
         }
     }
-    return largest_stable_step(
-        [&](double h) {
-            double r = 0.0;
-            for (std::complex<double> l : lambdas) {
-                r = std::max(r, std::abs(stability(h * l)));
-            }
-            return r;
-        },
-        tau_s);
+    return largest_stable_step([&](double h) { return max_abs_r(lambdas, h, stability); }, tau_s);
 }
 
 /// theory_limit_of with the method's own R(z); a partitioned method's from its amplification matrix.

@@ -119,12 +119,8 @@ StepStability step_stability(const Setup& setup, const AnyMethod& method, double
     return std::visit(
         [&]<class M>(const M& m) {
             if constexpr (std::is_same_v<M, TableauRk>) {
-                double r = 0.0;
-                for (const std::complex<double> l : eigenvalues(lin)) {
-                    r = std::max(r, std::abs(m.stability(dt_s * l)));
-                }
-                return StepStability{
-                    r, theory_limit_of(lin, tau, [&](std::complex<double> z) { return m.stability(z); })};
+                const auto r = [&](std::complex<double> z) { return m.stability(z); };
+                return StepStability{max_abs_r(eigenvalues(lin), dt_s, r), theory_limit_of(lin, tau, r)};
             } else {
                 return StepStability{amplification_radius<M>(lin, dt_s), theory_limit<M>(lin, tau)};
             }

@@ -105,6 +105,31 @@ std::string grid_problem(std::string_view text, long long max_n, Grid* grid = nu
 constexpr long long max_dt_range = 10000;
 constexpr long long max_linear_grid = 2000;
 
+/// Whether v lies in the interval.
+bool inside(const Interval& allowed, double v) {
+    return (!allowed.lo || (allowed.lo_open ? v > *allowed.lo : v >= *allowed.lo)) &&
+           (!allowed.hi || (allowed.hi_open ? v < *allowed.hi : v <= *allowed.hi));
+}
+
+/// The N values of a grid LO:HI:N, the ends as given and the others to 12 significant digits: evenly
+/// spaced (a value that is 0 but for round-off is 0), or log-spaced, LO·(HI/LO)^(i/(N-1)).
+std::vector<double> grid_values(const Grid& g, bool log) {
+    std::vector<double> values;
+    for (long long i = 0; i < g.n; ++i) {
+        if (i == 0 || i == g.n - 1) {
+            values.push_back(i == 0 ? g.lo : g.hi);
+        } else if (log) {
+            const double f = static_cast<double>(i) / static_cast<double>(g.n - 1);
+            values.push_back(to_12_digits(g.lo * std::pow(g.hi / g.lo, f)));
+        } else {
+            const double v = g.lo + (g.hi - g.lo) * static_cast<double>(i) / static_cast<double>(g.n - 1);
+            const bool zero = std::abs(v) < 1e-12 * std::max(std::abs(g.lo), std::abs(g.hi));
+            values.push_back(zero ? 0.0 : to_12_digits(v));
+        }
+    }
+    return values;
+}
+
 } // namespace
 
 std::string describe(const Interval& allowed) {
@@ -142,9 +167,7 @@ Check number_in(Interval allowed) {
             if (!v) {
                 return "is not a finite number";
             }
-            const bool inside = (!allowed.lo || (allowed.lo_open ? *v > *allowed.lo : *v >= *allowed.lo)) &&
-                                (!allowed.hi || (allowed.hi_open ? *v < *allowed.hi : *v <= *allowed.hi));
-            return inside ? "" : "is out of range";
+            return inside(allowed, *v) ? "" : "is out of range";
         },
         describe(allowed), describe(allowed));
 }
@@ -350,14 +373,7 @@ Check dt_range(std::vector<double>& into) {
             if (g.hi > max_step_s) {
                 return fmt::format("needs HI <= {} s", max_step_s);
             }
-            into.clear();
-            for (long long i = 0; i < g.n; ++i) {
-                // dt_i = LO·(HI/LO)^(i/(N-1)), ends exact
-                const double f = static_cast<double>(i) / static_cast<double>(g.n - 1);
-                into.push_back(i == 0         ? g.lo
-                               : i == g.n - 1 ? g.hi
-                                              : to_12_digits(g.lo * std::pow(g.hi / g.lo, f)));
-            }
+            into = grid_values(g, true);
             return {};
         },
         fmt::format("LO:HI:N, N in [2, {}] steps log-spaced from LO to HI, 0 < LO < HI <= {} s, e.g. "
@@ -372,13 +388,7 @@ std::string linear_grid_problem(std::string_view text, std::vector<double>& into
     Grid g;
     std::string problem = grid_problem(text, max_linear_grid, &g);
     if (problem.empty()) {
-        into.clear();
-        for (long long i = 0; i < g.n; ++i) {
-            const double v = g.lo + (g.hi - g.lo) * static_cast<double>(i) / static_cast<double>(g.n - 1);
-            // A value that is 0 but for round-off is 0.
-            const bool zero = std::abs(v) < 1e-12 * std::max(std::abs(g.lo), std::abs(g.hi));
-            into.push_back(i == 0 ? g.lo : i == g.n - 1 ? g.hi : zero ? 0.0 : to_12_digits(v));
-        }
+        into = grid_values(g, false);
     }
     return problem;
 }
@@ -398,11 +408,6 @@ std::vector<double> linear_grid_values(std::string_view text) {
 }
 
 namespace {
-bool inside(const Interval& allowed, double v) {
-    return (!allowed.lo || (allowed.lo_open ? v > *allowed.lo : v >= *allowed.lo)) &&
-           (!allowed.hi || (allowed.hi_open ? v < *allowed.hi : v <= *allowed.hi));
-}
-
 /// Problem of a sweep flag's text (a value, a list, LO:HI:N or LO:HI:N:log); without one, its values are
 /// stored in `into`.
 std::string value_list_problem(std::string_view text, const Interval& allowed, std::vector<double>& into) {
@@ -425,12 +430,7 @@ std::string value_list_problem(std::string_view text, const Interval& allowed, s
         if (!inside(allowed, g.lo) || !inside(allowed, g.hi)) {
             return fmt::format("reaches beyond {}", describe(allowed));
         }
-        for (long long i = 0; i < g.n; ++i) {
-            const double f = static_cast<double>(i) / static_cast<double>(g.n - 1);
-            const double v = log ? g.lo * std::pow(g.hi / g.lo, f) : g.lo + (g.hi - g.lo) * f;
-            const bool zero = std::abs(v) < 1e-12 * std::max(std::abs(g.lo), std::abs(g.hi));
-            values.push_back(i == 0 ? g.lo : i == g.n - 1 ? g.hi : zero ? 0.0 : to_12_digits(v));
-        }
+        values = grid_values(g, log);
     } else {
         for (std::string_view item : split(text, ',')) {
             const std::optional<double> v = parse_finite(item);
