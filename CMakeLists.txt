@@ -64,6 +64,7 @@ target_compile_options(odesim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 add_library(odesim_core STATIC
   src/scenes/cannon.cpp
   src/scenes/spring.cpp
+  src/core/linear_algebra.cpp
   src/analysis/convergence.cpp
   src/analysis/stability.cpp
   src/analysis/tableau.cpp

@@ -1,8 +1,9 @@
 // A Runge–Kutta method as its Butcher tableau: s stages, A (s × s), b and c (s each).
 #pragma once
 
+#include "core/linear_algebra.hpp"
+
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include <complex>
 
@@ -82,12 +83,11 @@ inline TableauKind kind(const Tableau& t) {
 inline std::optional<std::complex<double>> stability_function(const Tableau& t, std::complex<double> z) {
     const int s = t.stages();
     const Eigen::MatrixXcd m = Eigen::MatrixXcd::Identity(s, s) - z * t.a.cast<std::complex<double>>();
-    const Eigen::FullPivLU<Eigen::MatrixXcd> lu(m);
-    if (!lu.isInvertible()) {
+    const std::optional<Eigen::VectorXcd> x = solve_if_invertible(m, Eigen::VectorXcd::Ones(s));
+    if (!x) {
         return std::nullopt;
     }
-    const Eigen::VectorXcd x = lu.solve(Eigen::VectorXcd::Ones(s));
-    return 1.0 + z * t.b.cast<std::complex<double>>().dot(x);
+    return 1.0 + z * t.b.cast<std::complex<double>>().dot(*x);
 }
 
 } // namespace odesim

@@ -1,10 +1,10 @@
 // Implicit (backward) Euler: first order, A-stable (L-stable); one evaluation and one solve per step.
 #pragma once
 
+#include "core/linear_algebra.hpp"
 #include "core/method.hpp"
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 namespace odesim {
 
@@ -41,8 +41,7 @@ struct BackwardEuler {
     static Prepared<S> prepare(const S& scene, double h) {
         constexpr int d = S::dim;
         const Linearisation<d> lin = scene.linearisation();
-        return {
-            h, Eigen::PartialPivLU<Mat<d>>(Mat<d>::Identity() - h * lin.dadv - (h * h) * lin.dadx).inverse()};
+        return {h, lu_inverse<d>(Mat<d>::Identity() - h * lin.dadv - (h * h) * lin.dadx)};
     }
 
     /// One step, with the matrix factored for it.

@@ -4,11 +4,11 @@
 #pragma once
 
 #include "core/integrate.hpp"
+#include "core/linear_algebra.hpp"
 #include "core/method.hpp"
 #include "core/tableau.hpp"
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include <array>
 #include <complex>
@@ -187,7 +187,7 @@ private:
             }
             ones.block(p * n, 0, n, n).setIdentity();
         }
-        const Eigen::MatrixXd w = Eigen::PartialPivLU<Eigen::MatrixXd>(m).solve(ones);
+        const Eigen::MatrixXd w = lu_solve(m, ones);
         Eigen::Matrix<double, n, n> g = Eigen::Matrix<double, n, n>::Zero();
         for (int p = 0; p < s; ++p) {
             g += (h * t.b(p)) * w.block(p * n, 0, n, n);

@@ -1,10 +1,10 @@
 // Implicit trapezoidal rule (Crank–Nicolson): second order, A-stable; two evaluations and one solve per step.
 #pragma once
 
+#include "core/linear_algebra.hpp"
 #include "core/method.hpp"
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 namespace odesim {
 
@@ -47,9 +47,7 @@ struct Trapezoid {
     static Prepared<S> prepare(const S& scene, double h) {
         constexpr int d = S::dim;
         const Linearisation<d> lin = scene.linearisation();
-        return {h, Eigen::PartialPivLU<Mat<d>>(Mat<d>::Identity() - (0.5 * h) * lin.dadv -
-                                               (0.25 * h * h) * lin.dadx)
-                       .inverse()};
+        return {h, lu_inverse<d>(Mat<d>::Identity() - (0.5 * h) * lin.dadv - (0.25 * h * h) * lin.dadx)};
     }
 
     /// One step, with the matrix factored for it.

@@ -1,10 +1,10 @@
 // Velocity Verlet: second order, time-reversible and symplectic without drag; two evaluations per step.
 #pragma once
 
+#include "core/linear_algebra.hpp"
 #include "core/method.hpp"
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 namespace odesim {
 
@@ -53,8 +53,7 @@ struct Verlet {
     template <AffineScene S>
     static Prepared<S> prepare(const S& scene, double h) {
         constexpr int d = S::dim;
-        return {h, Eigen::PartialPivLU<Mat<d>>(Mat<d>::Identity() - (0.5 * h) * scene.linearisation().dadv)
-                       .inverse()};
+        return {h, lu_inverse<d>(Mat<d>::Identity() - (0.5 * h) * scene.linearisation().dadv)};
     }
 
     /// One step, with the matrix factored for it.
