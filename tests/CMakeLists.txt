@@ -67,10 +67,11 @@ if(ODESIM_SANITIZE)
     math(EXPR shard_number "${shard} + 1")
     add_test(NAME unit.shard_${shard_number}_of_2 COMMAND odesim_tests)
     set_tests_properties(unit.shard_${shard_number}_of_2 PROPERTIES
-                         ENVIRONMENT "GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=${shard}" TIMEOUT 600)
+                         ENVIRONMENT "GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=${shard}" TIMEOUT 600
+                         LABELS unit)
   endforeach()
 else()
-  gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endif()
 # Sanitized, the CLI and README tests (tests/cli, tests/readme) check what AddressSanitizer and
 # UndefinedBehaviorSanitizer report, but not leaks: LeakSanitizer's check at exit costs about 30 ms a process

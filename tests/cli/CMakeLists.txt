@@ -58,10 +58,17 @@ foreach(cli_file IN LISTS cli_topic_files)
       message(FATAL_ERROR "tests/cli: case '${cli_case}' of ${cli_file} is defined in another file too")
     endif()
     list(APPEND cli_all_cases ${cli_case})
+    # The cases that run the thread pool (io/ordered_rows.hpp: sweep grids, stability maps) are labelled
+    # threads too: the sanitized pass runs them and no other CLI case (scripts/test), scripts/tsan runs them.
+    if(cli_case MATCHES "^(grid_|bad_grid_|stability_map)")
+      set(cli_labels "cli;threads")
+    else()
+      set(cli_labels cli)
+    endif()
     add_test(NAME cli.${cli_case}
              COMMAND ${ODESIM_BASH} ${cli_driver} $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR}/scenarios ${cli_case})
     set_tests_properties(cli.${cli_case} PROPERTIES
-                         LABELS cli
+                         LABELS "${cli_labels}"
                          TIMEOUT ${cli_timeout_s}
                          ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION};ODESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};${cli_sanitizer_env}")
   endforeach()
