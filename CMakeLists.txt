@@ -21,12 +21,16 @@ if(ODESIM_FUZZ)
 endif()
 if(ODESIM_SANITIZE)
   # Any report is fatal: a test that triggers one fails.
-  # Three of UndefinedBehaviorSanitizer's checks are off: with them, clang 14 stops inlining Eigen's
-  # expression templates (every `a + h * b` on a 3-vector becomes a dozen calls) and the studies run
-  # 5 to 8 times slower. object-size is subsumed by AddressSanitizer, which checks every access against
-  # the real bounds of the heap, stack or global object; a null dereference still stops the test, as
-  # AddressSanitizer's SEGV report; alignment is the one check lost (src/ casts no pointers).
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize=object-size,alignment,null
+  # Four of UndefinedBehaviorSanitizer's checks are off. With object-size, alignment and null, clang 14
+  # stops inlining Eigen's expression templates (every `a + h * b` on a 3-vector becomes a dozen calls)
+  # and the studies run 5 to 8 times slower; pointer-overflow checks every pointer addition (each Eigen
+  # coefficient accessed) and was a quarter of this build's compile time (cannon_setup.cpp 12.0 s with
+  # it, 9.2 s without; AddressSanitizer alone 8.6 s). object-size is subsumed by AddressSanitizer, which
+  # checks every access against the real bounds of the heap, stack or global object; a null dereference
+  # still stops the test, as AddressSanitizer's SEGV report; an overflowed pointer that is dereferenced
+  # is out of bounds, which AddressSanitizer reports too. Lost: misaligned access (src/ casts no
+  # pointers) and a pointer that overflows without being dereferenced.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=object-size,alignment,null,pointer-overflow
                       -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
   # Eigen's own assertions (index and size checks) are off, as in Release: AddressSanitizer checks the
