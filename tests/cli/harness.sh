@@ -19,7 +19,7 @@ export LC_ALL=C
 # program started costs about 5 ms here, and this runs for each of some 430 cases in each test pass.)
 CLI_TEST_DIR=${BASH_SOURCE[0]%/*}
 [[ "$CLI_TEST_DIR" != "${BASH_SOURCE[0]}" ]] || CLI_TEST_DIR=.
-CLI_TEST_DIR=$(cd "$CLI_TEST_DIR" && pwd) || exit 1
+[[ "$CLI_TEST_DIR" == /* ]] || CLI_TEST_DIR=$PWD/$CLI_TEST_DIR # absolute: the cases change directory
 CHECKS_PY=$CLI_TEST_DIR/checks.py
 
 LAST_CMD=""
@@ -50,10 +50,13 @@ run() {
     cd "$TMP" || fail "cannot enter $TMP"
 }
 
-# slurp FILE: the whole of FILE (up to a NUL byte) in SLURPED.
+# slurp FILE: the whole of FILE (up to a NUL byte) in SLURPED; SLURPED_NUL is 1 when FILE has a NUL byte
+# (read stops there with success; it fails only at the end of the file).
 slurp() {
     SLURPED=""
-    IFS= read -r -d '' SLURPED <"$1"
+    SLURPED_NUL=0
+    IFS= read -r -d '' SLURPED <"$1" && SLURPED_NUL=1
+    return 0
 }
 
 # run_to NAME ARGS...: like run, then keep stdout as $OUT/NAME.
@@ -105,7 +108,7 @@ assert_one_line() {
     newlines=${SLURPED//[!$'\n']/}
     [[ ${#newlines} -eq 1 ]] || fail "$what: ${#newlines} lines"
     [[ "${SLURPED%$'\n'}" != *[[:cntrl:]]* ]] || fail "$what: control characters in it"
-    [[ $(wc -c <"$1") -eq ${#SLURPED} ]] || fail "$what: NUL bytes in it"
+    [[ $SLURPED_NUL == 0 ]] || fail "$what: NUL bytes in it"
 }
 
 # expect_error CODE NEEDLE... -- ARGS...: the run exits CODE, writes nothing on stdout, exactly one
