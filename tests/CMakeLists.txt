@@ -73,11 +73,12 @@ if(ODESIM_SANITIZE)
 else()
   gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endif()
-# Sanitized, the CLI and README tests (tests/cli, tests/readme) check what AddressSanitizer and
+# Sanitized, the CLI cases and the README's examples (tests/cli, tests/readme) check what AddressSanitizer and
 # UndefinedBehaviorSanitizer report, but not leaks: LeakSanitizer's check at exit costs about 30 ms a process
-# here, and these tests start about a thousand. Leaks stay checked where the same code runs: the behaviour
-# corpus (every subcommand, scene and method, the refusals), the fuzzer's replay of its seeds and the unit
-# tests, all with LeakSanitizer on.
+# here, and all the CLI cases (ctest -L cli) start about a thousand. Leaks stay checked where the same code
+# runs: the behaviour corpus (every subcommand, scene and method, the refusals), the fuzzer's replay of its
+# seeds and the unit tests, all with LeakSanitizer on. (scripts/test's sanitized pass runs only the CLI
+# cases labelled threads.)
 if(ODESIM_SANITIZE)
   set(cli_sanitizer_env "LSAN_OPTIONS=detect_leaks=0")
 else()
