@@ -48,6 +48,21 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND NOT ODESIM_SANITIZE AND NOT ODESIM
   target_link_libraries(odesim_tsan_tests PRIVATE odesim_warnings GTest::gtest_main)
   add_test(NAME tsan.ordered_rows COMMAND odesim_tsan_tests)
   set_tests_properties(tsan.ordered_rows PROPERTIES LABELS tsan ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1")
+  # odesim_tsan: odesim with the files that run on the pool's threads outside the integration itself
+  # compiled with -fsanitize=thread — the pool (io/ordered_rows.hpp), the sweep's rows and the measured
+  # map's (their grids, refusals, summaries and scene columns) — and the rest of odesim_core linked
+  # uninstrumented from this build. ThreadSanitizer sees every thread, lock and allocation (through its
+  # interceptors) and every access those files make; not the accesses inside each point's integration
+  # (the setups' run loops, on objects of the point's own). tests/cli runs the threaded CLI cases against
+  # it (tsan.<case>, label tsan_grid) and scripts/tsan runs them; scripts/tsan --whole instruments all of
+  # odesim instead, in a build of its own.
+  add_executable(odesim_tsan ${PROJECT_SOURCE_DIR}/src/main.cpp ${PROJECT_SOURCE_DIR}/src/cli/sweep_command.cpp
+                 ${PROJECT_SOURCE_DIR}/src/cli/stability_command.cpp ${PROJECT_SOURCE_DIR}/src/cli/scene_setup.cpp
+                 ${PROJECT_SOURCE_DIR}/src/io/summary.cpp)
+  target_compile_options(odesim_tsan PRIVATE -fsanitize=thread -gline-tables-only)
+  target_link_options(odesim_tsan PRIVATE -fsanitize=thread)
+  target_link_libraries(odesim_tsan PRIVATE odesim_core odesim_warnings)
+  target_precompile_headers(odesim_tsan PRIVATE ${ODESIM_HEAVY_HEADERS})
 endif()
 target_compile_definitions(odesim_tests PRIVATE ODESIM_TABLEAU_LIBRARY="${PROJECT_SOURCE_DIR}/src/methods/tableaus"
                            ODESIM_TEST_TABLEAUS="${CMAKE_CURRENT_SOURCE_DIR}/methods/tableaus")

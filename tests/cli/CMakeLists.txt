@@ -71,6 +71,16 @@ foreach(cli_file IN LISTS cli_topic_files)
                          LABELS "${cli_labels}"
                          TIMEOUT ${cli_timeout_s}
                          ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION};ODESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};${cli_sanitizer_env}")
+    # The threaded cases again, against odesim_tsan (tests/CMakeLists.txt): any race ThreadSanitizer
+    # reports ends the run with exit code 66, and fails the case.
+    if(cli_labels MATCHES "threads" AND TARGET odesim_tsan)
+      add_test(NAME tsan.${cli_case}
+               COMMAND ${ODESIM_BASH} ${cli_driver} $<TARGET_FILE:odesim_tsan> ${PROJECT_SOURCE_DIR}/scenarios ${cli_case})
+      set_tests_properties(tsan.${cli_case} PROPERTIES
+                           LABELS tsan_grid
+                           TIMEOUT ${cli_timeout_s}
+                           ENVIRONMENT "PYTHON=${cli_python};TSAN_OPTIONS=halt_on_error=1:exitcode=66")
+    endif()
   endforeach()
 endforeach()
 
