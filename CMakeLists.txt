@@ -69,6 +69,8 @@ add_library(odesim_core STATIC
   src/scenes/cannon.cpp
   src/scenes/spring.cpp
   src/core/linear_algebra.cpp
+  src/core/tableau.cpp
+  src/methods/registry.cpp
   src/analysis/convergence.cpp
   src/analysis/stability.cpp
   src/analysis/tableau.cpp
@@ -127,11 +129,17 @@ std::span<const LibraryTableau> tableau_library() {
 } // namespace odesim
 " @ONLY)
 target_sources(odesim_core PRIVATE ${CMAKE_BINARY_DIR}/generated/tableau_library.cpp)
-# Headers nearly every translation unit parses (fmt, Eigen, the standard library's), parsed once into a
-# precompiled header. Not CLI11: its header defines objects that every includer must compile, so a
-# translation unit that does not declare flags must not include it.
+# Headers nearly every translation unit parses, parsed once into a precompiled header: fmt, Eigen, the
+# standard library's, and the project's headers that most files include (the registry with every method,
+# the tableau and the loop; the scenes; the summary), whose Eigen types and standard templates are then
+# instantiated once rather than in each includer (about 10 % of a clean build's compiler time: the README's
+# section for contributors). The price: a change to one of those headers rebuilds every file of the target
+# (about half included them before). Not CLI11: its header defines objects that every includer must
+# compile, so a translation unit that does not declare flags must not include it.
 set(ODESIM_HEAVY_HEADERS <fmt/format.h> <Eigen/Core> <Eigen/LU> <functional> <optional> <string>
-                         <variant> <vector>)
+                         <variant> <vector> ${PROJECT_SOURCE_DIR}/src/methods/registry.hpp
+                         ${PROJECT_SOURCE_DIR}/src/scenes/cannon.hpp ${PROJECT_SOURCE_DIR}/src/scenes/spring.hpp
+                         ${PROJECT_SOURCE_DIR}/src/io/summary.hpp)
 target_precompile_headers(odesim_core PRIVATE ${ODESIM_HEAVY_HEADERS})
 # CLI11 2.1 is header-only and has no precompiled mode: every translation unit that calls it compiles the
 # inline functions it calls. Its three includers are compiled as one (the others one by one).

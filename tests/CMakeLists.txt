@@ -22,6 +22,7 @@ add_executable(odesim_tests
   core/ground_impact_test.cpp
   core/integrate_test.cpp
   core/step_times_test.cpp
+  core/tableau_test.cpp
   io/ordered_rows_test.cpp
   io/output_file_test.cpp
   io/progress_test.cpp
@@ -30,6 +31,7 @@ add_executable(odesim_tests
   io/tableau_file_test.cpp
   methods/convergence_test.cpp
   methods/prepared_test.cpp
+  methods/registry_test.cpp
   methods/stability_test.cpp
   methods/tableau_rk_test.cpp
   scenes/cannon_test.cpp

@@ -1,8 +1,6 @@
 // A Runge–Kutta method as its Butcher tableau: s stages, A (s × s), b and c (s each).
 #pragma once
 
-#include "core/linear_algebra.hpp"
-
 #include <Eigen/Core>
 
 #include <complex>
@@ -28,30 +26,8 @@ struct Tableau {
 
 /// A tableau from its rows (c the row sums of a, as in a file without c): how the built-in Runge–Kutta
 /// methods declare theirs.
-inline Tableau make_tableau(std::string_view name, std::string_view summary,
-                            std::initializer_list<std::initializer_list<double>> a,
-                            std::initializer_list<double> b) {
-    Tableau t;
-    t.name = name;
-    t.summary = summary;
-    const auto s = static_cast<Eigen::Index>(b.size());
-    t.a = Eigen::MatrixXd::Zero(s, s);
-    t.b = Eigen::VectorXd(s);
-    Eigen::Index i = 0;
-    for (const auto& row : a) {
-        Eigen::Index j = 0;
-        for (const double x : row) {
-            t.a(i, j++) = x;
-        }
-        ++i;
-    }
-    i = 0;
-    for (const double x : b) {
-        t.b(i++) = x;
-    }
-    t.c = t.a.rowwise().sum();
-    return t;
-}
+Tableau make_tableau(std::string_view name, std::string_view summary,
+                     std::initializer_list<std::initializer_list<double>> a, std::initializer_list<double> b);
 
 /// How the stages depend on each other: each on the earlier ones only (A strictly lower triangular),
 /// on itself too (lower triangular), or on any (the rest).
@@ -63,31 +39,9 @@ constexpr const char* to_string(TableauKind k) {
                                                    : "implicit";
 }
 
-inline TableauKind kind(const Tableau& t) {
-    bool strictly_lower = true;
-    bool lower = true;
-    for (int i = 0; i < t.stages(); ++i) {
-        for (int j = i; j < t.stages(); ++j) {
-            if (t.a(i, j) != 0.0) {
-                strictly_lower = false;
-                lower = lower && j == i;
-            }
-        }
-    }
-    return strictly_lower ? TableauKind::explicit_
-           : lower        ? TableauKind::diagonally_implicit
-                          : TableauKind::implicit;
-}
+TableauKind kind(const Tableau& t);
 
 /// R(z) = 1 + z·bᵀ(I − zA)⁻¹·1, the step's factor on y' = λy at z = hλ; nothing at a pole.
-inline std::optional<std::complex<double>> stability_function(const Tableau& t, std::complex<double> z) {
-    const int s = t.stages();
-    const Eigen::MatrixXcd m = Eigen::MatrixXcd::Identity(s, s) - z * t.a.cast<std::complex<double>>();
-    const std::optional<Eigen::VectorXcd> x = solve_if_invertible(m, Eigen::VectorXcd::Ones(s));
-    if (!x) {
-        return std::nullopt;
-    }
-    return 1.0 + z * t.b.cast<std::complex<double>>().dot(*x);
-}
+std::optional<std::complex<double>> stability_function(const Tableau& t, std::complex<double> z);
 
 } // namespace odesim

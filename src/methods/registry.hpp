@@ -64,12 +64,7 @@ inline constexpr auto method_infos = detail::method_infos(static_cast<BuiltinMet
 
 /// What is known of a method chosen at run time (a tableau method's strings are its own: valid while it
 /// lives).
-inline MethodInfo info(const AnyMethod& m) {
-    if (const auto* t = std::get_if<TableauRk>(&m)) {
-        return {t->name(), t->summary(), t->order(), t->stages(), t->implicit(), false, true};
-    }
-    return method_infos[m.index()];
-}
+MethodInfo info(const AnyMethod& m);
 
 /// The time loop of whichever method `m` holds.
 template <Scene S, class Event, class Observer>
@@ -87,22 +82,10 @@ Outcome integrate(const AnyMethod& m, const S& scene, double dt_s, const Horizon
 }
 
 /// The method of that name, or nothing.
-inline std::optional<AnyMethod> method_by_name(std::string_view name) {
-    return [&]<std::size_t... I>(std::index_sequence<I...>) {
-        std::optional<AnyMethod> found;
-        ((method_infos[I].name == name ? (void)found.emplace(std::in_place_index<I>) : (void)0), ...);
-        return found;
-    }
-    (std::make_index_sequence<std::variant_size_v<BuiltinMethod>>{});
-}
+std::optional<AnyMethod> method_by_name(std::string_view name);
 
 /// Every built-in method, in registry order.
-inline std::vector<AnyMethod> all_methods() {
-    return [&]<std::size_t... I>(std::index_sequence<I...>) {
-        return std::vector<AnyMethod>{AnyMethod(std::in_place_index<I>)...};
-    }
-    (std::make_index_sequence<std::variant_size_v<BuiltinMethod>>{});
-}
+std::vector<AnyMethod> all_methods();
 
 /// "euler, symplectic-euler, ..." for error messages and --help: every method, or those `keep` keeps.
 template <class Keep = bool (*)(const MethodInfo&)>

@@ -1,5 +1,5 @@
 // The analysis of a Butcher tableau against what is known of classic methods: their order, stage order,
-// R(z), A- and L-stability and the stable intervals on the axes.
+// A- and L-stability and the stable intervals on the axes (R(z) itself: tests/core/tableau_test.cpp).
 #include "analysis/tableau.hpp"
 
 #include <gtest/gtest.h>
@@ -71,27 +71,6 @@ TEST(TableauOrder, StageOrder) {
     EXPECT_EQ(stage_order(gauss6), 3);
     EXPECT_EQ(stage_order(radau3), 2);
     EXPECT_EQ(stage_order(backward_euler), 1);
-}
-
-TEST(TableauKind, FromTheShapeOfA) {
-    EXPECT_EQ(kind(rk4), TableauKind::explicit_);
-    EXPECT_EQ(kind(trapezoid), TableauKind::diagonally_implicit);
-    EXPECT_EQ(kind(backward_euler), TableauKind::diagonally_implicit);
-    EXPECT_EQ(kind(gauss4), TableauKind::implicit);
-}
-
-TEST(TableauStabilityFunction, EqualsTheKnownFunctions) {
-    for (std::complex<double> z : {std::complex<double>(-1.3, 0.4), std::complex<double>(0.2, -2.0),
-                                   std::complex<double>(-2.5, 0.0)}) {
-        const std::complex<double> taylor4 = 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0;
-        EXPECT_LT(std::abs(*stability_function(rk4, z) - taylor4), 1e-14);
-        EXPECT_LT(std::abs(*stability_function(rk38, z) - taylor4), 1e-14);
-        EXPECT_LT(std::abs(*stability_function(backward_euler, z) - 1.0 / (1.0 - z)), 1e-14);
-        EXPECT_LT(std::abs(*stability_function(trapezoid, z) - (1.0 + z / 2.0) / (1.0 - z / 2.0)), 1e-14);
-        const std::complex<double> pade22 = (1.0 + z / 2.0 + z * z / 12.0) / (1.0 - z / 2.0 + z * z / 12.0);
-        EXPECT_LT(std::abs(*stability_function(gauss4, z) - pade22), 1e-13);
-    }
-    EXPECT_FALSE(stability_function(backward_euler, 1.0).has_value()); // its pole
 }
 
 TEST(TableauStability, KnownLimitsAndStability) {

@@ -25,8 +25,8 @@ add_custom_command(OUTPUT ${odeint_gxx}
           ${PROJECT_SOURCE_DIR}/src/core/state.hpp
   COMMAND_EXPAND_LISTS
   COMMENT "Building the g++ references, odeint_gxx")
-add_custom_target(odeint_gxx ALL DEPENDS ${odeint_gxx})
-add_dependencies(odesim_bench odeint_gxx)
+add_custom_target(odeint_gxx_build ALL DEPENDS ${odeint_gxx})
+add_dependencies(odesim_bench odeint_gxx_build)
 target_compile_definitions(odesim_bench PRIVATE ODEINT_GXX_EXECUTABLE="${odeint_gxx}")
 # The hand-written program a trajectory run is measured against (a whole process each).
 add_executable(csv_hand csv_hand.cpp)

@@ -1,0 +1,30 @@
+// The registry's functions that are not templates, compiled once rather than in every translation unit
+// that includes the registry.
+#include "methods/registry.hpp"
+
+namespace odesim {
+
+MethodInfo info(const AnyMethod& m) {
+    if (const auto* t = std::get_if<TableauRk>(&m)) {
+        return {t->name(), t->summary(), t->order(), t->stages(), t->implicit(), false, true};
+    }
+    return method_infos[m.index()];
+}
+
+std::optional<AnyMethod> method_by_name(std::string_view name) {
+    return [&]<std::size_t... I>(std::index_sequence<I...>) {
+        std::optional<AnyMethod> found;
+        ((method_infos[I].name == name ? (void)found.emplace(std::in_place_index<I>) : (void)0), ...);
+        return found;
+    }
+    (std::make_index_sequence<std::variant_size_v<BuiltinMethod>>{});
+}
+
+std::vector<AnyMethod> all_methods() {
+    return [&]<std::size_t... I>(std::index_sequence<I...>) {
+        return std::vector<AnyMethod>{AnyMethod(std::in_place_index<I>)...};
+    }
+    (std::make_index_sequence<std::variant_size_v<BuiltinMethod>>{});
+}
+
+} // namespace odesim
