@@ -21,8 +21,11 @@ public:
 
     void operator()(std::int64_t n, double t_s, const St& s) {
         exact_ = scene_.exact(t_s);
-        error_m_ = (s.x - exact_.x).norm();
-        const double exact_norm = exact_.x.norm();
+        // Both norms' square roots in one instruction (each is correctly rounded either way).
+        const Eigen::Array2d norms =
+            Eigen::Array2d((s.x - exact_.x).squaredNorm(), exact_.x.squaredNorm()).sqrt();
+        error_m_ = norms[0];
+        const double exact_norm = norms[1];
         max_exact_norm_m_ = std::max(max_exact_norm_m_, exact_norm);
         max_x_m_ = n == 0 ? s.x : max_x_m_.cwiseMax(s.x);
         if constexpr (requires { scene_.energy_j(s); }) {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
@@ -105,7 +106,14 @@ private:
         buffer_.resize(size + max_row_chars);
         char* p = buffer_.data() + size;
         for (std::size_t k = 0; k < count; ++k) {
-            p = fmt::format_to(p, FMT_COMPILE("{}"), values[k]);
+            // +0.0 is "0", as fmt writes it, but without fmt: a shot at azimuth 0 has z and vz zero at
+            // every row, and fmt takes 12 ns for a zero (a third of a 17-digit value's time). -0.0 goes
+            // through fmt ("-0").
+            if (std::bit_cast<std::uint64_t>(values[k]) == 0) {
+                *p++ = '0';
+            } else {
+                p = fmt::format_to(p, FMT_COMPILE("{}"), values[k]);
+            }
             *p++ = k + 1 < count ? ',' : '\n';
         }
         buffer_.resize(static_cast<std::size_t>(p - buffer_.data()));

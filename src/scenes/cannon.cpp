@@ -49,7 +49,7 @@ Cannon::Cannon(const CannonParams& p)
 
 Cannon::StateType Cannon::exact(double t_s) const {
     const double u = drag_rate_ * t_s;
-    const double e = std::exp(-u);
+    const double e = u == 0.0 ? 1.0 : std::exp(-u); // exp(0) = 1 exactly: a drag-free flight skips the call
     const double p1 = detail::phi1(u);
     const double p2 = detail::phi2(u);
     StateType s;

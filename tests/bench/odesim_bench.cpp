@@ -578,6 +578,8 @@ std::optional<std::vector<double>> median_wall_s(const std::vector<std::string>&
 /// measurement and its timing, on stderr, as a user runs it), the same with -q (no summary: the same job
 /// as the hand-written program), and csv_hand (RK4, the seven values of each row by fmt into a 64 KiB
 /// buffer, fwrite): whole processes, run in turn, the median wall time of 7 runs each. Target: at most 1.0.
+/// The same pair again at azimuth 30°: at azimuth 0, z and vz are zero at every row, which odesim's
+/// writer writes without fmt (csv_hand formats them); at 30° no column is zero.
 void print_csv_job(std::ostream& out) {
     constexpr double job_dt_s = 1e-6;
     constexpr int runs = 7;
@@ -589,13 +591,20 @@ void print_csv_job(std::ostream& out) {
         integrate<Rk4>(setup.scene, job_dt_s, setup.horizon(cli::RunOptions{}.max_steps), setup.event(), last)
             .steps +
         1;
-    const Cannon::StateType s0 = setup.scene.initial_state();
+    constexpr double oblique_azimuth_deg = 30.0;
+    cli::CannonSetup::Flags oblique_flags = flags;
+    oblique_flags.azimuth_deg = oblique_azimuth_deg;
+    const cli::CannonSetup oblique(oblique_flags);
     const std::string ours =
         fmt::format("'{}' cannon --drag 0 --dt {} -o /dev/null", ODESIM_EXECUTABLE, job_dt_s);
-    const std::vector<std::string> commands{ours + " 2>/dev/null", ours + " -q",
-                                            fmt::format("'{}' {} {} {} {} {} /dev/null >/dev/null",
-                                                        CSV_HAND_EXECUTABLE, s0.v(0), s0.v(1), s0.v(2),
-                                                        flags.gravity_mps2, job_dt_s)};
+    auto hand = [&](const cli::CannonSetup& shot) {
+        const Cannon::StateType s0 = shot.scene.initial_state();
+        return fmt::format("'{}' {} {} {} {} {} /dev/null >/dev/null", CSV_HAND_EXECUTABLE, s0.v(0), s0.v(1),
+                           s0.v(2), flags.gravity_mps2, job_dt_s);
+    };
+    const std::vector<std::string> commands{ours + " 2>/dev/null", ours + " -q", hand(setup),
+                                            fmt::format("{} --azimuth {} -q", ours, oblique_azimuth_deg),
+                                            hand(oblique)};
     const std::optional<std::vector<double>> s = median_wall_s(commands, runs);
     out << fmt::format(
         "\nA trajectory run against a hand-written program doing the same job ({} rows, -o /dev/null, run in "
@@ -606,16 +615,19 @@ void print_csv_job(std::ostream& out) {
         return;
     }
     const double hand_s = (*s)[2];
-    auto line = [&](std::string_view what, double seconds) {
-        const double ratio = seconds / hand_s;
+    auto line = [&](std::string_view what, double seconds, double reference_s) {
+        const double ratio = seconds / reference_s;
         out << fmt::format("{:<52} {:.3f} s  {:5.1f} ns per row  ratio {:.3f}, target <= 1.00: {}\n", what,
                            seconds, seconds * 1e9 / static_cast<double>(rows), ratio,
                            ratio <= 1.0 ? "met" : fmt::format("missed by {:.1f} %", (ratio - 1.0) * 100.0));
     };
-    line("odesim cannon --drag 0 --dt 1e-6 -o /dev/null", (*s)[0]);
-    line("the same with -q (no summary: csv_hand's job)", (*s)[1]);
+    line("odesim cannon --drag 0 --dt 1e-6 -o /dev/null", (*s)[0], hand_s);
+    line("the same with -q (no summary: csv_hand's job)", (*s)[1], hand_s);
     out << fmt::format("{:<52} {:.3f} s  {:5.1f} ns per row\n", "csv_hand", hand_s,
                        hand_s * 1e9 / static_cast<double>(rows));
+    line("-q at --azimuth 30 (no zero column), against csv_hand", (*s)[3], (*s)[4]);
+    out << fmt::format("{:<52} {:.3f} s  {:5.1f} ns per row\n", "csv_hand at azimuth 30", (*s)[4],
+                       (*s)[4] * 1e9 / static_cast<double>(rows));
 }
 
 } // namespace

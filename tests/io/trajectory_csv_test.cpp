@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -79,11 +80,12 @@ TEST_F(TrajectoryCsvTest, KeepsEveryNthRowAndTheLastOne) {
     EXPECT_EQ(lines().size(), 1u + 3u);
 }
 
-// The longest shortest-round-trip forms there are (24 characters), in every column, over enough rows to
-// cross several 64 KiB flushes: every value reads back exactly and is fmt's own "{}" text.
+// The longest shortest-round-trip forms there are (24 characters), and both zeros (+0.0 is written
+// without fmt, -0.0 by it), in every column, over enough rows to cross several 64 KiB flushes: every value
+// reads back exactly and is fmt's own "{}" text.
 TEST_F(TrajectoryCsvTest, LongestValuesRoundTripAcrossFlushes) {
     for (double value : {-2.2250738585072014e-308, -1.7976931348623157e308, 4.9406564584124654e-324,
-                         -0.1234567890123456, 0.0}) {
+                         -0.1234567890123456, 0.0, -0.0}) {
         const std::int64_t last = 20'000; // about 3.5 MB with the longest values
         write(last, 1, value, nullptr);
         const std::vector<std::string> rows = lines();
@@ -93,6 +95,7 @@ TEST_F(TrajectoryCsvTest, LongestValuesRoundTripAcrossFlushes) {
             ASSERT_EQ(rows[i], fmt::format("{},{}", static_cast<double>(i - 1), cells)) << "row " << i;
         }
         EXPECT_EQ(std::strtod(cells.c_str(), nullptr), value);
+        EXPECT_EQ(std::signbit(std::strtod(cells.c_str(), nullptr)), std::signbit(value));
     }
 }
 
