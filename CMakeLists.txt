@@ -146,6 +146,11 @@ target_precompile_headers(odesim_core PRIVATE ${ODESIM_HEAVY_HEADERS})
 set_target_properties(odesim_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(src/cli/app.cpp src/cli/flags.cpp src/cli/config_file.cpp src/cli/words.cpp
                             TARGET_DIRECTORY odesim_core PROPERTIES UNITY_GROUP cli11)
+# That unit, the largest, does without the precompiled header, so that it compiles while the header does
+# (everything else waits for the header): 3 s more of its own CPU, 2 s less of the build's wall time (two
+# clean builds each way, interleaved).
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_core.dir/Unity/unity_cli11_cxx.cxx
+                            TARGET_DIRECTORY odesim_core PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 fmt::fmt Boost::headers
                       PRIVATE muparser::muparser tomlplusplus::tomlplusplus odesim_warnings)
 

@@ -74,6 +74,9 @@ target_precompile_headers(odesim_tests PRIVATE ${ODESIM_HEAVY_HEADERS} <gtest/gt
 set_target_properties(odesim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(cli/flags_test.cpp cli/scene_flags_test.cpp cli/study_test.cpp cli/words_test.cpp
                             PROPERTIES UNITY_GROUP cli11)
+# Without the precompiled header, as src/'s CLI11 unit: it compiles while the header does.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_tests.dir/Unity/unity_cli11_cxx.cxx
+                            PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 if(ODESIM_SANITIZE)
   # Sanitized, a process costs about 100 ms to start and end (the runtime's set-up, the leak check): one
   # CTest test per case spent 24 s of the pass's CPU where the whole binary runs in 4 s. So the cases run
