@@ -58,14 +58,14 @@ TEST(RunBounds, CapTheStepsOfAStudy) {
 }
 
 /// What a command line did: its exit code, stdout and stderr.
-struct Outcome {
+struct CommandResult {
     int code;
     std::string out;
     std::string err;
-    bool operator==(const Outcome&) const = default;
+    bool operator==(const CommandResult&) const = default;
 };
 
-Outcome outcome(const std::vector<std::string>& args, Declare declare) {
+CommandResult outcome(const std::vector<std::string>& args, Declare declare) {
     testing::internal::CaptureStdout();
     testing::internal::CaptureStderr();
     const int code = run(args, {}, declare);
@@ -128,8 +128,8 @@ TEST(Declare, OnlyTheNamedSubcommandsFlagsAnswerAsAllDo) {
         for (const std::string& a : args) {
             shown += " " + a;
         }
-        const Outcome all = outcome(args, Declare::all);
-        const Outcome named = outcome(args, Declare::named);
+        const CommandResult all = outcome(args, Declare::all);
+        const CommandResult named = outcome(args, Declare::named);
         EXPECT_EQ(named, all) << "odesim" << shown << "\n  named: exit " << named.code << "\n"
                               << named.out << named.err << "\n  all: exit " << all.code << "\n"
                               << all.out << all.err;
