@@ -142,13 +142,14 @@ set(ODESIM_HEAVY_HEADERS <fmt/format.h> <Eigen/Core> <Eigen/LU> <functional> <op
                          ${PROJECT_SOURCE_DIR}/src/io/summary.hpp)
 target_precompile_headers(odesim_core PRIVATE ${ODESIM_HEAVY_HEADERS})
 # CLI11 2.1 is header-only and has no precompiled mode: every translation unit that calls it compiles the
-# inline functions it calls. Its three includers are compiled as one (the others one by one).
+# inline functions it calls. Its four includers are compiled as one (the others one by one).
 set_target_properties(odesim_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(src/cli/app.cpp src/cli/flags.cpp src/cli/config_file.cpp src/cli/words.cpp
                             TARGET_DIRECTORY odesim_core PROPERTIES UNITY_GROUP cli11)
 # That unit, the largest, does without the precompiled header, so that it compiles while the header does
 # (everything else waits for the header): 3 s more of its own CPU, 2 s less of the build's wall time (two
-# clean builds each way, interleaved).
+# clean builds each way, interleaved). The path is the name CMake gives the group's unit; were it to
+# change, the unit would simply use the header again.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_core.dir/Unity/unity_cli11_cxx.cxx
                             TARGET_DIRECTORY odesim_core PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 fmt::fmt Boost::headers
