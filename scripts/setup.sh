@@ -42,7 +42,7 @@ odesim_configure_and_build() {
     local werror=${ODESIM_WERROR:-OFF}
     local configured="$cxx -DODESIM_WERROR=$werror $*"
     if [ ! -f "$dir/CMakeCache.txt" ] || [ "$(cat "$dir/odesim-configured" 2>/dev/null)" != "$configured" ]; then
-        cmake --fresh -S "$odesim_root" -B "$dir" -DCMAKE_CXX_COMPILER="$cxx" -DODESIM_WERROR="$werror" "$@" >&2
+        cmake --fresh -S "$odesim_root" -B "$dir" -DCMAKE_CXX_COMPILER="$cxx" -DODESIM_WERROR="$werror" "$@" >&2 || return
         echo "$configured" >"$dir/odesim-configured"
     fi
     local targets=() t

@@ -87,5 +87,7 @@ template Measured measure(const CannonSetup&, const AnyMethod&, double, std::int
 template StabilityLimits stability_limits(const CannonSetup&, const AnyMethod&, double,
                                           const StabilityCriterion&);
 template StepStability step_stability(const CannonSetup&, const AnyMethod&, double);
+template Outcome timed_loop(const CannonSetup&, const AnyMethod&, double, const Horizon&,
+                            FinalState<Cannon::StateType>&);
 
 } // namespace odesim::cli

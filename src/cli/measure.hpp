@@ -5,6 +5,7 @@
 
 #include "analysis/comparison.hpp"
 #include "core/integrate.hpp"
+#include "core/observers.hpp"
 #include "io/progress.hpp"
 #include "io/summary.hpp"
 #include "io/trajectory_csv.hpp"
@@ -55,5 +56,12 @@ template <class Setup>
 Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
                  Comparison<typename Setup::SceneType>& comparison,
                  RunOutput<typename Setup::SceneType>& output, double timing_s);
+
+/// The loop a run's ns_per_step times: `method` on the setup's scene at dt_s over `horizon`, with the scene's
+/// event, keeping only the final state (in `last`). Compiled once per scene, beside measure(), which times
+/// it; the benchmark (tests/bench) times this same machine code rather than a copy compiled elsewhere.
+template <class Setup>
+Outcome timed_loop(const Setup& setup, const AnyMethod& method, double dt_s, const Horizon& horizon,
+                   FinalState<typename Setup::SceneType::StateType>& last);
 
 } // namespace odesim::cli

@@ -50,6 +50,12 @@ inline Horizon timing_horizon(Horizon horizon, std::int64_t steps, double dt_s) 
 }
 
 template <class Setup>
+Outcome timed_loop(const Setup& setup, const AnyMethod& method, double dt_s, const Horizon& horizon,
+                   FinalState<typename Setup::SceneType::StateType>& last) {
+    return integrate(method, setup.scene, dt_s, horizon, setup.event(), last);
+}
+
+template <class Setup>
 Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
                  Comparison<typename Setup::SceneType>& comparison,
                  RunOutput<typename Setup::SceneType>& output, double timing_s) {
@@ -65,8 +71,7 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
         ns_per_step = median_ns_per_step(
             [&] {
                 FinalState<typename S::StateType> last;
-                const std::int64_t steps =
-                    integrate(method, setup.scene, dt_s, timed, setup.event(), last).steps;
+                const std::int64_t steps = timed_loop(setup, method, dt_s, timed, last).steps;
                 timing_sink = last.state.x(0);
                 return steps;
             },

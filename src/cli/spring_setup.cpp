@@ -53,5 +53,7 @@ template Measured measure(const SpringSetup&, const AnyMethod&, double, std::int
 template StabilityLimits stability_limits(const SpringSetup&, const AnyMethod&, double,
                                           const StabilityCriterion&);
 template StepStability step_stability(const SpringSetup&, const AnyMethod&, double);
+template Outcome timed_loop(const SpringSetup&, const AnyMethod&, double, const Horizon&,
+                            FinalState<Spring::StateType>&);
 
 } // namespace odesim::cli

@@ -7,6 +7,7 @@
 
 #include "analysis/comparison.hpp"
 #include "cli/cannon_setup.hpp"
+#include "cli/measure.hpp"
 #include "cli/run_options.hpp"
 #include "cli/spring_setup.hpp"
 #include "core/integrate.hpp"
@@ -157,11 +158,12 @@ void bm_loop(benchmark::State& state, const Setup& setup, const Run& run) {
     set_step_counters(state, out.steps, static_cast<double>(out.rhs_evals) / static_cast<double>(out.steps));
 }
 
-/// bm_loop of integrate<M>.
-template <Method M, class Setup>
-void bm_cli_loop(benchmark::State& state, const Setup& setup) {
+/// bm_loop of the CLI's own timed loop (cli::timed_loop, compiled in the scene's setup file): the machine
+/// code whose ns_per_step a run's summary reports, not a copy of the loop compiled in this file.
+template <class Setup>
+void bm_cli_loop(benchmark::State& state, const Setup& setup, const AnyMethod& method) {
     bm_loop(state, setup, [&](const Horizon& horizon, auto& last) {
-        return integrate<M>(setup.scene, dt_s, horizon, setup.event(), last);
+        return cli::timed_loop(setup, method, dt_s, horizon, last);
     });
 }
 
@@ -398,7 +400,7 @@ void add(const std::string& name, F&& run) {
 template <Method M, class Setup>
 void register_cli_loop(const Setup& setup) {
     const std::string name = fmt::format("cli/{}/{}", Setup::name, M::name);
-    add(name, [&setup](benchmark::State& state) { bm_cli_loop<M>(state, setup); });
+    add(name, [&setup](benchmark::State& state) { bm_cli_loop(state, setup, AnyMethod{M{}}); });
 }
 
 template <class Setup, std::size_t... I>
@@ -434,10 +436,8 @@ void register_benchmarks(const Fixture& f) {
     });
     // RK4 given by its tableau, as `--method FILE.toml` runs it.
     add("cli/cannon/tableau-rk4", [&f](benchmark::State& state) {
-        static const TableauRk tableau_rk4(Rk4::tableau(), Rk4::order);
-        bm_loop(state, f.cannon, [&](const Horizon& horizon, auto& last) {
-            return integrate(tableau_rk4, f.cannon.scene, dt_s, horizon, f.cannon.event(), last);
-        });
+        static const AnyMethod tableau_rk4{TableauRk(Rk4::tableau(), Rk4::order)};
+        bm_cli_loop(state, f.cannon, tableau_rk4);
     });
     register_all_methods(f.spring, methods);
     add("csv/cannon/trajectory_csv", [&f](benchmark::State& state) { bm_trajectory_csv(state, f); });
