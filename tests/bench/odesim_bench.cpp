@@ -275,16 +275,22 @@ struct GxxFigure {
     Array6 y;
 };
 
-/// Runs odeint_gxx (the references compiled by g++) on the fixture's cannon, as many steps as our flight;
-/// nothing, saying why, if it fails.
-std::vector<GxxFigure> run_odeint_gxx(const Fixture& f) {
+/// The command line of odeint_gxx for the fixture's cannon and flight.
+std::string odeint_gxx_command(const Fixture& f) {
     const Array6 y0 = initial_array(f.cannon.scene);
     std::string command =
         fmt::format("'{}' {} {}", ODEINT_GXX_EXECUTABLE, f.system.drag_rate_per_s, f.system.gravity_mps2);
     for (double c : y0) {
         command += fmt::format(" {}", c);
     }
-    command += fmt::format(" {} {}", dt_s, f.flight_steps);
+    return command + fmt::format(" {} {}", dt_s, f.flight_steps);
+}
+
+/// Runs odeint_gxx (the references compiled by g++) on the fixture's cannon, as many steps as our flight,
+/// for the same-work check (the figures of the ratio table come from add_gxx_reference's benchmarks);
+/// nothing, saying why, if it fails.
+std::vector<GxxFigure> run_odeint_gxx(const Fixture& f) {
+    const std::string command = odeint_gxx_command(f);
     std::vector<GxxFigure> figures;
     FILE* pipe = ::popen(command.c_str(), "r");
     if (pipe == nullptr) {
@@ -397,6 +403,36 @@ void add(const std::string& name, F&& run) {
     benchmark::RegisterBenchmark(name.c_str(), std::forward<F>(run))->UseRealTime();
 }
 
+/// A reference compiled by g++, as a benchmark of this run: each iteration runs odeint_gxx for `runs` flights
+/// of DRIVER alone and takes the time it measured itself (manual time: the process's start is not timed),
+/// so that its repetitions are interleaved with ours and the machine's drift falls on both sides alike.
+void add_gxx_reference(const Fixture& f, const std::string& name, const std::string& driver) {
+    constexpr int runs = 4;
+    const std::string command = fmt::format("{} {} {}", odeint_gxx_command(f), driver, runs);
+    const std::int64_t steps = f.flight_steps;
+    benchmark::RegisterBenchmark(name.c_str(),
+                                 [command, steps](benchmark::State& state) {
+                                     for (auto _ : state) {
+                                         FILE* pipe = ::popen(command.c_str(), "r");
+                                         double total_ns = 0.0;
+                                         double sink = 0.0;
+                                         const bool read = pipe != nullptr &&
+                                                           std::fscanf(pipe, "%lf %lf", &total_ns, &sink) == 2;
+                                         if (pipe == nullptr || ::pclose(pipe) != 0 || !read) {
+                                             state.SkipWithError("odeint_gxx failed");
+                                             return;
+                                         }
+                                         state.SetIterationTime(total_ns * 1e-9);
+                                     }
+                                     const auto n = static_cast<double>(steps * runs);
+                                     state.counters[units_counter] = n;
+                                     state.counters["time_per_step"] = benchmark::Counter(
+                                         n, benchmark::Counter::kIsIterationInvariantRate |
+                                                benchmark::Counter::kInvert);
+                                 })
+        ->UseManualTime();
+}
+
 template <Method M, class Setup>
 void register_cli_loop(const Setup& setup) {
     const std::string name = fmt::format("cli/{}/{}", Setup::name, M::name);
@@ -439,6 +475,11 @@ void register_benchmarks(const Fixture& f) {
         static const AnyMethod tableau_rk4{TableauRk(Rk4::tableau(), Rk4::order)};
         bm_cli_loop(state, f.cannon, tableau_rk4);
     });
+    for (const std::string driver : {"runge_kutta4/integrate_n_steps", "runge_kutta4/do_step",
+                                     "runge_kutta4_classic/do_step", "euler/integrate_n_steps", "euler/do_step"}) {
+        add_gxx_reference(f, "odeint-g++/cannon/" + driver, driver);
+    }
+    add_gxx_reference(f, "hand-g++/cannon/rk4", "hand_rk4");
     register_all_methods(f.spring, methods);
     add("csv/cannon/trajectory_csv", [&f](benchmark::State& state) { bm_trajectory_csv(state, f); });
     add("csv/cannon/bare_fmt", [&f](benchmark::State& state) { bm_bare_fmt(state, f); });
@@ -636,6 +677,20 @@ void print_csv_job(std::ostream& out) {
 
 int main(int argc, char** argv) {
     using namespace odesim::bench;
+    // Nine repetitions of 0.1 s each, in random order across all the benchmarks (Google Benchmark's random
+    // interleaving), each figure the median of its nine: a ratio's two sides are measured in the same spells
+    // of the machine, not one in a fast half-second and the other in a slow one. Flags given override these.
+    std::vector<char*> args{argv[0]};
+    std::string defaults[] = {"--benchmark_enable_random_interleaving=true", "--benchmark_repetitions=9",
+                              "--benchmark_min_time=0.1", "--benchmark_display_aggregates_only=true"};
+    for (std::string& d : defaults) {
+        args.push_back(d.data());
+    }
+    args.insert(args.end(), argv + 1, argv + argc);
+    int args_count = static_cast<int>(args.size());
+    args.push_back(nullptr);
+    argv = args.data();
+    argc = args_count;
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
         return 2;
@@ -651,13 +706,6 @@ int main(int argc, char** argv) {
     bool agree = true;
     if (reporter.ran()) {
         std::ostream& out = reporter.table_stream();
-        out << "\nThe references built by g++ (odeint_gxx, median of its runs):\n";
-        for (const GxxFigure& g : gxx) {
-            const std::string name =
-                g.name == "hand_rk4" ? std::string("hand-g++/cannon/rk4") : "odeint-g++/cannon/" + g.name;
-            reporter.add_figure(name, g.ns_per_step);
-            out << fmt::format("{:<50} {:>8.2f} ns per step\n", name, g.ns_per_step);
-        }
         reporter.print_table(out, ratios);
         print_cost_model(out, reporter);
         agree = print_cli_agreement(out, reporter);
