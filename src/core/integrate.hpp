@@ -95,12 +95,19 @@ template <Scene S, class MakeStepper, class Event, class Observer>
                                          double dt_s, const Horizon& horizon, const Event& event,
                                          Observer& observer) {
     using St = typename S::StateType;
+    // The state and the one before it are never passed by reference to anything that is not inlined:
+    // whatever the loop hands on (the observer, the event's location) gets a copy, `shown`. So neither
+    // has its address taken, and the compiler keeps both in registers from step to step instead of in
+    // memory, stored and reloaded around every out-of-line call. The step count, the divergence limit and
+    // the steppers are locals for the same reason.
     St s = scene.initial_state();
-    observer(std::int64_t{0}, 0.0, s);
+    St shown = s;
+    observer(std::int64_t{0}, 0.0, shown);
     Outcome out;
 
     const StepPlan plan = plan_steps(horizon, dt_s);
     const bool closed = std::isfinite(horizon.t_end_s);
+    const double limit = horizon.divergence_limit;
     const std::int64_t total = plan.full_steps + (plan.last_step_s > 0.0 ? 1 : 0);
     // Prepared once: a stepper for the full steps, and one for the shortened last step.
     const auto full = make_stepper(dt_s);
@@ -114,27 +121,33 @@ template <Scene S, class MakeStepper, class Event, class Observer>
     };
     bool ended = false; // by divergence or the event
     double t_event = 0.0;
+    std::int64_t steps = 0;
     for (std::int64_t n = 0; n < total; ++n) {
         const bool shortened = n == plan.full_steps;
         const St before = s;
         (shortened ? last : full).step(scene, s);
-        ++out.steps;
-        if (!is_bounded(s, horizon.divergence_limit)) [[unlikely]] {
+        ++steps;
+        if (!is_bounded(s, limit)) [[unlikely]] {
             out.status = Status::diverged;
             s = before;
             ended = true;
             break;
         }
         if (event.crossed(before, s)) [[unlikely]] {
-            s = event.locate(scene, before, s, times(n), shortened ? plan.last_step_s : dt_s, t_event);
+            const St start = before;
+            shown = s;
+            s = event.locate(scene, start, shown, times(n), shortened ? plan.last_step_s : dt_s, t_event);
             out.rhs_evals += Event::evaluations;
             out.status = Status::landed;
             ended = true;
-            observer(out.steps, t_event, s);
+            shown = s;
+            observer(steps, t_event, shown);
             break;
         }
-        observer(out.steps, end_of_step(n), s);
+        shown = s;
+        observer(steps, end_of_step(n), shown);
     }
+    out.steps = steps;
     // The time of the last state (the event's, or the end of the last step taken) and of the last state
     // the observer saw (for a diverged run, the one before).
     out.t_end_s = out.status == Status::landed ? t_event : out.steps > 0 ? end_of_step(out.steps - 1) : 0.0;
@@ -147,7 +160,8 @@ template <Scene S, class MakeStepper, class Event, class Observer>
     }
     const std::int64_t n_observed =
         out.status == Status::diverged && !out.out_of_steps ? out.steps - 1 : out.steps;
-    observer.finish(n_observed, t_observed, s);
+    shown = s;
+    observer.finish(n_observed, t_observed, shown);
     return out;
 }
 
