@@ -98,8 +98,8 @@ template <Scene S, class MakeStepper, class Event, class Observer>
     // The state and the one before it are never passed by reference to anything that is not inlined:
     // whatever the loop hands on (the observer, the event's location) gets a copy, `shown`. So neither
     // has its address taken, and the compiler keeps both in registers from step to step instead of in
-    // memory, stored and reloaded around every out-of-line call. The step count, the divergence limit and
-    // the steppers are locals for the same reason.
+    // memory, stored and reloaded around every out-of-line call. The step count and the divergence limit
+    // are locals for the same reason.
     St s = scene.initial_state();
     St shown = s;
     observer(std::int64_t{0}, 0.0, shown);

@@ -403,34 +403,36 @@ void add(const std::string& name, F&& run) {
     benchmark::RegisterBenchmark(name.c_str(), std::forward<F>(run))->UseRealTime();
 }
 
-/// A reference compiled by g++, as a benchmark of this run: each iteration runs odeint_gxx for `runs` flights
-/// of DRIVER alone and takes the time it measured itself (manual time: the process's start is not timed),
-/// so that its repetitions are interleaved with ours and the machine's drift falls on both sides alike.
+/// A reference compiled by g++, timed by odeint_gxx itself: each iteration runs `command` (odeint_gxx for
+/// some flights of one driver), which prints the time those flights took, and reports that time (manual
+/// time: the process's start is not timed); `steps` is the steps of those flights.
+void bm_gxx_reference(benchmark::State& state, const std::string& command, std::int64_t steps) {
+    for (auto _ : state) {
+        FILE* pipe = ::popen(command.c_str(), "r");
+        double total_ns = 0.0;
+        double sink = 0.0;
+        const bool read = pipe != nullptr && std::fscanf(pipe, "%lf %lf", &total_ns, &sink) == 2;
+        if (pipe == nullptr || ::pclose(pipe) != 0 || !read) {
+            state.SkipWithError("odeint_gxx failed");
+            return;
+        }
+        state.SetIterationTime(total_ns * 1e-9);
+    }
+    const auto n = static_cast<double>(steps);
+    state.counters[units_counter] = n;
+    state.counters["time_per_step"] =
+        benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+/// The g++ build of DRIVER as a benchmark of this run, so that its repetitions are interleaved with ours
+/// and the machine's drift falls on both sides alike.
 void add_gxx_reference(const Fixture& f, const std::string& name, const std::string& driver) {
     constexpr int runs = 4;
     const std::string command = fmt::format("{} {} {}", odeint_gxx_command(f), driver, runs);
-    const std::int64_t steps = f.flight_steps;
-    benchmark::RegisterBenchmark(name.c_str(),
-                                 [command, steps](benchmark::State& state) {
-                                     for (auto _ : state) {
-                                         FILE* pipe = ::popen(command.c_str(), "r");
-                                         double total_ns = 0.0;
-                                         double sink = 0.0;
-                                         const bool read = pipe != nullptr &&
-                                                           std::fscanf(pipe, "%lf %lf", &total_ns, &sink) == 2;
-                                         if (pipe == nullptr || ::pclose(pipe) != 0 || !read) {
-                                             state.SkipWithError("odeint_gxx failed");
-                                             return;
-                                         }
-                                         state.SetIterationTime(total_ns * 1e-9);
-                                     }
-                                     const auto n = static_cast<double>(steps * runs);
-                                     state.counters[units_counter] = n;
-                                     state.counters["time_per_step"] = benchmark::Counter(
-                                         n, benchmark::Counter::kIsIterationInvariantRate |
-                                                benchmark::Counter::kInvert);
-                                 })
-        ->UseManualTime();
+    const std::int64_t steps = f.flight_steps * runs;
+    benchmark::RegisterBenchmark(name.c_str(), [command, steps](benchmark::State& state) {
+        bm_gxx_reference(state, command, steps);
+    })->UseManualTime();
 }
 
 template <Method M, class Setup>
@@ -475,8 +477,9 @@ void register_benchmarks(const Fixture& f) {
         static const AnyMethod tableau_rk4{TableauRk(Rk4::tableau(), Rk4::order)};
         bm_cli_loop(state, f.cannon, tableau_rk4);
     });
-    for (const std::string driver : {"runge_kutta4/integrate_n_steps", "runge_kutta4/do_step",
-                                     "runge_kutta4_classic/do_step", "euler/integrate_n_steps", "euler/do_step"}) {
+    for (const std::string driver :
+         {"runge_kutta4/integrate_n_steps", "runge_kutta4/do_step", "runge_kutta4_classic/do_step",
+          "euler/integrate_n_steps", "euler/do_step"}) {
         add_gxx_reference(f, "odeint-g++/cannon/" + driver, driver);
     }
     add_gxx_reference(f, "hand-g++/cannon/rk4", "hand_rk4");

@@ -46,11 +46,6 @@ public:
     /// Nanoseconds per unit of work of a benchmark of this run, or nothing when it did not run.
     std::optional<double> ns_per_unit(std::string_view name) const;
 
-    /// A figure measured outside Google Benchmark (another program of the same run), ns per unit of work.
-    void add_figure(const std::string& name, double ns_per_unit) {
-        times_[name].repetitions_ns = {ns_per_unit};
-    }
-
     /// The table: one line per ratio, "met", "missed by X %" or why it could not be computed.
     void print_table(std::ostream& out, const std::vector<RatioSpec>& ratios) const;
 
