@@ -27,8 +27,26 @@ namespace {
 using odesim::bench::Array6;
 using odesim::bench::CannonSystem;
 
-template <class Driver>
-void time_driver(const char* name, Driver driver, const CannonSystem& system, const Array6& y0, double dt_s,
+/// A driver: `steps` steps of dt_s from y, in place.
+using Driver = void (*)(const CannonSystem& system, Array6& y, double dt_s, std::int64_t steps);
+
+/// The references, in the order the full run prints them.
+struct NamedDriver {
+    std::string_view name;
+    Driver run;
+};
+constexpr NamedDriver drivers[] = {
+    {"runge_kutta4/integrate_n_steps", odesim::bench::odeint_n_steps<odesim::bench::OdeintRk4, CannonSystem>},
+    {"runge_kutta4/do_step", odesim::bench::odeint_do_step<odesim::bench::OdeintRk4, CannonSystem>},
+    {"runge_kutta4_classic/do_step",
+     odesim::bench::odeint_do_step<odesim::bench::OdeintRk4Classic, CannonSystem>},
+    {"euler/integrate_n_steps", odesim::bench::odeint_n_steps<odesim::bench::OdeintEuler, CannonSystem>},
+    {"euler/do_step", odesim::bench::odeint_do_step<odesim::bench::OdeintEuler, CannonSystem>},
+    {"hand_rk4", odesim::bench::hand_rk4<CannonSystem>},
+};
+
+/// The full run's line for one driver: its median ns per step and the state it ends in.
+void time_driver(const NamedDriver& driver, const CannonSystem& system, const Array6& y0, double dt_s,
                  std::int64_t steps) {
     using clock = std::chrono::steady_clock;
     std::vector<double> ns_per_step;
@@ -37,20 +55,18 @@ void time_driver(const char* name, Driver driver, const CannonSystem& system, co
     while (ns_per_step.size() < 7 || clock::now() - start < std::chrono::milliseconds(300)) {
         y = y0;
         const clock::time_point t0 = clock::now();
-        driver(system, y, dt_s, steps);
+        driver.run(system, y, dt_s, steps);
         const clock::time_point t1 = clock::now();
         ns_per_step.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() /
                               static_cast<double>(steps));
     }
     std::sort(ns_per_step.begin(), ns_per_step.end());
-    std::printf("%s %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", name, ns_per_step[ns_per_step.size() / 2],
-                y[0], y[1], y[2], y[3], y[4], y[5]);
+    std::printf("%.*s %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<int>(driver.name.size()),
+                driver.name.data(), ns_per_step[ns_per_step.size() / 2], y[0], y[1], y[2], y[3], y[4], y[5]);
 }
 
-} // namespace
-
-/// RUNS runs of DRIVER, their total time in nanoseconds on stdout.
-template <class Driver>
+/// RUNS runs of one driver, their total time in nanoseconds (and the sum of their final x, so that the
+/// runs cannot be optimised away) on stdout.
 void time_runs(Driver driver, const CannonSystem& system, const Array6& y0, double dt_s, std::int64_t steps,
                long runs) {
     using clock = std::chrono::steady_clock;
@@ -67,10 +83,13 @@ void time_runs(Driver driver, const CannonSystem& system, const Array6& y0, doub
     std::printf("%.17g %.17g\n", total_ns, sink);
 }
 
+} // namespace
+
 int main(int argc, char** argv) {
     if (argc != 11 && argc != 13) {
-        std::fprintf(stderr,
-                     "usage: odeint_gxx DRAG_RATE_PER_S GRAVITY_MPS2 X Y Z VX VY VZ DT_S STEPS [DRIVER RUNS]\n");
+        std::fprintf(
+            stderr,
+            "usage: odeint_gxx DRAG_RATE_PER_S GRAVITY_MPS2 X Y Z VX VY VZ DT_S STEPS [DRIVER RUNS]\n");
         return 2;
     }
     const CannonSystem system{std::strtod(argv[1], nullptr), std::strtod(argv[2], nullptr)};
@@ -80,36 +99,20 @@ int main(int argc, char** argv) {
     }
     const double dt_s = std::strtod(argv[9], nullptr);
     const std::int64_t steps = std::strtoll(argv[10], nullptr, 10);
-    using namespace odesim::bench;
     if (argc == 13) {
-        const std::string_view driver = argv[11];
+        const std::string_view name = argv[11];
         const long runs = std::strtol(argv[12], nullptr, 10);
-        if (driver == "runge_kutta4/integrate_n_steps") {
-            time_runs(odeint_n_steps<OdeintRk4, CannonSystem>, system, y0, dt_s, steps, runs);
-        } else if (driver == "runge_kutta4/do_step") {
-            time_runs(odeint_do_step<OdeintRk4, CannonSystem>, system, y0, dt_s, steps, runs);
-        } else if (driver == "runge_kutta4_classic/do_step") {
-            time_runs(odeint_do_step<OdeintRk4Classic, CannonSystem>, system, y0, dt_s, steps, runs);
-        } else if (driver == "euler/integrate_n_steps") {
-            time_runs(odeint_n_steps<OdeintEuler, CannonSystem>, system, y0, dt_s, steps, runs);
-        } else if (driver == "euler/do_step") {
-            time_runs(odeint_do_step<OdeintEuler, CannonSystem>, system, y0, dt_s, steps, runs);
-        } else if (driver == "hand_rk4") {
-            time_runs(hand_rk4<CannonSystem>, system, y0, dt_s, steps, runs);
-        } else {
-            std::fprintf(stderr, "odeint_gxx: unknown driver '%s'\n", argv[11]);
-            return 2;
+        for (const NamedDriver& d : drivers) {
+            if (d.name == name) {
+                time_runs(d.run, system, y0, dt_s, steps, runs);
+                return 0;
+            }
         }
-        return 0;
+        std::fprintf(stderr, "odeint_gxx: unknown driver '%s'\n", argv[11]);
+        return 2;
     }
-    time_driver("runge_kutta4/integrate_n_steps", odeint_n_steps<OdeintRk4, CannonSystem>, system, y0, dt_s,
-                steps);
-    time_driver("runge_kutta4/do_step", odeint_do_step<OdeintRk4, CannonSystem>, system, y0, dt_s, steps);
-    time_driver("runge_kutta4_classic/do_step", odeint_do_step<OdeintRk4Classic, CannonSystem>, system, y0,
-                dt_s, steps);
-    time_driver("euler/integrate_n_steps", odeint_n_steps<OdeintEuler, CannonSystem>, system, y0, dt_s,
-                steps);
-    time_driver("euler/do_step", odeint_do_step<OdeintEuler, CannonSystem>, system, y0, dt_s, steps);
-    time_driver("hand_rk4", hand_rk4<CannonSystem>, system, y0, dt_s, steps);
+    for (const NamedDriver& d : drivers) {
+        time_driver(d, system, y0, dt_s, steps);
+    }
     return 0;
 }

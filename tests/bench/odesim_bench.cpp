@@ -268,10 +268,10 @@ double relative_difference(const Cannon::StateType& ours, const Array6& theirs) 
     return diff / scale;
 }
 
-/// One reference as the g++ build of odeint_gxx measured it: ns per step and the state it ended in.
+/// One reference as the g++ build of odeint_gxx ran it: the state it ended in (its time, which odeint_gxx
+/// prints too, is not read: the ratio table's come from add_gxx_reference's benchmarks).
 struct GxxFigure {
     std::string name; ///< "runge_kutta4/do_step", ...
-    double ns_per_step;
     Array6 y;
 };
 
@@ -299,8 +299,8 @@ std::vector<GxxFigure> run_odeint_gxx(const Fixture& f) {
     }
     char name[64];
     GxxFigure g;
-    while (std::fscanf(pipe, "%63s %lf %lf %lf %lf %lf %lf %lf", name, &g.ns_per_step, &g.y[0], &g.y[1],
-                       &g.y[2], &g.y[3], &g.y[4], &g.y[5]) == 8) {
+    while (std::fscanf(pipe, "%63s %*f %lf %lf %lf %lf %lf %lf", name, &g.y[0], &g.y[1], &g.y[2], &g.y[3],
+                       &g.y[4], &g.y[5]) == 7) {
         g.name = name;
         figures.push_back(g);
     }
