@@ -122,30 +122,37 @@ template <Scene S, class MakeStepper, class Event, class Observer>
     bool ended = false; // by divergence or the event
     double t_event = 0.0;
     std::int64_t steps = 0;
-    for (std::int64_t n = 0; n < total; ++n) {
-        const bool shortened = n == plan.full_steps;
-        const St before = s;
-        (shortened ? last : full).step(scene, s);
-        ++steps;
-        if (!is_bounded(s, limit)) [[unlikely]] {
-            out.status = Status::diverged;
-            s = before;
-            ended = true;
-            break;
-        }
-        if (event.crossed(before, s)) [[unlikely]] {
-            const St start = before;
+    // Two passes over one copy of the step: the full steps with `full`, then the shortened last step, if
+    // there is one, with `last`. Within a pass the stepper and its step are fixed, so the loop chooses
+    // neither at each step (and the step is inlined once, not once for each stepper).
+    for (int pass = 0; pass < 2 && !ended; ++pass) {
+        const auto& stepper = pass == 0 ? full : last;
+        const double h = pass == 0 ? dt_s : plan.last_step_s;
+        const std::int64_t pass_end = pass == 0 ? plan.full_steps : total;
+        for (std::int64_t n = steps; n < pass_end; ++n) {
+            const St before = s;
+            stepper.step(scene, s);
+            ++steps;
+            if (!is_bounded(s, limit)) [[unlikely]] {
+                out.status = Status::diverged;
+                s = before;
+                ended = true;
+                break;
+            }
+            if (event.crossed(before, s)) [[unlikely]] {
+                const St start = before;
+                shown = s;
+                s = event.locate(scene, start, shown, times(n), h, t_event);
+                out.rhs_evals += Event::evaluations;
+                out.status = Status::landed;
+                ended = true;
+                shown = s;
+                observer(steps, t_event, shown);
+                break;
+            }
             shown = s;
-            s = event.locate(scene, start, shown, times(n), shortened ? plan.last_step_s : dt_s, t_event);
-            out.rhs_evals += Event::evaluations;
-            out.status = Status::landed;
-            ended = true;
-            shown = s;
-            observer(steps, t_event, shown);
-            break;
+            observer(steps, end_of_step(n), shown);
         }
-        shown = s;
-        observer(steps, end_of_step(n), shown);
     }
     out.steps = steps;
     // The time of the last state (the event's, or the end of the last step taken) and of the last state

@@ -33,15 +33,23 @@ struct Linearisation {
 /// True when every component is finite and below `limit` in magnitude.
 template <int D>
 bool is_bounded(const State<D>& s, double limit) {
-    // One comparison per component, so that NaN fails it; combined without branches (&, not &&), so that
-    // the check costs a few instructions per step instead of a chain of branches that splits the
-    // scheduling of the step around it (about 25 % of an RK4 cannon step, measured with odesim_bench).
-    unsigned ok = 1;
-    for (int i = 0; i < D; ++i) {
-        ok &= static_cast<unsigned>(std::abs(s.x(i)) < limit);
-        ok &= static_cast<unsigned>(std::abs(s.v(i)) < limit);
+    // One comparison per component, `|c| < limit`, so that NaN fails it. The components are compared in
+    // pairs, as two-lane vectors (the GCC and clang vector extension), and the failures combined without
+    // branches: for the cannon, three packed comparisons and one test per step. Written one component at
+    // a time, the compiler packed four of the six and left the last two as two compares and branches,
+    // 8 more instructions in a step of about 50 (explicit Euler on the cannon). Without branches because a
+    // chain of them splits the scheduling of the step around it (about 25 % of an RK4 cannon step,
+    // measured with odesim_bench).
+    using Pair = double __attribute__((vector_size(16)));
+    using Mask = long long __attribute__((vector_size(16)));
+    const auto component = [&s](int i) { return i < D ? s.x(i) : s.v(i - D); };
+    const Pair lim = {limit, limit};
+    Mask failed = {0, 0};
+    for (int i = 0; i < 2 * D; i += 2) {
+        const Pair magnitude = {std::abs(component(i)), std::abs(component(i + 1))};
+        failed |= ~(magnitude < lim);
     }
-    return ok != 0;
+    return (failed[0] | failed[1]) == 0;
 }
 
 } // namespace odesim

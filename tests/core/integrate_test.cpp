@@ -1,6 +1,7 @@
 // The time loop: integer step counts, the last step landing on t_end, divergence as a result.
 #include "support.hpp"
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -105,6 +106,26 @@ TEST(Integrate, NonFiniteStatesCountAsUnbounded) {
     EXPECT_FALSE(is_bounded(s, 1e100));
     s.x(0) = 1.0;
     EXPECT_TRUE(is_bounded(s, 1e100));
+}
+
+TEST(Integrate, EveryComponentIsCheckedAgainstTheLimit) {
+    // The check compares the components in pairs: each of the six of a 3D state, alone out of bounds,
+    // fails it, in either sign, at the limit itself and when not finite; just below the limit passes.
+    constexpr double limit = 1e6;
+    const double below = std::nextafter(limit, 0.0);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 6; ++i) {
+        for (const double bad : {limit, -limit, 2 * limit, nan, inf, -inf}) {
+            State<3> s;
+            s.x << 1.0, -2.0, 3.0;
+            s.v << -4.0, 5.0, -6.0;
+            (i < 3 ? s.x(i) : s.v(i - 3)) = bad;
+            EXPECT_FALSE(is_bounded(s, limit)) << "component " << i << " = " << bad;
+            (i < 3 ? s.x(i) : s.v(i - 3)) = i % 2 == 0 ? below : -below;
+            EXPECT_TRUE(is_bounded(s, limit)) << "component " << i;
+        }
+    }
 }
 
 TEST(Integrate, OpenHorizonWithoutItsEventRunsOutOfSteps) {
