@@ -74,9 +74,12 @@ target_precompile_headers(odesim_tests PRIVATE ${ODESIM_HEAVY_HEADERS} <gtest/gt
 set_target_properties(odesim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(cli/flags_test.cpp cli/scene_flags_test.cpp cli/study_test.cpp cli/words_test.cpp
                             PROPERTIES UNITY_GROUP cli11)
-# Without the precompiled header, as src/'s CLI11 unit: it compiles while the header does.
+# Without the precompiled header, as src/'s CLI11 unit: it compiles while the header does. And without
+# optimisation: these tests parse a few command lines each, and the optimiser and code generator spent
+# two thirds of the unit's compile on CLI11's inline functions (sanitized, 52 s at -O2, 50 at -O1, 16 at
+# -O0, one compile each on this 2-core machine); the tests of this unit take the same time either way.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_tests.dir/Unity/unity_cli11_cxx.cxx
-                            PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+                            PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS -O0)
 if(ODESIM_SANITIZE)
   # Sanitized, a process costs about 100 ms to start and end (the runtime's set-up, the leak check): one
   # CTest test per case spent 24 s of the pass's CPU where the whole binary runs in 4 s. So the cases run
