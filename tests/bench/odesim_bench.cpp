@@ -543,52 +543,89 @@ void print_cost_model(std::ostream& out, const RatioReporter& reporter) {
 // --- the CLI's own figure
 // ------------------------------------------------------------------------------------
 
-/// ns_per_step from the summary of `odesim cannon --dt 1e-5 --method NAME` (the executable this program
-/// was built with), the median of three runs; nothing if a run failed.
+/// ns_per_step from the summary of one run of `odesim cannon --dt 1e-5 --method NAME` (the executable this
+/// program was built with); nothing if the run failed.
 std::optional<double> cli_ns_per_step(std::string_view method) {
     const std::filesystem::path summary =
         std::filesystem::temp_directory_path() / fmt::format("odesim_bench_{}.json", ::getpid());
     const std::string command = fmt::format("'{}' cannon --dt {} --method {} -q -o /dev/null --summary '{}'",
                                             ODESIM_EXECUTABLE, dt_s, method, summary.string());
-    std::vector<double> figures;
-    for (int run = 0; run < 3; ++run) {
-        const int status = std::system(command.c_str());
-        std::ifstream in(summary);
-        std::ostringstream text;
-        text << in.rdbuf();
-        const std::string json = text.str();
-        const std::string key = "\"ns_per_step\":";
-        const std::size_t at = json.find(key);
-        if (status != 0 || at == std::string::npos) {
-            std::filesystem::remove(summary);
-            return std::nullopt;
-        }
-        figures.push_back(std::strtod(json.c_str() + at + key.size(), nullptr));
-    }
+    const int status = std::system(command.c_str());
+    std::ifstream in(summary);
+    std::ostringstream text;
+    text << in.rdbuf();
     std::filesystem::remove(summary);
-    std::sort(figures.begin(), figures.end());
-    return figures[1];
+    const std::string json = text.str();
+    const std::string key = "\"ns_per_step\":";
+    const std::size_t at = json.find(key);
+    if (status != 0 || at == std::string::npos) {
+        return std::nullopt;
+    }
+    return std::strtod(json.c_str() + at + key.size(), nullptr);
 }
 
-/// The benchmark's figure for our RK4 and Euler on the cannon against the CLI summary's ns_per_step for the
-/// same run: they must agree within 10 %, or the benchmark does not time what the user runs.
-bool print_cli_agreement(std::ostream& out, const RatioReporter& reporter) {
+/// The benchmark's loop (bm_cli_loop: cli::timed_loop over the cannon's flight) timed here and now: whole
+/// runs for at least 0.1 s and at least five, the median run's ns per step.
+double loop_ns_per_step(const Fixture& f, const AnyMethod& method) {
+    using clock = std::chrono::steady_clock;
+    const Horizon horizon = f.cannon.horizon(cli::RunOptions{}.max_steps);
+    std::vector<double> ns;
+    double total_s = 0.0;
+    while (total_s < 0.1 || ns.size() < 5) {
+        FinalState<Cannon::StateType> last;
+        const auto start = clock::now();
+        const Outcome out = cli::timed_loop(f.cannon, method, dt_s, horizon, last);
+        const double s = std::chrono::duration<double>(clock::now() - start).count();
+        benchmark::DoNotOptimize(last.state);
+        total_s += s;
+        ns.push_back(s * 1e9 / static_cast<double>(out.steps));
+    }
+    return median(ns);
+}
+
+/// The CLI summary's ns_per_step for our RK4 and Euler on the cannon against the benchmark's loop: they must
+/// agree within 10 %, or the benchmark does not time what the user runs. Each of five CLI runs is paired
+/// with a timing of the benchmark's loop right after it, and the check is on the median of the five
+/// ratios: this machine's speed drifts by a fifth within minutes, so a CLI run compared with the
+/// benchmark's figure from the repetitions above (spread over a minute or more) tests the drift as much
+/// as the harness. That figure is shown beside them.
+bool print_cli_agreement(std::ostream& out, const RatioReporter& reporter, const Fixture& f) {
+    constexpr std::size_t pairs = 5;
     bool ok = true;
-    out << "\nThe same runs through the CLI (odesim cannon --dt 1e-5 --method M --summary F, ns_per_step, "
-           "median of 3):\n";
-    for (std::string_view method : {"rk4", "euler"}) {
-        const std::optional<double> ours = reporter.ns_per_unit(fmt::format("cli/cannon/{}", method));
-        const std::optional<double> cli = cli_ns_per_step(method);
-        if (!ours || !cli) {
-            out << fmt::format("{:<6} not compared: {}\n", method,
-                               !ours ? "the benchmark was filtered out" : "the CLI run failed");
+    out << fmt::format(
+        "\nThe same runs through the CLI (odesim cannon --dt 1e-5 --method M --summary F, "
+        "ns_per_step), {} runs, each paired\nwith a timing of the benchmark's loop right after "
+        "it; medians, and the median of the {} ratios:\n",
+        pairs, pairs);
+    const std::pair<std::string_view, AnyMethod> methods[] = {{"rk4", AnyMethod{Rk4{}}},
+                                                              {"euler", AnyMethod{Euler{}}}};
+    for (const auto& [name, method] : methods) {
+        const std::optional<double> repeated = reporter.ns_per_unit(fmt::format("cli/cannon/{}", name));
+        std::vector<double> cli_ns, loop_ns, pair_ratios;
+        for (std::size_t i = 0; i < pairs; ++i) {
+            const std::optional<double> cli = cli_ns_per_step(name);
+            if (!cli) {
+                break;
+            }
+            const double loop = loop_ns_per_step(f, method);
+            cli_ns.push_back(*cli);
+            loop_ns.push_back(loop);
+            pair_ratios.push_back(*cli / loop);
+        }
+        if (pair_ratios.size() < pairs) {
+            out << fmt::format("{:<6} not compared: the CLI run failed\n", name);
+            ok = false;
             continue;
         }
-        const double ratio = *cli / *ours;
+        const double ratio = median(pair_ratios);
         const bool agree = std::abs(ratio - 1.0) <= 0.10;
         ok = ok && agree;
-        out << fmt::format("{:<6} benchmark {:.2f} ns, CLI {:.2f} ns: CLI/benchmark {:.3f}, {}\n", method,
-                           *ours, *cli, ratio, agree ? "within 10 %" : "NOT within 10 %");
+        out << fmt::format(
+            "{:<6} CLI {:.2f} ns, benchmark's loop beside it {:.2f} ns: CLI/benchmark {:.3f}, {} "
+            "(ratios {:.3f}; the repetitions above: {})\n",
+            name, median(cli_ns), median(loop_ns), ratio, agree ? "within 10 %" : "NOT within 10 %",
+            fmt::join(pair_ratios, ", "),
+            repeated ? fmt::format("{:.2f} ns", *repeated) : std::string("filtered out"));
     }
     return ok;
 }
@@ -611,9 +648,8 @@ std::optional<std::vector<double>> median_wall_s(const std::vector<std::string>&
         }
     }
     std::vector<double> medians;
-    for (std::vector<double>& s : seconds) {
-        std::sort(s.begin(), s.end());
-        medians.push_back(s[s.size() / 2]);
+    for (const std::vector<double>& s : seconds) {
+        medians.push_back(median(s));
     }
     return medians;
 }
@@ -711,7 +747,7 @@ int main(int argc, char** argv) {
         std::ostream& out = reporter.table_stream();
         reporter.print_table(out, ratios);
         print_cost_model(out, reporter);
-        agree = print_cli_agreement(out, reporter);
+        agree = print_cli_agreement(out, reporter, fixture);
         print_csv_job(out);
         out << fmt::format(
             "\nSame work, checked before timing: after {} steps of {} s our RK4 and Euler end within 1e-12 "

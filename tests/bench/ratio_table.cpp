@@ -8,13 +8,13 @@
 
 namespace odesim::bench {
 
-namespace {
-
 double median(std::vector<double> values) {
     std::sort(values.begin(), values.end());
     const std::size_t n = values.size();
     return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
+
+namespace {
 
 /// Real time per iteration of a run in nanoseconds, divided by the units of work per iteration.
 std::optional<double> run_ns_per_unit(const benchmark::BenchmarkReporter::Run& run) {

@@ -13,6 +13,9 @@
 
 namespace odesim::bench {
 
+/// The median of `values` (the mean of the middle two for an even count); values must not be empty.
+double median(std::vector<double> values);
+
 /// Name of the user counter holding the units of work (steps or rows) one iteration does.
 inline constexpr const char* units_counter = "units_per_iter";
 
