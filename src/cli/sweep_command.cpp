@@ -85,8 +85,7 @@ public:
             setup.emplace(p.scene, Setup(grid_.at(p.scene, Setup::flags())));
         }
         const Summary row = measure_row(setup->second, opt_.methods[p.method], steps_[p.step]);
-        const std::string csv = to_csv(row);
-        return i == 0 ? csv : csv.substr(csv.find('\n') + 1); // the header with the first row written
+        return i == 0 ? to_csv(row) : to_csv_row(row); // the header with the first row written
     }
 
 private:

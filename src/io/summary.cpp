@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <iterator>
@@ -63,15 +64,65 @@ std::string json_string(std::string_view s) {
     return out + "\"";
 }
 
-std::string csv_cell(std::string_view s) {
+/// A CSV cell appended to `out`: as it is, or quoted (quotes doubled) when it holds a comma, a quote or a
+/// newline.
+void append_csv_cell(std::string& out, std::string_view s) {
     if (s.find_first_of(",\"\n") == std::string_view::npos) {
-        return std::string(s);
+        out.append(s);
+        return;
     }
-    std::string out = "\"";
+    out += '"';
     for (char c : s) {
-        out += c == '"' ? std::string("\"\"") : std::string(1, c);
+        if (c == '"') {
+            out += '"';
+        }
+        out += c;
     }
-    return out + "\"";
+    out += '"';
+}
+
+/// A number in fmt's shortest round-trip form appended to `out`, through a buffer on the stack (the longest
+/// double, "-2.2250738585072014e-308", and int64 are at most 24 characters): fmt writing through a
+/// back_inserter into the string itself goes through a buffer of its own and cost about as much again.
+template <class T>
+void append_number(std::string& out, T value) {
+    std::array<char, 32> text;
+    const char* end = fmt::format_to(text.data(), "{}", value);
+    out.append(text.data(), static_cast<std::size_t>(end - text.data()));
+}
+
+/// A value's CSV cell appended to `out`: format_value's text, written in place. Numbers and booleans never
+/// need quoting; a string may.
+void append_csv_value(std::string& out, const SummaryValue& v) {
+    if (const auto* s = std::get_if<std::string>(&v)) {
+        append_csv_cell(out, *s);
+    } else if (const auto* d = std::get_if<double>(&v)) {
+        assert(std::isfinite(*d));
+        append_number(out, *d);
+    } else if (const auto* b = std::get_if<bool>(&v)) {
+        out += *b ? "true" : "false";
+    } else if (const auto* i = std::get_if<std::int64_t>(&v)) {
+        append_number(out, *i);
+    }
+}
+
+/// One CSV line of the summary's fields, each cell written by cell(out, field).
+template <class Cell>
+std::string csv_line(const Summary& s, Cell cell) {
+    std::string out;
+    const char* separator = "";
+    for (const auto& field : s.fields()) {
+        out += separator;
+        cell(out, field);
+        separator = ",";
+    }
+    out += '\n';
+    return out;
+}
+
+/// The header line: the keys.
+std::string csv_header(const Summary& s) {
+    return csv_line(s, [](std::string& out, const auto& field) { append_csv_cell(out, field.first); });
 }
 
 } // namespace
@@ -89,15 +140,11 @@ std::string to_json(const Summary& s) {
 }
 
 std::string to_csv(const Summary& s) {
-    std::string header;
-    std::string row;
-    const char* separator = "";
-    for (const auto& [key, value] : s.fields()) {
-        header.append(separator).append(csv_cell(key));
-        row.append(separator).append(csv_cell(format_value(value).text));
-        separator = ",";
-    }
-    return header + "\n" + row + "\n";
+    return csv_header(s) + to_csv_row(s);
+}
+
+std::string to_csv_row(const Summary& s) {
+    return csv_line(s, [](std::string& out, const auto& field) { append_csv_value(out, field.second); });
 }
 
 std::string to_csv_table(const std::vector<Summary>& rows) {
@@ -106,9 +153,8 @@ std::string to_csv_table(const std::vector<Summary>& rows) {
     }
     std::string out = to_csv(rows.front());
     for (std::size_t i = 1; i < rows.size(); ++i) {
-        const std::string one = to_csv(rows[i]);
-        assert(one.substr(0, one.find('\n')) == out.substr(0, out.find('\n')));
-        out += one.substr(one.find('\n') + 1);
+        assert(csv_header(rows[i]) == out.substr(0, out.find('\n') + 1));
+        out += to_csv_row(rows[i]);
     }
     return out;
 }

@@ -17,6 +17,10 @@ using SummaryValue = std::variant<std::monostate, std::string, double, std::int6
 /// Keys in the order they were added; keys carry SI units in their names.
 class Summary {
 public:
+    /// Room for a run's fields from the start (a sweep row has 22 to 25): one allocation, not one for each
+    /// doubling of the vector, in a sweep that builds two summaries a row.
+    Summary() { fields_.reserve(32); }
+
     void add(std::string key, SummaryValue value) { fields_.emplace_back(std::move(key), std::move(value)); }
     /// A double that is not finite is stored as missing: no summary ever shows NaN or Inf.
     void add(std::string key, double value);
@@ -46,6 +50,8 @@ std::optional<T> only_if(bool exists, T value) {
 std::string to_json(const Summary& s);
 /// A header row and one value row.
 std::string to_csv(const Summary& s);
+/// The value row alone (to_csv without its header line).
+std::string to_csv_row(const Summary& s);
 /// Aligned "key  value" lines for people, numbers to 6 significant digits.
 std::string to_text(const Summary& s);
 

@@ -35,6 +35,19 @@ TEST(Summary, CsvIsAHeaderAndOneRow) {
     EXPECT_EQ(to_csv(sample()), "scene,dt_s,steps,err_m,big_m\ncannon,0.1,42,,\n");
 }
 
+TEST(Summary, CsvRowIsTheCsvWithoutItsHeader) {
+    // What a sweep writes after its first row: every kind of value, a key and a string that need quoting.
+    Summary s = sample();
+    s.add("hit", true);
+    s.add("note, quoted", "a \"b\", c\nd");
+    s.add("n", std::int64_t{-7});
+    const std::string csv = to_csv(s);
+    EXPECT_EQ(csv, "scene,dt_s,steps,err_m,big_m,hit,\"note, quoted\",n\n"
+                   "cannon,0.1,42,,,true,\"a \"\"b\"\", c\nd\",-7\n");
+    EXPECT_EQ(to_csv_row(s), csv.substr(csv.find('\n') + 1));
+    EXPECT_EQ(to_csv_table({s, s}), csv + to_csv_row(s));
+}
+
 TEST(Summary, NumbersRoundTrip) {
     Summary s;
     const double third = 1.0 / 3.0;
