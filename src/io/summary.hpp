@@ -17,9 +17,9 @@ using SummaryValue = std::variant<std::monostate, std::string, double, std::int6
 /// Keys in the order they were added; keys carry SI units in their names.
 class Summary {
 public:
-    /// Room for a run's fields from the start (a sweep row has 22 to 25): one allocation, not one for each
-    /// doubling of the vector, in a sweep that builds two summaries a row.
-    Summary() { fields_.reserve(32); }
+    /// Room for a run's fields from the start (a cannon run's summary has 33, a sweep row 21 or 22): one
+    /// allocation, not one for each doubling of the vector, in a sweep that builds two summaries a row.
+    Summary() { fields_.reserve(40); }
 
     void add(std::string key, SummaryValue value) { fields_.emplace_back(std::move(key), std::move(value)); }
     /// A double that is not finite is stored as missing: no summary ever shows NaN or Inf.
