@@ -6,6 +6,7 @@
 #include "references.hpp"
 
 #include "analysis/comparison.hpp"
+#include "analysis/timing.hpp"
 #include "cli/cannon_setup.hpp"
 #include "cli/measure.hpp"
 #include "cli/run_options.hpp"
@@ -564,23 +565,18 @@ std::optional<double> cli_ns_per_step(std::string_view method) {
     return std::strtod(json.c_str() + at + key.size(), nullptr);
 }
 
-/// The benchmark's loop (bm_cli_loop: cli::timed_loop over the cannon's flight) timed here and now: whole
-/// runs for at least 0.1 s and at least five, the median run's ns per step.
+/// The benchmark's loop (bm_cli_loop: cli::timed_loop over the cannon's flight) timed here and now, by the
+/// helper the CLI's measure() times with (median_ns_per_step) for at least 0.1 s.
 double loop_ns_per_step(const Fixture& f, const AnyMethod& method) {
-    using clock = std::chrono::steady_clock;
     const Horizon horizon = f.cannon.horizon(cli::RunOptions{}.max_steps);
-    std::vector<double> ns;
-    double total_s = 0.0;
-    while (total_s < 0.1 || ns.size() < 5) {
-        FinalState<Cannon::StateType> last;
-        const auto start = clock::now();
-        const Outcome out = cli::timed_loop(f.cannon, method, dt_s, horizon, last);
-        const double s = std::chrono::duration<double>(clock::now() - start).count();
-        benchmark::DoNotOptimize(last.state);
-        total_s += s;
-        ns.push_back(s * 1e9 / static_cast<double>(out.steps));
-    }
-    return median(ns);
+    return median_ns_per_step(
+        [&] {
+            FinalState<Cannon::StateType> last;
+            const std::int64_t steps = cli::timed_loop(f.cannon, method, dt_s, horizon, last).steps;
+            timing_sink = last.state.x(0);
+            return steps;
+        },
+        0.1);
 }
 
 /// The CLI summary's ns_per_step for our RK4 and Euler on the cannon against the benchmark's loop: they must
