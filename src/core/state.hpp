@@ -30,25 +30,48 @@ struct Linearisation {
     Vec<D> a0 = Vec<D>::Zero();   ///< a(0, 0) (m/s²)
 };
 
+/// Calls f(a, b) on the components of s in pairs: within x and within v as they lie in registers, and for
+/// an odd D the last x with the last v ((x0, x1), (v0, v1), (x2, v2) for the cannon: one shuffle).
+template <int D, class F>
+void for_each_pair(const State<D>& s, F&& f) {
+    for (int i = 0; i + 1 < D; i += 2) {
+        f(s.x(i), s.x(i + 1));
+        f(s.v(i), s.v(i + 1));
+    }
+    if constexpr (D % 2 == 1) {
+        f(s.x(D - 1), s.v(D - 1));
+    }
+}
+
 /// True when every component is finite and below `limit` in magnitude.
 template <int D>
 bool is_bounded(const State<D>& s, double limit) {
-    // One comparison per component, `|c| < limit`, so that NaN fails it. The components are compared in
-    // pairs, as two-lane vectors (the GCC and clang vector extension), and the failures combined without
-    // branches: for the cannon, three packed comparisons and one test per step. Written one component at
-    // a time, the compiler packed four of the six and left the last two as two compares and branches,
-    // 8 more instructions in a step of about 50 (explicit Euler on the cannon). Without branches because a
+    // The predicate is one comparison per component, `|c| < limit`, so that NaN fails it. The components
+    // are taken in pairs, as two-lane vectors (the GCC and clang vector extension), without branches: a
     // chain of them splits the scheduling of the step around it (about 25 % of an RK4 cannon step,
     // measured with odesim_bench).
     using Pair = double __attribute__((vector_size(16)));
     using Mask = long long __attribute__((vector_size(16)));
-    const auto component = [&s](int i) { return i < D ? s.x(i) : s.v(i - D); };
     const Pair lim = {limit, limit};
-    Mask failed = {0, 0};
-    for (int i = 0; i < 2 * D; i += 2) {
-        const Pair magnitude = {std::abs(component(i)), std::abs(component(i + 1))};
-        failed |= ~(magnitude < lim);
+    // First the sum of the pairs' magnitudes, lane by lane, against the limit. A sum of non-negative
+    // doubles is at least each of its terms (rounding is monotone), so a sum below the limit puts every
+    // component below it; NaN and infinity carry into the sum and fail. For the cannon that is three
+    // masks, two additions and one comparison, where the comparisons themselves take three comparisons
+    // and two ors: fewer operations beside the step's own chain of dependent ones.
+    Pair sum = {0.0, 0.0};
+    bool first = true;
+    for_each_pair(s, [&](double a, double b) {
+        const Pair magnitude = {std::abs(a), std::abs(b)};
+        sum = first ? magnitude : sum + magnitude;
+        first = false;
+    });
+    const Mask below = sum < lim;
+    if ((below[0] & below[1]) != 0) [[likely]] {
+        return true;
     }
+    // Near the limit, or not finite: the comparisons themselves.
+    Mask failed = {0, 0};
+    for_each_pair(s, [&](double a, double b) { failed |= ~(Pair{std::abs(a), std::abs(b)} < lim); });
     return (failed[0] | failed[1]) == 0;
 }
 

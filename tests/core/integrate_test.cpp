@@ -108,24 +108,35 @@ TEST(Integrate, NonFiniteStatesCountAsUnbounded) {
     EXPECT_TRUE(is_bounded(s, 1e100));
 }
 
-TEST(Integrate, EveryComponentIsCheckedAgainstTheLimit) {
-    // The check compares the components in pairs: each of the six of a 3D state, alone out of bounds,
-    // fails it, in either sign, at the limit itself and when not finite; just below the limit passes.
+/// Each of the 2·D components of a state, alone out of bounds, fails the check, in either sign, at the
+/// limit itself and when not finite; just below the limit passes.
+template <int D>
+void expect_every_component_checked() {
     constexpr double limit = 1e6;
     const double below = std::nextafter(limit, 0.0);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < 2 * D; ++i) {
         for (const double bad : {limit, -limit, 2 * limit, nan, inf, -inf}) {
-            State<3> s;
-            s.x << 1.0, -2.0, 3.0;
-            s.v << -4.0, 5.0, -6.0;
-            (i < 3 ? s.x(i) : s.v(i - 3)) = bad;
-            EXPECT_FALSE(is_bounded(s, limit)) << "component " << i << " = " << bad;
-            (i < 3 ? s.x(i) : s.v(i - 3)) = i % 2 == 0 ? below : -below;
-            EXPECT_TRUE(is_bounded(s, limit)) << "component " << i;
+            State<D> s;
+            for (int j = 0; j < D; ++j) {
+                s.x(j) = (j % 2 == 0 ? 1.0 : -1.0) * (j + 1);
+                s.v(j) = (j % 2 == 0 ? -1.0 : 1.0) * (j + 1 + D);
+            }
+            (i < D ? s.x(i) : s.v(i - D)) = bad;
+            EXPECT_FALSE(is_bounded(s, limit)) << "D = " << D << ", component " << i << " = " << bad;
+            (i < D ? s.x(i) : s.v(i - D)) = i % 2 == 0 ? below : -below;
+            EXPECT_TRUE(is_bounded(s, limit)) << "D = " << D << ", component " << i;
         }
     }
+}
+
+TEST(Integrate, EveryComponentIsCheckedAgainstTheLimit) {
+    // The check compares the components in pairs, within x and within v, and for an odd D the last x
+    // with the last v: the spring's 1D state, a 2D one (no odd pair) and the cannon's 3D one.
+    expect_every_component_checked<1>();
+    expect_every_component_checked<2>();
+    expect_every_component_checked<3>();
 }
 
 TEST(Integrate, OpenHorizonWithoutItsEventRunsOutOfSteps) {
