@@ -581,18 +581,21 @@ double loop_ns_per_step(const Fixture& f, const AnyMethod& method) {
 
 /// The CLI summary's ns_per_step for our RK4 and Euler on the cannon against the benchmark's loop: they must
 /// agree within 10 %, or the benchmark does not time what the user runs. Each of five CLI runs is paired
-/// with a timing of the benchmark's loop right after it, and the check is on the median of the five
-/// ratios: this machine's speed drifts by a fifth within minutes, so a CLI run compared with the
-/// benchmark's figure from the repetitions above (spread over a minute or more) tests the drift as much
-/// as the harness. That figure is shown beside them.
+/// with a timing of the benchmark's loop right after it (this machine's speed drifts by a fifth within
+/// minutes, so the benchmark's figure from the repetitions above, spread over a minute or more, is not
+/// compared), and the check is on the fastest of each side: noise only adds time, and this machine also
+/// runs the same loop at either about its speed or about half of it, for seconds at a time (in one run the
+/// five pairs' ratios were 0.63, 0.62, 0.61, 1.02 and 0.46 for RK4: the in-process loop in a slow spell
+/// four times out of five, where the median of the ratios failed). The fastest of five is what each side
+/// costs when the machine lets it run; the pairs' ratios are shown.
 bool print_cli_agreement(std::ostream& out, const RatioReporter& reporter, const Fixture& f) {
     constexpr std::size_t pairs = 5;
     bool ok = true;
     out << fmt::format(
         "\nThe same runs through the CLI (odesim cannon --dt 1e-5 --method M --summary F, "
         "ns_per_step), {} runs, each paired\nwith a timing of the benchmark's loop right after "
-        "it; medians, and the median of the {} ratios:\n",
-        pairs, pairs);
+        "it; the fastest of each side compared:\n",
+        pairs);
     const std::pair<std::string_view, AnyMethod> methods[] = {{"rk4", AnyMethod{Rk4{}}},
                                                               {"euler", AnyMethod{Euler{}}}};
     for (const auto& [name, method] : methods) {
@@ -613,13 +616,15 @@ bool print_cli_agreement(std::ostream& out, const RatioReporter& reporter, const
             ok = false;
             continue;
         }
-        const double ratio = median(pair_ratios);
+        const double cli_fastest = *std::min_element(cli_ns.begin(), cli_ns.end());
+        const double loop_fastest = *std::min_element(loop_ns.begin(), loop_ns.end());
+        const double ratio = cli_fastest / loop_fastest;
         const bool agree = std::abs(ratio - 1.0) <= 0.10;
         ok = ok && agree;
         out << fmt::format(
-            "{:<6} CLI {:.2f} ns, benchmark's loop beside it {:.2f} ns: CLI/benchmark {:.3f}, {} "
-            "(ratios {:.3f}; the repetitions above: {})\n",
-            name, median(cli_ns), median(loop_ns), ratio, agree ? "within 10 %" : "NOT within 10 %",
+            "{:<6} CLI {:.2f} ns, benchmark's loop beside it {:.2f} ns (fastest of {}): CLI/benchmark "
+            "{:.3f}, {} (the pairs' ratios {:.3f}; the repetitions above: {})\n",
+            name, cli_fastest, loop_fastest, pairs, ratio, agree ? "within 10 %" : "NOT within 10 %",
             fmt::join(pair_ratios, ", "),
             repeated ? fmt::format("{:.2f} ns", *repeated) : std::string("filtered out"));
     }
