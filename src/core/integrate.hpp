@@ -130,8 +130,8 @@ template <Scene S, class MakeStepper, class Event, class Observer>
         const double h = pass == 0 ? dt_s : plan.last_step_s;
         const std::int64_t pass_end = pass == 0 ? plan.full_steps : total;
         // Unrolled twice: the state's registers then alternate between the two copies of the step
-        // instead of being moved back at the end of each (for explicit Euler on the cannon, 8 register
-        // moves in a step of 57 instructions), and the loop's count and branch are shared by two steps.
+        // instead of being moved back at the end of each (for explicit Euler on the cannon, 7 register
+        // moves in a step of 58 instructions), and the loop's count and branch are shared by two steps.
         // The same arithmetic in the same order; 5–17 % less time a step on the cannon (README,
         // Performance).
 #if defined(__clang__)

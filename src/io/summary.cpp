@@ -32,23 +32,6 @@ struct Formatted {
     bool missing;
 };
 
-Formatted format_value(const SummaryValue& v) {
-    if (std::holds_alternative<std::monostate>(v)) {
-        return {"", false, true};
-    }
-    if (const auto* s = std::get_if<std::string>(&v)) {
-        return {*s, true, false};
-    }
-    if (const auto* d = std::get_if<double>(&v)) {
-        assert(std::isfinite(*d));
-        return {fmt::format("{}", *d), false, false};
-    }
-    if (const auto* b = std::get_if<bool>(&v)) {
-        return {*b ? "true" : "false", false, false};
-    }
-    return {fmt::format("{}", std::get<std::int64_t>(v)), false, false};
-}
-
 std::string json_string(std::string_view s) {
     std::string out = "\"";
     for (char c : s) {
@@ -91,11 +74,11 @@ void append_number(std::string& out, T value) {
     out.append(text.data(), static_cast<std::size_t>(end - text.data()));
 }
 
-/// A value's CSV cell appended to `out`: format_value's text, written in place. Numbers and booleans never
-/// need quoting; a string may.
-void append_csv_value(std::string& out, const SummaryValue& v) {
+/// A value's text appended to `out`: a string as it is, numbers in shortest round-trip form, nothing for a
+/// missing value. What every format writes, before its own quoting.
+void append_text(std::string& out, const SummaryValue& v) {
     if (const auto* s = std::get_if<std::string>(&v)) {
-        append_csv_cell(out, *s);
+        out.append(*s);
     } else if (const auto* d = std::get_if<double>(&v)) {
         assert(std::isfinite(*d));
         append_number(out, *d);
@@ -103,6 +86,23 @@ void append_csv_value(std::string& out, const SummaryValue& v) {
         out += *b ? "true" : "false";
     } else if (const auto* i = std::get_if<std::int64_t>(&v)) {
         append_number(out, *i);
+    }
+}
+
+Formatted format_value(const SummaryValue& v) {
+    std::string text;
+    append_text(text, v);
+    return {std::move(text), std::holds_alternative<std::string>(v),
+            std::holds_alternative<std::monostate>(v)};
+}
+
+/// A value's CSV cell appended to `out`, in place: a string quoted when it must be; numbers and booleans
+/// never need it.
+void append_csv_value(std::string& out, const SummaryValue& v) {
+    if (const auto* s = std::get_if<std::string>(&v)) {
+        append_csv_cell(out, *s);
+    } else {
+        append_text(out, v);
     }
 }
 
