@@ -5,15 +5,32 @@ odesim_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 odesim_build="$odesim_root/build"                   # Release, clang: what users run
 odesim_build_sanitized="$odesim_root/build-sanitize" # clang, ASan + UBSan, and the libFuzzer target
 odesim_build_coverage="$odesim_root/build-coverage"  # g++ --coverage, for gcovr
-# Compilers (clang for build/ and build-sanitize/, whose runtime the sanitizers and the fuzzer need;
-# g++ for gcov's coverage), libraries, the benchmark (Google Benchmark), scripts/sweep and its test
-# (GNU parallel), the CLI tests (python3, standard library only), scripts/build-times (GNU time), the
-# plots and the README's examples (gnuplot, without X), the man page (help2man) and what tests/install
-# uses to check the install and the Debian package (man-db's man -l; dpkg-dev's dpkg-shlibdeps, which cpack
-# runs for the package's Depends), and the ssh server scripts/sweep's test runs its hosts through.
-odesim_packages=(g++ cmake make libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev
-                 libbenchmark-dev libtomlplusplus-dev libmuparser-dev clang libclang-rt-dev parallel python3 time
-                 gnuplot-nox help2man man-db dpkg-dev openssh-server)
+# The libraries (headers and CMake packages) the build links or includes: Eigen, CLI11, fmt, GoogleTest,
+# Boost's headers (odeint, for the benchmark), Google Benchmark, toml++ and muParser (tableau files), and
+# clang's sanitizer and libFuzzer runtime; and python3's whole standard library (the table's python3 is
+# python3-minimal's, a part of it), which the tests' Python scripts import.
+odesim_libraries=(libeigen3-dev libcli11-dev libfmt-dev libgtest-dev libboost-dev libbenchmark-dev
+                  libtomlplusplus-dev libmuparser-dev libclang-rt-dev python3)
+
+# odesim_table_packages [SCRIPT]: the packages of scripts/programs.txt, the table of the programs that the
+# scripts and tests call: those every build and test needs (no SCRIPT), or those that only SCRIPT needs
+# (rows ending "by SCRIPT"), each once, in the table's order.
+odesim_table_packages() {
+    local program package by script rest seen=" "
+    while read -r program package by script rest; do
+        case $program in '' | '#'*) continue ;; esac
+        [ "$by" = by ] || script=
+        [ "$script" = "${1:-}" ] || continue
+        case $seen in *" $package "*) continue ;; esac
+        seen+="$package "
+        echo "$package"
+    done <"$odesim_root/scripts/programs.txt"
+}
+
+# What scripts/run and scripts/test install: the libraries, and the packages of every program the table lists
+# (compilers, CMake, python3, GNU parallel, gnuplot, help2man, man-db, cpack's file and dpkg-shlibdeps, ...).
+mapfile -t odesim_packages < <(odesim_table_packages)
+odesim_packages+=("${odesim_libraries[@]}")
 
 odesim_install_missing() {
     local missing=()

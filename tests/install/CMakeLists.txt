@@ -8,3 +8,9 @@ if(NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE AND ODESIM_HELP2MAN)
                    $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
   set_tests_properties(install.prefix_man_completion_deb PROPERTIES LABELS install TIMEOUT 120)
 endif()
+# Every program the scripts and tests call is in scripts/programs.txt, the table scripts/setup.sh installs
+# from, and is on the PATH from the package the table names (issue 27: cpack's `file` was missing on a bare
+# Debian). In the Release pass, with the install test.
+find_program(ODESIM_PYTHON3 NAMES python3 REQUIRED)
+add_test(NAME install.programs COMMAND ${ODESIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/programs_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.programs PROPERTIES LABELS install TIMEOUT 120)
