@@ -73,6 +73,7 @@ add_library(odesim_core STATIC
   src/methods/registry.cpp
   src/analysis/convergence.cpp
   src/analysis/stability.cpp
+  src/analysis/verdict.cpp
   src/analysis/tableau.cpp
   src/analysis/timing.cpp
   src/io/output_file.cpp
@@ -94,7 +95,7 @@ add_library(odesim_core STATIC
   src/cli/order_command.cpp
   src/cli/timing_command.cpp
   src/cli/stability_command.cpp
-  src/cli/instability_warning.cpp
+  src/cli/verdict_warning.cpp
   src/cli/aim_command.cpp
   src/cli/methods_command.cpp
   src/cli/version.cpp

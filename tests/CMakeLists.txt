@@ -9,6 +9,7 @@ add_executable(odesim_tests
   analysis/stability_test.cpp
   analysis/tableau_test.cpp
   analysis/timing_test.cpp
+  analysis/verdict_test.cpp
   cli/app_test.cpp
   cli/commands_test.cpp
   cli/flags_test.cpp

@@ -10,10 +10,12 @@
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <vector>
 
 namespace odesim {
 
@@ -100,6 +102,63 @@ inline std::optional<double> solve(const RangeOf& range, double target_m, double
     const auto [a, b] = boost::math::tools::toms748_solve(
         f, lo, hi, f_lo, f_hi, boost::math::tools::eps_tolerance<double>(52), iterations);
     return std::abs(f(a)) <= std::abs(f(b)) ? a : b;
+}
+
+/// Elevations a scan samples range at: evenly spaced, so that a simulated range that is not unimodal (a
+/// coarse step lands a shot one step early or late, so its range jumps) is searched everywhere.
+inline constexpr int scan_points = 181;
+
+/// The largest value of range on [lo, hi] found by a scan of scan_points evenly spaced values, refined by
+/// Brent's method between the best sample's neighbours: robust where range has several local maxima.
+inline Maximum scan_maximum(const RangeOf& range, double lo, double hi) {
+    const double step = (hi - lo) / (scan_points - 1);
+    int best = 0;
+    double best_range = -1.0;
+    for (int i = 0; i < scan_points; ++i) {
+        const double r = range(lo + i * step);
+        if (r > best_range) {
+            best = i;
+            best_range = r;
+        }
+    }
+    const double a = lo + std::max(best - 1, 0) * step;
+    const double b = std::min(hi, lo + (best + 1) * step);
+    Maximum refined = maximise(range, a, b);
+    if (refined.range_m < best_range) {
+        refined = {lo + best * step, best_range};
+    }
+    return refined;
+}
+
+/// Every parameter in [lo, hi] where range crosses target_m, in increasing order: the sign changes of
+/// range - target_m between scan_points evenly spaced samples and the maximum `peak` (a sample, so that
+/// two crossings on either side of a narrow peak are both seen), each refined by `solve`.
+inline std::vector<double> crossings(const RangeOf& range, double target_m, double lo, double hi,
+                                     const Maximum& peak) {
+    std::vector<double> xs;
+    const double step = (hi - lo) / (scan_points - 1);
+    for (int i = 0; i < scan_points; ++i) {
+        xs.push_back(lo + i * step);
+    }
+    xs.push_back(peak.at);
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    std::vector<double> f;
+    for (double x : xs) {
+        f.push_back(x == peak.at ? peak.range_m - target_m : range(x) - target_m);
+    }
+    std::vector<double> roots;
+    for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+        if (f[i] != 0.0 && f[i + 1] != 0.0 && (f[i] > 0.0) == (f[i + 1] > 0.0)) {
+            continue; // no crossing between these two samples (solve would evaluate them again)
+        }
+        if (const std::optional<double> r = solve(range, target_m, xs[i], xs[i + 1])) {
+            if (roots.empty() || *r > roots.back()) {
+                roots.push_back(*r);
+            }
+        }
+    }
+    return roots;
 }
 
 } // namespace odesim

@@ -4,12 +4,14 @@
 #include "cli/cannon_setup.hpp"
 #include "cli/command.hpp"
 #include "cli/flags.hpp"
+#include "cli/measure.hpp"
 #include "cli/run_options.hpp"
 #include "cli/stability_limits.hpp"
 #include "cli/study.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -29,6 +31,7 @@ struct AimOptions {
     double dt_s = 0.01;
     std::string output_path = "-";
     std::int64_t max_steps = 1'000'000'000;
+    double warn_above_pct = default_warn_above_pct;
 };
 
 struct Solution {
@@ -48,17 +51,43 @@ Landing landing(const AnyMethod& method, const CannonParams& p, double dt_s, std
                              });
 }
 
-/// The warning of a run whose step its method cannot hold, for a flight of flight_s (or, when 0, the exact
-/// flight of the shot as given): the scene's eigenvalues do not depend on the aim.
-void warn_if_unstable(const AimOptions& opt, double flight_s) {
-    const CannonSetup setup(opt.scene);
-    const StepStability st = step_stability(setup, opt.method, opt.dt_s);
-    const double span_s = flight_s > 0.0 ? flight_s : setup.flight_s;
-    const auto steps = static_cast<std::int64_t>(std::ceil(span_s / opt.dt_s));
-    const std::string warning = instability_warning(info(opt.method).name, opt.dt_s, st, steps,
-                                                    info(opt.method).has_stability_function);
+/// The shot of a row, fired with the method and judged against its closed form: the row's verdict, and
+/// its warning on stderr when it is far from the exact solution.
+Verdict judge_shot(const AimOptions& opt, const CannonParams& p, std::string_view which) {
+    CannonSetup::Flags flags = opt.scene;
+    static_cast<CannonParams&>(flags) = p;
+    const CannonSetup setup(flags);
+    Comparison<Cannon> comparison(setup.scene);
+    RunOutput<Cannon> none;
+    const Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, none, 0.0,
+                               opt.warn_above_pct);
+    const std::string warning =
+        verdict_warning(info(opt.method), opt.dt_s, m, step_stability(setup, opt.method, opt.dt_s),
+                        setup.motion_scale_m(), CannonSetup::motion_scale_text, opt.warn_above_pct);
     if (!warning.empty()) {
-        fmt::print(stderr, "{}\n", warning);
+        fmt::print(stderr, "{} ({}, elevation {:.4f} deg, powder {} kg)\n", warning, which, p.elevation_deg,
+                   p.powder_kg);
+    }
+    return m.verdict;
+}
+
+/// Refuses the flags aim would otherwise accept and not use, naming each and why.
+void refuse_unused(const AimOptions& opt, const std::vector<std::string>& given) {
+    auto was_given = [&](std::string_view name) { return std::find(given.begin(), given.end(), name) != given.end(); };
+    if (was_given("--azimuth")) {
+        throw UsageError("--azimuth: aim computes the azimuth from --target; allowed: --target X,Z alone");
+    }
+    if (was_given("--hit-radius")) {
+        throw UsageError("--hit-radius: aim reports each solution's miss_m, not a hit; allowed: odesim cannon "
+                         "--target X,Z --hit-radius R to judge one shot");
+    }
+    if (opt.solve == "elevation" && was_given("--elevation")) {
+        throw UsageError("--elevation: an elevation solve finds the elevation; allowed: --elevation with "
+                         "--solve powder (the elevation it holds)");
+    }
+    if (opt.solve == "powder" && was_given("--arc")) {
+        throw UsageError("--arc: the arcs are an elevation solve's (a powder solve has one answer); allowed: "
+                         "--arc with --solve elevation");
     }
 }
 
@@ -79,11 +108,12 @@ int run_aim(const AimOptions& opt) {
         return l.landed ? l.range_m() : 0.0;
     };
     const RangeOf exact = [&](double v) { return exact_landing(with(v)).range_m(); };
+    const std::string method(info(opt.method).name);
 
     std::vector<Solution> found;
     if (opt.solve == "elevation") {
-        const Maximum best = maximise(simulated, min_elevation_deg, 90.0);
-        const Maximum best_exact = maximise(exact, min_elevation_deg, 90.0);
+        const Maximum best = scan_maximum(simulated, min_elevation_deg, 90.0);
+        const Maximum best_exact = scan_maximum(exact, min_elevation_deg, 90.0);
         if (target_m == 0.0) {
             found.push_back({"vertical", 90.0, base.powder_kg, 90.0, std::nullopt});
         } else if (target_m > best.range_m) {
@@ -91,22 +121,45 @@ int run_aim(const AimOptions& opt) {
             fmt::print(stderr,
                        "odesim: unreachable: target at {} m, maximum range {} m at elevation {:.4f} deg\n",
                        target_m, best.range_m, best.at);
-            warn_if_unstable(opt, 0.0);
+            judge_shot(opt, with(best.at), "the shot of the maximum range");
             return exit_unreachable;
         } else {
-            const bool low = opt.arc != "high";
-            const bool high = opt.arc != "low";
-            auto add = [&](const char* arc, double lo, double hi, double lo_exact, double hi_exact) {
-                if (const std::optional<double> el = solve(simulated, target_m, lo, hi)) {
-                    found.push_back(
-                        {arc, *el, base.powder_kg, solve(exact, target_m, lo_exact, hi_exact), std::nullopt});
-                }
+            // The low arc is the smallest elevation that lands on the target, the high arc the largest, each
+            // on its side of the maximum range.
+            const std::vector<double> roots = crossings(simulated, target_m, min_elevation_deg, 90.0, best);
+            const std::vector<double> exact_roots =
+                crossings(exact, target_m, min_elevation_deg, 90.0, best_exact);
+            auto low_of = [](const std::vector<double>& r, double peak) {
+                return !r.empty() && r.front() <= peak ? std::optional<double>(r.front()) : std::nullopt;
             };
-            if (low) {
-                add("low", min_elevation_deg, best.at, min_elevation_deg, best_exact.at);
+            auto high_of = [](const std::vector<double>& r, double peak) {
+                return !r.empty() && r.back() >= peak ? std::optional<double>(r.back()) : std::nullopt;
+            };
+            const std::pair<const char*, bool> arcs[] = {{"low", opt.arc != "high"}, {"high", opt.arc != "low"}};
+            std::vector<std::string> missing; // why each arc asked for has no row
+            for (const auto& [arc, asked] : arcs) {
+                if (!asked) {
+                    continue;
+                }
+                const bool low = std::string_view(arc) == "low";
+                const std::optional<double> el = low ? low_of(roots, best.at) : high_of(roots, best.at);
+                if (!el) {
+                    missing.push_back(fmt::format(
+                        "no {}-arc solution for {} at dt {} s: its simulated flight reaches {} m only at "
+                        "elevations {} that of its maximum range ({} m at {:.4f} deg)",
+                        arc, method, opt.dt_s, target_m, low ? "above" : "below", best.range_m, best.at));
+                    continue;
+                }
+                found.push_back({arc, *el, base.powder_kg,
+                                 low ? low_of(exact_roots, best_exact.at) : high_of(exact_roots, best_exact.at),
+                                 std::nullopt});
             }
-            if (high) {
-                add("high", best.at, 90.0, best_exact.at, 90.0);
+            // Some rows: each arc missing is a warning. None: the target is unreachable with this method.
+            for (const std::string& why : missing) {
+                fmt::print(stderr, "odesim: {}: {}\n", found.empty() ? "unreachable" : "warning", why);
+            }
+            if (found.empty()) {
+                return exit_unreachable;
             }
         }
     } else {
@@ -124,26 +177,32 @@ int run_aim(const AimOptions& opt) {
                        "odesim: unreachable: target at {} m, beyond the {} m of {} kg of powder at elevation "
                        "{} deg\n",
                        target_m, range_hi, hi, base.elevation_deg);
-            warn_if_unstable(opt, 0.0);
+            judge_shot(opt, with(hi), "the shot of the most powder tried");
             return exit_unreachable;
         }
-        if (const std::optional<double> powder = solve(simulated, target_m, lo, hi)) {
-            double hi_exact = hi;
-            for (int i = 0; i < 60 && exact(hi_exact) < target_m; ++i) {
-                hi_exact *= 2.0;
-            }
-            found.push_back(
-                {"powder", base.elevation_deg, *powder, std::nullopt, solve(exact, target_m, lo, hi_exact)});
+        const std::optional<double> powder = solve(simulated, target_m, lo, hi);
+        if (!powder) {
+            fmt::print(stderr,
+                       "odesim: unreachable: the simulated range of {} at dt {} s does not cross {} m between {} "
+                       "and {} kg of powder\n",
+                       method, opt.dt_s, target_m, lo, hi);
+            return exit_unreachable;
         }
+        double hi_exact = hi;
+        for (int i = 0; i < 60 && exact(hi_exact) < target_m; ++i) {
+            hi_exact *= 2.0;
+        }
+        found.push_back(
+            {"powder", base.elevation_deg, *powder, std::nullopt, solve(exact, target_m, lo, hi_exact)});
     }
 
     std::vector<Summary> rows;
-    double longest_flight_s = 0.0;
     for (const Solution& s : found) {
         CannonParams p = base;
         p.elevation_deg = s.elevation_deg;
         p.powder_kg = s.powder_kg;
         const Landing l = landing(opt.method, p, opt.dt_s, opt.max_steps);
+        const Verdict v = judge_shot(opt, p, fmt::format("the {} row's shot", s.arc));
         Summary row;
         row.add("arc", s.arc);
         row.add("azimuth_deg", base.azimuth_deg);
@@ -155,11 +214,11 @@ int run_aim(const AimOptions& opt) {
         row.add("miss_m", std::hypot(l.x_m - target[0], l.z_m - target[1]));
         row.add("exact_elevation_deg", s.exact_elevation_deg);
         row.add("exact_powder_kg", s.exact_powder_kg);
+        row.add("error_of_scale_pct", v.error_pct);
+        row.add("warning", warning_code(v));
         rows.push_back(std::move(row));
-        longest_flight_s = std::max(longest_flight_s, l.time_s);
     }
     write_table(rows, opt.output_path);
-    warn_if_unstable(opt, longest_flight_s);
     return exit_ok;
 }
 
@@ -169,14 +228,19 @@ Runner setup_aim(CLI::App& app) {
     auto opt = std::make_shared<AimOptions>();
     add_scene_flags<CannonSetup>(app, opt->scene);
     require(app, "--target");
+    // aim computes the azimuth, and reports a miss rather than a hit: refused with the reason (refuse_unused)
+    hide(app, "--azimuth");
+    hide(app, "--hit-radius");
     add_choice(app, "--solve", opt->solve, "what to solve for", {"elevation", "powder"});
     add_choice(app, "--arc", opt->arc, "which solutions of an elevation solve", {"low", "high", "both"});
     add_method(app, opt->method, "integration method of the simulated flight");
     add_number(app, "--dt", opt->dt_s, "time step (s)", step_s);
     add_path(app, "-o,--output", opt->output_path, "CSV path; - is stdout");
     add_whole(app, "--max-steps", opt->max_steps, "refuse flights longer than this many steps", 1);
+    add_warn_above(app, opt->warn_above_pct);
     return {[] { return CannonSetup::name; },
-            [opt](const RunBounds& bounds) {
+            [opt, &app](const RunBounds& bounds) {
+                refuse_unused(*opt, given_in_order(app));
                 opt->max_steps = std::min(opt->max_steps, bounds.max_steps);
                 const CannonSetup setup(opt->scene);
                 check_steps(setup, {opt->dt_s}, opt->max_steps);

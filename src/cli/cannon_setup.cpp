@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -40,7 +41,20 @@ std::span<const SceneFlag<Flags>> CannonSetup::flags() {
 }
 
 CannonSetup::CannonSetup(const Flags& flags)
-    : flags_given(flags), scene(flags), flight_s(scene.exact_impact_time_s()) {}
+    : flags_given(flags), scene(flags), flight_s(scene.exact_impact_time_s()) {
+    const State<3> impact = scene.exact(flight_s);
+    motion_scale_m_ = std::max(std::hypot(impact.x(0), impact.x(2)), scene.exact_apex_m());
+}
+
+double CannonSetup::verdict_error_m(const Outcome& outcome, const Comparison<Cannon>& c) const {
+    double error = c.max_error_m();
+    if (outcome.status == Status::landed) {
+        const State<3>& impact = c.final_state();
+        const State<3> exact_impact = scene.exact(flight_s);
+        error = std::max(error, std::hypot(impact.x(0) - exact_impact.x(0), impact.x(2) - exact_impact.x(2)));
+    }
+    return error;
+}
 
 std::string CannonSetup::span_text() const {
     return fmt::format("the {} s flight", flight_s);
@@ -83,7 +97,8 @@ std::optional<ExtraNorm> CannonSetup::extra_norm() const {
 }
 
 template Measured measure(const CannonSetup&, const AnyMethod&, double, std::int64_t, Comparison<Cannon>&,
-                          RunOutput<Cannon>&, double);
+                          RunOutput<Cannon>&, double, double);
+template StepModes step_modes(const CannonSetup&, const AnyMethod&, double);
 template StabilityLimits stability_limits(const CannonSetup&, const AnyMethod&, double,
                                           const StabilityCriterion&);
 template StepStability step_stability(const CannonSetup&, const AnyMethod&, double);

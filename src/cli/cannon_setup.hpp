@@ -33,6 +33,8 @@ struct CannonSetup {
     Flags flags_given;
     Cannon scene;
     double flight_s; ///< exact flight time
+    /// The scale of the motion a run's error is judged against: the larger of the exact range and apex (m).
+    double motion_scale_m_;
 
     /// The time a run must cover (s), for step-count checks.
     double span_s() const { return flight_s; }
@@ -43,6 +45,10 @@ struct CannonSetup {
     double mean_rel_error_pct(const Comparison<Cannon>& c) const { return 100.0 * c.mean_relative_error(); }
     /// muzzle_speed_mps, impact_*, range_m, apex_m, exact_impact_*, impact_error_m, miss_m and hit.
     void add_fields(Summary& s, const Outcome& outcome, const Comparison<Cannon>& c) const;
+    double motion_scale_m() const { return motion_scale_m_; }
+    static constexpr std::string_view motion_scale_text = "the larger of the exact range and apex";
+    /// The error a verdict judges: the largest of max_abs_error_m and, when the run landed, impact_error_m.
+    double verdict_error_m(const Outcome& outcome, const Comparison<Cannon>& c) const;
     /// The landing point's error, against the exact range.
     std::optional<ExtraNorm> extra_norm() const;
 };

@@ -112,6 +112,10 @@ void add_point(CLI::App& app, std::string_view name, std::optional<PointXz>& int
     add_parsed(app, name, help, point_xz(into));
 }
 
+void hide(CLI::App& app, std::string_view name) {
+    app.get_option(std::string(name))->group("");
+}
+
 void needs(CLI::App& app, std::string_view name, std::string_view other) {
     app.get_option(std::string(name))->needs(app.get_option(std::string(other)));
 }
@@ -135,6 +139,12 @@ void add_values(CLI::App& app, std::string_view name, std::vector<double>& into,
     add_parsed(app, name, help, value_list(allowed, into))->default_str(default_text);
 }
 
+void add_warn_above(CLI::App& app, double& into) {
+    add_number(app, "--warn-above", into,
+               "flag a run whose error exceeds this percentage of the motion's scale (warning column, stderr)",
+               between(0.0, 1e6, true));
+}
+
 void add_jobs(CLI::App& app, std::int64_t& into) {
     app.add_option("--jobs", into, "threads that run the points (the output is the same for every N)")
         ->check(validator(integer_at_least(1, 4096)))
@@ -152,7 +162,8 @@ void add_chunk(CLI::App& app, std::array<std::int64_t, 2>& into) {
 std::vector<std::string> given_in_order(const CLI::App& app) {
     std::vector<std::string> names;
     for (const CLI::Option* opt : app.parse_order()) {
-        const std::string name = opt->get_name(); // the long name, with its dashes
+        // the long name, with its dashes (get_name() is empty for a flag hidden from --help)
+        const std::string name = opt->get_lnames().empty() ? opt->get_name() : "--" + opt->get_lnames().front();
         if (std::find(names.begin(), names.end(), name) == names.end()) {
             names.push_back(name);
         }

@@ -83,6 +83,10 @@ void add_point(CLI::App& app, std::string_view name, std::optional<PointXz>& int
 /// Refuses the declared flag `name` without the declared flag `other`, naming both.
 void needs(CLI::App& app, std::string_view name, std::string_view other);
 
+/// Leaves a declared flag out of --help: a flag the command refuses with a reason of its own (and a
+/// scenario file's key it overrides), not one it offers.
+void hide(CLI::App& app, std::string_view name);
+
 /// Makes a declared flag required.
 void require(CLI::App& app, std::string_view name);
 /// A method with a stability function R(z); none by default.
@@ -104,6 +108,9 @@ void add_jobs(CLI::App& app, std::int64_t& into);
 
 /// --chunk K/N (1 <= K <= N <= 10⁶), into `into` as {K, N}: the K-th of N consecutive parts of a grid's rows.
 void add_chunk(CLI::App& app, std::array<std::int64_t, 2>& into);
+
+/// --warn-above PCT (0 < PCT ≤ 10⁶): a run whose error exceeds PCT percent of the motion's scale is flagged.
+void add_warn_above(CLI::App& app, double& into);
 
 /// The long names ("--drag") of the options given on `app`'s command line, in the order given.
 std::vector<std::string> given_in_order(const CLI::App& app);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "analysis/comparison.hpp"
+#include "analysis/verdict.hpp"
 #include "core/integrate.hpp"
 #include "core/observers.hpp"
 #include "io/progress.hpp"
@@ -46,16 +47,23 @@ struct RunOutput {
 struct Measured {
     Outcome outcome;
     Summary summary;
+    StepModes modes; ///< the theory of the run's step on the scene's modes
+    Verdict verdict; ///< the run judged against the closed form
 };
 
 /// Runs `method` on the setup's scene at dt_s. `comparison` (of the setup's scene) observes the run, then
 /// `output` (which may read the comparison's exact state). With timing_s > 0, the integration alone is then
-/// timed for at least that long (median ns per step); a diverged run is not timed. The summary holds the
-/// common keys in their documented order, then the setup's scene fields.
+/// timed for at least that long (median ns per step); a diverged run is not timed. The run is judged against
+/// the closed form, flagged when its error exceeds warn_above_pct percent of the motion's scale. The summary
+/// holds the common keys in their documented order, the verdict's, then the setup's scene fields.
 template <class Setup>
 Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
                  Comparison<typename Setup::SceneType>& comparison,
-                 RunOutput<typename Setup::SceneType>& output, double timing_s);
+                 RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct);
+
+/// StepModes of `method` at dt_s on the setup's scene.
+template <class Setup>
+StepModes step_modes(const Setup& setup, const AnyMethod& method, double dt_s);
 
 /// The loop a run's ns_per_step times: `method` on the setup's scene at dt_s over `horizon`, with the scene's
 /// event, keeping only the final state (in `last`). Compiled once per scene, beside measure(), which times

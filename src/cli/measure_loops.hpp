@@ -58,7 +58,7 @@ Outcome timed_loop(const Setup& setup, const AnyMethod& method, double dt_s, con
 template <class Setup>
 Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
                  Comparison<typename Setup::SceneType>& comparison,
-                 RunOutput<typename Setup::SceneType>& output, double timing_s) {
+                 RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct) {
     using S = typename Setup::SceneType;
     const Horizon horizon = setup.horizon(max_steps);
     Observed<S> observers{comparison, output};
@@ -90,9 +90,30 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
     s.add("max_abs_error_m", only_if(compared, comparison.max_error_m()));
     s.add("rms_error_m", only_if(compared, comparison.rms_error_m()));
     s.add("final_error_m", only_if(compared, comparison.error_m()));
+    // The verdict: a run with no state compared (none after the first) is judged on none.
+    m.modes = step_modes(setup, method, dt_s);
+    m.verdict = judge(compared ? setup.verdict_error_m(out, comparison) : 0.0, setup.motion_scale_m(),
+                      warn_above_pct, out.steps, m.modes);
+    s.add("motion_scale_m", setup.motion_scale_m());
+    s.add("error_of_scale_pct", only_if(compared, m.verdict.error_pct));
+    s.add("warning", warning_code(m.verdict));
     s.add("ns_per_step", ns_per_step);
     setup.add_fields(s, out, comparison);
     return m;
+}
+
+template <class Setup>
+StepModes step_modes(const Setup& setup, const AnyMethod& method, double dt_s) {
+    const auto lin = setup.scene.linearisation();
+    return std::visit(
+        [&]<class M>(const M& m) {
+            if constexpr (std::is_same_v<M, TableauRk>) {
+                return step_modes_of(eigenvalues(lin), dt_s, [&](std::complex<double> z) { return m.stability(z); });
+            } else {
+                return odesim::step_modes<M>(lin, dt_s);
+            }
+        },
+        method);
 }
 
 template <class Setup>

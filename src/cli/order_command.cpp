@@ -6,6 +6,7 @@
 #include "cli/measure.hpp"
 #include "cli/study.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace odesim::cli {
@@ -29,8 +30,35 @@ std::vector<double> default_steps(const Setup& setup) {
     return steps;
 }
 
+/// The verdicts of one method's runs over the steps: which steps were far from the exact solution, why.
+struct StepVerdicts {
+    std::size_t far = 0;
+    double smallest_far_dt_s = 0.0;
+    unsigned reasons = 0;
+    bool unexplained = false; ///< a far run whose reasons the theory does not name
+
+    void add(double dt_s, const Verdict& v) {
+        if (!v.far) {
+            return;
+        }
+        smallest_far_dt_s = far == 0 ? dt_s : std::min(smallest_far_dt_s, dt_s);
+        ++far;
+        reasons |= v.reasons;
+        unexplained = unexplained || v.reasons == 0;
+    }
+    /// "" when no run was far; else "CODES at N of M steps (dt >= X s)".
+    std::string text(std::size_t steps) const {
+        if (far == 0) {
+            return {};
+        }
+        Verdict all{0.0, true, reasons};
+        std::string code = reasons == 0 ? "inaccurate" : warning_code(all) + (unexplained ? "+inaccurate" : "");
+        return fmt::format("{} at {} of {} steps (dt >= {} s)", code, far, steps, smallest_far_dt_s);
+    }
+};
+
 Summary order_row(std::string_view scene, const MethodInfo& info, std::string_view norm,
-                  const OrderEstimate& e) {
+                  const OrderEstimate& e, const std::string& warning) {
     Summary row;
     row.add("scene", std::string(scene));
     row.add("method", std::string(info.name));
@@ -42,6 +70,7 @@ Summary order_row(std::string_view scene, const MethodInfo& info, std::string_vi
     row.add("r2", only_if(e.order.has_value(), e.r2));
     row.add("points", std::int64_t{e.points});
     row.add("note", e.note);
+    row.add("warning", warning);
     return row;
 }
 
@@ -62,11 +91,13 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
         std::vector<double> max_abs;
         std::vector<double> extra_errors;
         double scale_m = 0.0;
+        StepVerdicts verdicts;
         for (double dt : steps) {
             // the same errors a run's summary reports, untimed
             Comparison<S> c(setup.scene);
             RunOutput<S> none;
-            const Measured m = measure(setup, method, dt, opt.max_steps, c, none, 0.0);
+            const Measured m = measure(setup, method, dt, opt.max_steps, c, none, 0.0, opt.warn_above_pct);
+            verdicts.add(dt, m.verdict);
             const bool ok = m.outcome.status != Status::diverged;
             max_abs.push_back(ok ? number(m.summary, "max_abs_error_m") : NAN);
             scale_m = std::max(scale_m, c.max_exact_norm_m());
@@ -74,8 +105,10 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
                 extra_errors.push_back(ok ? number(m.summary, extra->key) : NAN);
             }
         }
+        const std::string warning = verdicts.text(steps.size());
         rows.push_back(order_row(Setup::name, info(method), "max_abs",
-                                 estimate_order(steps, max_abs, floor_rel * scale_m, ceiling_rel * scale_m)));
+                                 estimate_order(steps, max_abs, floor_rel * scale_m, ceiling_rel * scale_m),
+                                 warning));
         if (extra) {
             OrderEstimate e;
             if (extra->scale_m) {
@@ -84,7 +117,7 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
             } else {
                 e.note = std::string(extra->no_scale_note);
             }
-            rows.push_back(order_row(Setup::name, info(method), extra->name, e));
+            rows.push_back(order_row(Setup::name, info(method), extra->name, e, warning));
         }
     }
     write_table(rows, opt.output_path);
@@ -95,7 +128,7 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
 
 Runner setup_order(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
-    add_study(app, *opt, {.dt_default = "12 steps halving from tau/2"});
+    add_study(app, *opt, {.dt_default = "12 steps halving from tau/2", .verdict = true});
     return study_runner(opt, [opt](const RunBounds&) {
         return with_scene(*opt, "order", [&](const auto& setup) { return run_order(setup, *opt); });
     });

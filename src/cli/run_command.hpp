@@ -43,17 +43,18 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
     TrajectoryCsv<S, Comparison<S>> csv(out, opt.every, opt.exact ? &comparison : nullptr);
     Progress progress(setup.span_s(), Progress::stderr_if_terminal());
     const bool wanted = !opt.quiet || !opt.summary_path.empty();
-    RunOutput<S> output{&csv, &progress, wanted || opt.exact};
+    // Compared always: the verdict reads the comparison, and -q does not silence it.
+    RunOutput<S> output{&csv, &progress, true};
     Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output,
-                         wanted && !opt.no_timing ? summary_timing_s : 0.0);
-    // What the theory says of this step: in the summary, and a warning where it matters over the run.
+                         wanted && !opt.no_timing ? summary_timing_s : 0.0, opt.warn_above_pct);
+    // What the theory says of this step: in the summary, and in the verdict's reasons.
     const StepStability st = step_stability(setup, opt.method, opt.dt_s);
     m.summary.add("amplification_per_step", st.amplification_per_step);
     m.summary.add("stable_dt_max_s",
                   only_if(st.theory.kind != StabilityKind::unconditional,
                           st.theory.kind == StabilityKind::finite ? st.theory.dt_max_s : 0.0));
-    const std::string warning = instability_warning(info(opt.method).name, opt.dt_s, st, m.outcome.steps,
-                                                    info(opt.method).has_stability_function);
+    const std::string warning = verdict_warning(info(opt.method), opt.dt_s, m, st, setup.motion_scale_m(),
+                                                Setup::motion_scale_text, opt.warn_above_pct);
     add_parameter_columns(m.summary, setup); // what ran, as a sweep's rows say it
 
     std::optional<OutputFile> summary_file;
@@ -72,7 +73,7 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
         summary_file->commit();
     }
     if (!warning.empty()) {
-        fmt::print(stderr, "{}\n", warning); // --quiet silences the summary, not this
+        fmt::print(stderr, "{}\n", warning); // --quiet silences the summary, not the verdict
     }
     if (m.outcome.status == Status::diverged) {
         if (m.outcome.out_of_steps) {

@@ -16,6 +16,7 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
     add_switch(app, "--no-timing", opt.no_timing,
                "measure no ns_per_step (left empty): identical runs give identical summaries");
     add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
+    add_warn_above(app, opt.warn_above_pct);
 }
 
 } // namespace odesim::cli

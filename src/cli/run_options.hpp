@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cli/errors.hpp"
+#include "analysis/verdict.hpp"
 #include "cli/flags.hpp"
 #include "methods/registry.hpp"
 
@@ -20,9 +21,10 @@ struct RunOptions {
     bool quiet = false;
     bool no_timing = false; ///< --no-timing: ns_per_step left empty, nothing timed
     std::int64_t max_steps = 1'000'000'000;
+    double warn_above_pct = default_warn_above_pct; ///< --warn-above: the verdict's threshold
 };
 
-/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --no-timing and --max-steps to a scene
+/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --no-timing, --max-steps and --warn-above to a scene
 /// subcommand, with their validators.
 void add_run_options(CLI::App& app, RunOptions& opt);
 

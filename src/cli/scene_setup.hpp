@@ -36,7 +36,9 @@ struct ExtraNorm {
 ///   mean_rel_error_pct   the scene's relative error;
 ///   add_fields           the summary keys of the scene, after the common ones;
 ///   sweep_key            the one scene key a sweep row carries;
-///   extra_norm           the order study's second norm, if the scene has one.
+///   extra_norm           the order study's second norm, if the scene has one;
+///   motion_scale_m, motion_scale_text, verdict_error_m
+///                        what a run's verdict judges: its error (m) against the motion's scale (m).
 template <class T>
 concept SceneSetup = requires(const T& setup, const typename T::Flags& flags, Summary& s, const Outcome& o,
                               const Comparison<typename T::SceneType>& c, std::int64_t n) {
@@ -55,6 +57,9 @@ concept SceneSetup = requires(const T& setup, const typename T::Flags& flags, Su
     { setup.mean_rel_error_pct(c) } -> std::same_as<double>;
     setup.add_fields(s, o, c);
     { setup.extra_norm() } -> std::same_as<std::optional<ExtraNorm>>;
+    { setup.motion_scale_m() } -> std::same_as<double>;
+    { T::motion_scale_text } -> std::convertible_to<std::string_view>;
+    { setup.verdict_error_m(o, c) } -> std::same_as<double>;
 };
 
 /// Declares the scene's flags on a (sub)command.

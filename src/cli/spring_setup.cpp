@@ -49,7 +49,8 @@ void SpringSetup::add_fields(Summary& s, const Outcome& /*outcome*/, const Compa
 }
 
 template Measured measure(const SpringSetup&, const AnyMethod&, double, std::int64_t, Comparison<Spring>&,
-                          RunOutput<Spring>&, double);
+                          RunOutput<Spring>&, double, double);
+template StepModes step_modes(const SpringSetup&, const AnyMethod&, double);
 template StabilityLimits stability_limits(const SpringSetup&, const AnyMethod&, double,
                                           const StabilityCriterion&);
 template StepStability step_stability(const SpringSetup&, const AnyMethod&, double);

@@ -41,6 +41,14 @@ struct SpringSetup {
     }
     /// energy_error_rel, period_s.
     void add_fields(Summary& s, const Outcome& outcome, const Comparison<Spring>& c) const;
+    /// The scale of the motion a run's error is judged against: the amplitude about the equilibrium (m), or
+    /// 1 m when the mass starts at rest there (nothing moves).
+    double motion_scale_m() const { return scene.amplitude_m() > 0.0 ? scene.amplitude_m() : 1.0; }
+    static constexpr std::string_view motion_scale_text = "the amplitude about the equilibrium";
+    /// The error a verdict judges: max_abs_error_m.
+    double verdict_error_m(const Outcome& /*outcome*/, const Comparison<Spring>& c) const {
+        return c.max_error_m();
+    }
     /// None: the trajectory's norm is the study's only one.
     std::optional<ExtraNorm> extra_norm() const { return std::nullopt; }
 };

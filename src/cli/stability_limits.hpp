@@ -4,6 +4,7 @@
 #pragma once
 
 #include "analysis/stability.hpp"
+#include "cli/measure.hpp"
 #include "methods/registry.hpp"
 
 #include <cstdint>
@@ -34,9 +35,12 @@ struct StepStability {
 template <class Setup>
 StepStability step_stability(const Setup& setup, const AnyMethod& method, double dt_s);
 
-/// The warning a run of `steps` steps deserves, or "" when none: when the amplification over the run,
-/// amplification_per_step^steps, exceeds 2 (the instability at least doubles an error over the run).
-std::string instability_warning(std::string_view method, double dt_s, const StepStability& st,
-                                std::int64_t steps, bool has_stability_function);
+/// What the theory says of the method's stable steps, for people: "stable for dt ≤ 0.08 s".
+std::string stable_steps_text(const StabilityTheory& theory);
+
+/// The one-line warning a run far from the exact solution gets on stderr, or "" when it is not far: how far
+/// (its error against the motion's scale, scale_m, described by scale_text) and why (the verdict's reasons).
+std::string verdict_warning(const MethodInfo& method, double dt_s, const Measured& m, const StepStability& st,
+                            double scale_m, std::string_view scale_text, double warn_above_pct);
 
 } // namespace odesim::cli

@@ -62,6 +62,9 @@ void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
                 app, "--no-timing", opt.no_timing,
                 "time nothing: the timing columns (ns_per_step, ...) are left empty, so that identical "
                 "runs give identical CSV (a study without them accepts it as is)");
+            if (flags.verdict) {
+                add_warn_above(app, opt.warn_above_pct);
+            }
             if (configure) {
                 configure(app);
             }

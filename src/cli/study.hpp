@@ -2,6 +2,7 @@
 // flags, the method list, the steps, the output; their bounds; and the table they write.
 #pragma once
 
+#include "analysis/verdict.hpp"
 #include "cli/command.hpp"
 #include "cli/scenes.hpp"
 #include "io/summary.hpp"
@@ -24,6 +25,7 @@ struct StudyOptions {
     std::int64_t max_steps = 1'000'000'000;
     bool quiet = false;     ///< -q, as on a run (a study writes nothing on stderr but errors)
     bool no_timing = false; ///< --no-timing: the studies that time (sweep, timing) leave those columns empty
+    double warn_above_pct = default_warn_above_pct; ///< --warn-above, for the studies that judge runs
 
     /// The steps given, or `fallback` when none were.
     const std::vector<double>& steps_or(const std::vector<double>& fallback) const {
@@ -37,6 +39,7 @@ struct StudyFlags {
     bool dt = true;         ///< --dt and --dt-range (mutually exclusive)
     std::string dt_default; ///< what --help shows as the steps' default: the study's own
     bool grid = false;      ///< the scene's number flags take lists and ranges (the sweep's grid)
+    bool verdict = false;   ///< --warn-above: the study judges its runs (a warning column)
 };
 
 /// Gives the study subcommand `study` a subcommand per scene, carrying the scene's flags, -o,

@@ -36,6 +36,9 @@ constexpr const char* row_keys[] = {"scene",
                                     "max_abs_error_m",
                                     "rms_error_m",
                                     "final_error_m",
+                                    "motion_scale_m",
+                                    "error_of_scale_pct",
+                                    "warning",
                                     "ns_per_step"};
 
 /// A grid's rows, at most: far beyond any run's patience, well within std::size_t's range.
@@ -130,7 +133,7 @@ private:
         Comparison<S> comparison(setup.scene);
         RunOutput<S> none;
         const Measured m = measure(setup, method, dt, opt_.max_steps, comparison, none,
-                                   opt_.no_timing ? 0.0 : sweep_timing_s);
+                                   opt_.no_timing ? 0.0 : sweep_timing_s, opt_.warn_above_pct);
         for (const char* key : row_keys) {
             copy_field(row, m.summary, key);
         }
@@ -190,7 +193,7 @@ int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& 
 Runner setup_sweep(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
     auto flags = std::make_shared<SweepFlags>();
-    add_study(app, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ",")), .grid = true},
+    add_study(app, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ",")), .grid = true, .verdict = true},
               [flags](CLI::App& sub) {
                   add_jobs(sub, flags->jobs);
                   add_chunk(sub, flags->chunk);

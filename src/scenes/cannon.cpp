@@ -83,6 +83,14 @@ double Cannon::exact_impact_time_s() const {
     return t;
 }
 
+double Cannon::exact_apex_m() const {
+    const double vy0 = v0_.y();
+    const double g = p_.gravity_mps2;
+    const double k = drag_rate_;
+    const double t = k == 0.0 ? vy0 / g : std::log1p(k * vy0 / g) / k;
+    return exact(t).x.y();
+}
+
 Linearisation<3> Cannon::linearisation() const {
     Linearisation<3> lin;
     lin.dadv = -drag_rate_ * Mat<3>::Identity();

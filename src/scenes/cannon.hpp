@@ -51,6 +51,9 @@ public:
     /// so that it is accurate to round-off also as k → 0, where T → 2·vy0/g.
     double exact_impact_time_s() const;
 
+    /// Height of the closed form's apex (m): y at the time vy = 0, ln(1 + k·vy0/g)/k (vy0/g without drag).
+    double exact_apex_m() const;
+
     /// a(x, v) = 0·x - (b/m)·I·v + g.
     Linearisation<3> linearisation() const;
 

@@ -77,6 +77,11 @@ double Spring::energy_scale_j() const {
     return e0 > 0.0 ? e0 : 1.0;
 }
 
+double Spring::amplitude_m() const {
+    const double u0 = p_.y0_m + p_.gravity_mps2 / omega2_;
+    return std::hypot(u0, p_.v0_mps / std::sqrt(omega2_));
+}
+
 double Spring::period_s() const {
     return 2.0 * std::numbers::pi / std::sqrt(omega2_);
 }

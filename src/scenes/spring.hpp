@@ -51,6 +51,10 @@ public:
     /// the initial oscillation, ½·k·y0² + ½·m·v0², or 1 J when the mass starts at rest at y = 0.
     double energy_scale_j() const;
 
+    /// Amplitude of the motion about the equilibrium y_eq = -m·g/k, from its initial energy there:
+    /// √(u0² + v0²·m/k), u0 = y0 - y_eq (m). The damped motion stays within it.
+    double amplitude_m() const;
+
     /// Period of the undamped oscillation, 2π·√(m/k) (s).
     double period_s() const;
 

@@ -6,7 +6,7 @@
 # (aim_test.sh --list | aim_test.sh ODESIM SCENARIOS CASE).
 source "$(dirname "${BASH_SOURCE[0]}")/harness.sh" || exit 1
 
-AIM_HEADER="arc,azimuth_deg,elevation_deg,powder_kg,time_of_flight_s,impact_x_m,impact_z_m,miss_m,exact_elevation_deg,exact_powder_kg"
+AIM_HEADER="arc,azimuth_deg,elevation_deg,powder_kg,time_of_flight_s,impact_x_m,impact_z_m,miss_m,exact_elevation_deg,exact_powder_kg,error_of_scale_pct,warning"
 
 # aim_then_fire TARGET ROWS AIM-ONLY-FLAGS -- SHARED-FLAGS...: each solution row fed back through
 # odesim cannon (with the shared flags) lands within 1e-6 (relative to the target's distance) of the target.
@@ -56,6 +56,51 @@ case_aim_target_at_the_gun() {
     assert_rc 0
     check_table "$OUT/stdout" "$AIM_HEADER" 1
     assert_contains "$OUT/stdout" "vertical,0,90,"
+}
+
+# Every arc asked for is answered: a row, or a stderr line saying why there is none; none at all is exit 4.
+# Euler at dt 0.05 s: its flattest shots travel a step before landing, so its simulated range is largest
+# near 0°, and 0.5 m is reached only above that, on the high arc.
+case_aim_every_arc_answered() {
+    run aim --target 0.5,0 --method euler --dt 0.05
+    assert_rc 4
+    assert_empty "$OUT/stdout"
+    assert_one_line "$OUT/stderr"
+    assert_contains "$OUT/stderr" "odesim: unreachable: no low-arc solution for euler at dt 0.05 s"
+    run aim --target 0.5,0 --method euler --dt 0.05 --arc both
+    assert_rc 0
+    check_table "$OUT/stdout" "$AIM_HEADER" 1
+    assert_contains "$OUT/stdout" "high,"
+    assert_contains "$OUT/stderr" "odesim: warning: no low-arc solution for euler at dt 0.05 s"
+    # the high row's shot is far from its closed form, and says so, in its row and on stderr
+    assert_contains "$OUT/stdout" ",sign-flip+under-resolved"
+    assert_contains "$OUT/stderr" "(the high row's shot, elevation"
+    # a step fine enough answers both arcs, silently
+    run aim --target 0.5,0 --method rk4 --dt 0.001 --arc both
+    assert_rc 0
+    check_table "$OUT/stdout" "$AIM_HEADER" 2
+    assert_empty "$OUT/stderr"
+}
+# The flags aim would accept and not use are refused, each with its reason; --help lists none of them.
+case_aim_refuses_unused_flags() {
+    local args
+    for args in "--azimuth 45:--azimuth: aim computes the azimuth from --target" \
+        "--hit-radius 2:--hit-radius: aim reports each solution's miss_m" \
+        "--elevation 30:--elevation: an elevation solve finds the elevation" \
+        "--solve powder --arc high:--arc: the arcs are an elevation solve's"; do
+        # shellcheck disable=SC2086  # the flags are words
+        run aim --target 0.5,0 ${args%%:*}
+        assert_rc 2
+        assert_empty "$OUT/stdout"
+        assert_contains "$OUT/stderr" "odesim: error: ${args#*:}"
+    done
+    run aim --help
+    assert_rc 0
+    ! grep -qE -- "--(azimuth|hit-radius)" "$OUT/stdout" || fail "aim --help lists a flag aim refuses"
+    # what a powder solve uses: the elevation it holds
+    run aim --target 0.5,0 --solve powder --elevation 30
+    assert_rc 0
+    assert_contains "$OUT/stdout" "powder,0,30,"
 }
 
 case_cannon_hit_radius() {

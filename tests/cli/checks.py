@@ -44,7 +44,8 @@ def load_json(path):
 
 
 COMMON_KEYS = ["scene", "method", "dt_s", "steps", "rhs_evals", "status", "t_end_s", "mean_rel_error_pct",
-               "max_abs_error_m", "rms_error_m", "final_error_m", "ns_per_step"]
+               "max_abs_error_m", "rms_error_m", "final_error_m", "motion_scale_m", "error_of_scale_pct", "warning",
+               "ns_per_step"]
 CANNON_KEYS = ["muzzle_speed_mps", "impact_t_s", "impact_x_m", "impact_z_m", "impact_speed_mps", "range_m",
                "apex_m", "exact_impact_t_s", "exact_impact_x_m", "exact_impact_z_m", "impact_error_m"]
 SPRING_KEYS = ["energy_error_rel", "period_s"]
@@ -455,6 +456,83 @@ def diverged_run(csv_path, summary_path):
     check(float(rows[-1][0]) < 2000, "the run reached its end")
 
 
+@cli_check
+def json_value(path, key):
+    """Prints the summary's value of KEY (for the shell)."""
+    print(load_json(path)[key])
+
+
+@cli_check
+def sweep_warnings(csv_path, expected):
+    """The sweep's warning column, row by row: EXPECTED is METHOD:DT=WARNING,... in the rows' order."""
+    header, rows = read_csv(csv_path)
+    col = {k: i for i, k in enumerate(header)}
+    check("warning" in col and "error_of_scale_pct" in col, f"header {header}")
+    got = [f"{r[col['method']]}:{r[col['dt_s']]}={r[col['warning']]}" for r in rows]
+    check(got == expected.split(","), f"warnings {got}, expected {expected.split(',')}")
+    for r in rows:
+        pct = float(r[col["error_of_scale_pct"]])
+        check((pct > 10) == (r[col["warning"]] != ""), f"row {r}: error_of_scale_pct {pct} against its warning")
+
+
+# The verdict's property (verdict_test.sh): over every built-in and library method, both scenes and a dt
+# grid past every method's stability limit, a run warns exactly where its error, recomputed here from the
+# summary's own error keys and the scene's scale computed here, exceeds 10 % of that scale.
+def cannon_default_scale():
+    """The default shot's larger of exact range and apex (m): 20 m/s at 45°, k = 50/2 = 25 /s, g 9.81; the
+    closed form y(t) = (vy0 + g/k)(1 - e^(-kt))/k - g·t/k, its root by bisection, x(T) = vx0(1 - e^(-kT))/k."""
+    k, g, v = 25.0, 9.81, 20.0
+    vx0 = vy0 = v * math.sqrt(0.5)
+    y = lambda t: (vy0 + g / k) * (-math.expm1(-k * t)) / k - g * t / k
+    lo, hi = 1e-3, 10.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if y(mid) > 0 else (lo, mid)
+    rng = vx0 * (-math.expm1(-k * lo)) / k
+    apex = y(math.log1p(k * vy0 / g) / k)
+    return max(rng, apex)
+
+
+VERDICT_STEPS = [1e-4, 1e-3, 0.003, 0.01, 0.03, 0.06, 0.1, 0.3, 1.0, 1.7, 3.0]
+
+
+@cli_check
+def verdict_property(odesim, run, methods_csv):
+    import subprocess
+    header, rows = read_csv(methods_csv)
+    methods = [r[0] for r in rows]
+    check(len(methods) >= 20, f"only {len(methods)} methods")
+    scales = {"cannon": cannon_default_scale(), "spring": 5 * 9.81 / 15}
+    counted = {"far": 0, "close": 0}
+    for scene in ("cannon", "spring"):
+        for dt in VERDICT_STEPS:
+            if scene == "cannon" and dt > 1.0:
+                continue  # longer than the 1.48 s flight: refused
+            p = subprocess.run([odesim, "sweep", scene, "--methods", ",".join(methods), "--dt", repr(dt),
+                                "--no-timing", "--max-steps", "100000000"], cwd=run, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True)
+            check(p.returncode == 0, f"sweep {scene} --dt {dt}: exit {p.returncode}: {p.stderr}")
+            reader = csv.reader(p.stdout.splitlines())
+            head = next(reader)
+            col = {k: i for i, k in enumerate(head)}
+            for r in reader:
+                if r[col["status"]] == "refused":
+                    continue
+                errors = [float(r[col["max_abs_error_m"]])] if r[col["max_abs_error_m"]] else [math.inf]
+                if scene == "cannon" and r[col["impact_error_m"]]:
+                    errors.append(float(r[col["impact_error_m"]]))
+                scale = scales[scene]
+                check(close(scale, float(r[col["motion_scale_m"]]), 1e-9),
+                      f"{scene}: motion_scale_m {r[col['motion_scale_m']]}, expected {scale}")
+                far = r[col["status"]] == "diverged" or max(errors) > 0.1 * scale
+                warned = r[col["warning"]] != ""
+                check(far == warned, f"{scene} {r[col['method']]} dt {dt}: error {max(errors)} m of scale "
+                                     f"{scale} m, status {r[col['status']]}, warning '{r[col['warning']]}'")
+                counted["far" if far else "close"] += 1
+    check(counted["far"] > 50 and counted["close"] > 50, f"runs judged: {counted}")
+    print(f"ok: {counted['far']} runs far from the exact solution warned, {counted['close']} close ones did not")
+
+
 # ---------------------------------------------------------------------------------------------------------
 # Long runs (long_run_test.sh)
 
@@ -614,9 +692,13 @@ def order_study(path, methods_csv):
     """The order study recovers every method's declared order (max_abs norm)."""
     names = list(method_rows(methods_csv))
     h, rows = read_csv(path)
-    check(",".join(h) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,note",
+    check(",".join(h) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,note,warning",
           f"header {h}")
     col = {k: i for i, k in enumerate(h)}
+    import re
+    for r in rows:
+        w = r[col["warning"]]
+        check(w == "" or re.fullmatch(r"[a-z+-]+ at \d+ of 12 steps \(dt >= \S+ s\)", w), f"warning '{w}'")
     traj = [r for r in rows if r[col["norm"]] == "max_abs"]
     check(len(traj) == len(names), f"{len(traj)} max_abs rows for the {len(names)} methods of odesim methods")
     check([r[col["method"]] for r in traj] == names, f"max_abs rows of {[r[col['method']] for r in traj]}")

@@ -73,6 +73,11 @@ py() {
     "$PY" -I -S "$CHECKS_PY" "$@" </dev/null || fail "python check $(printf '%q ' "$@")"
 }
 
+# py_json_value PATH KEY: prints the value of KEY in the summary PATH.json.
+py_json_value() {
+    "$PY" -I -S "$CHECKS_PY" json_value "$@" </dev/null || fail "no $2 in $1"
+}
+
 assert_rc() { [[ "$RC" == "$1" ]] || fail "exit code $RC, expected $1"; }
 assert_empty() { [[ ! -s "$1" ]] || fail "$(basename "$1") is not empty"; }
 assert_nonempty() { [[ -s "$1" ]] || fail "$(basename "$1") is empty"; }
