@@ -2,10 +2,12 @@
 
 #include "cli/errors.hpp"
 #include "io/tableau_file.hpp"
+#include "methods/registry.hpp"
 #include "methods/tableau_library.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -17,8 +19,9 @@ TableauAnalysis analyse(const Tableau& t) {
 
 namespace {
 
-/// A tableau file read, checked against its order conditions; `path` names it in messages.
-TableauRk checked(TableauFile file, const std::string& path) {
+/// A tableau file read, checked against its order conditions; `path` names it in messages, and `file` is
+/// the path the method is reported with (empty for the library's).
+TableauRk checked(TableauFile file, const std::string& path, const std::string& reported_file) {
     const int computed = order(file.tableau);
     if (computed == 0) {
         throw UsageError(fmt::format("{}: tableau.b: the weights sum to {}, so the method is not consistent "
@@ -30,17 +33,45 @@ TableauRk checked(TableauFile file, const std::string& path) {
                                      "allowed: {} (or no order key)",
                                      path, *file.declared_order, computed, computed));
     }
-    return TableauRk(std::move(file.tableau), computed);
+    return TableauRk(std::move(file.tableau), computed, reported_file);
 }
 
 } // namespace
 
 TableauRk load_tableau(const std::string& path) {
+    TableauFile file;
     try {
-        return checked(read_tableau_file(path), path);
+        file = read_tableau_file(path);
     } catch (const TableauFileError& e) {
         throw UsageError(e.what());
     }
+    // A file may not pass for a method odesim has, unless it is that method (the library's own file, read
+    // by its path): its rows would be taken for that method's.
+    const std::string& name = file.tableau.name;
+    std::optional<Tableau> taken;
+    const char* clash = nullptr;
+    if (const std::optional<AnyMethod> builtin = method_by_name(name)) {
+        clash = "built-in method";
+        std::visit(
+            [&]<class M>(const M&) {
+                if constexpr (HasTableau<M>) {
+                    taken = M::tableau();
+                }
+            },
+            *builtin);
+    } else if (std::optional<TableauRk> library = library_tableau(name)) {
+        clash = "library tableau";
+        taken = library->tableau();
+    }
+    const Tableau& t = file.tableau;
+    const bool same = taken && taken->stages() == t.stages() && taken->a == t.a && taken->b == t.b &&
+                      taken->c == t.c; // the sizes first: Eigen compares equal sizes only
+    if (clash != nullptr && !same) {
+        throw UsageError(fmt::format("{}: tableau.name: '{}' is the name of the {} {}, whose coefficients "
+                                     "differ; allowed: a name of its own (odesim methods lists those taken)",
+                                     path, name, clash, name));
+    }
+    return checked(std::move(file), path, path);
 }
 
 std::optional<TableauRk> library_tableau(std::string_view name) {
@@ -49,7 +80,7 @@ std::optional<TableauRk> library_tableau(std::string_view name) {
             // A library file that fails its checks is a bug of the build, not of the command line.
             const std::string source = fmt::format("src/methods/tableaus/{}.toml", entry.name);
             try {
-                return checked(parse_tableau_file(entry.text, source), source);
+                return checked(parse_tableau_file(entry.text, source), source, {});
             } catch (const std::exception& e) {
                 throw std::logic_error(e.what());
             }

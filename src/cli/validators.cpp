@@ -309,6 +309,16 @@ Check point_xz(std::optional<PointXz>& into) {
         fmt::format("X,Z as two numbers in [-{0}, {0}] metres, e.g. 120,-35", max_point_m), "X,Z (m)");
 }
 
+/// What a method is, for messages: "the built-in method rk4", "the library tableau ralston4", "the
+/// tableau file F".
+std::string method_source(const AnyMethod& m) {
+    if (const auto* t = std::get_if<TableauRk>(&m)) {
+        return t->file().empty() ? fmt::format("the library tableau {}", t->name())
+                                 : fmt::format("the tableau file {}", t->file());
+    }
+    return fmt::format("the built-in method {}", info(m).name);
+}
+
 Check method_list(std::vector<AnyMethod>& into) {
     return method_checked(
         [&into](std::string_view text, std::string& file_problem) -> std::string {
@@ -322,10 +332,14 @@ Check method_list(std::vector<AnyMethod>& into) {
                 if (!m) {
                     return fmt::format("names {}, which is not a method", shown(name));
                 }
-                // By name: every tableau file is the same alternative of AnyMethod.
-                if (std::any_of(methods.begin(), methods.end(),
-                                [&](const AnyMethod& seen) { return info(seen).name == info(*m).name; })) {
-                    return fmt::format("names {} twice", shown(name));
+                // By the name runs report (a tableau file's includes its path): every tableau is the
+                // same alternative of AnyMethod.
+                const auto seen = std::find_if(methods.begin(), methods.end(), [&](const AnyMethod& earlier) {
+                    return info(earlier).name == info(*m).name;
+                });
+                if (seen != methods.end()) {
+                    return fmt::format("names {} twice: items {} and {} are both {}", shown(name),
+                                       seen - methods.begin() + 1, methods.size() + 1, method_source(*m));
                 }
                 methods.push_back(*m);
             }

@@ -25,11 +25,16 @@ public:
     /// At most this many stages (tableau files allow 16).
     static constexpr int max_stages = 16;
 
-    /// A checked tableau (the caller has verified its form and computed its order).
-    TableauRk(Tableau t, int order) : data_(make_data(std::move(t), order)) {}
+    /// A checked tableau (the caller has verified its form and computed its order); `file`, the path of
+    /// the tableau file it was read from, or empty for the library's.
+    TableauRk(Tableau t, int order, const std::string& file = {}) : data_(make_data(std::move(t), order, file)) {}
 
     const Tableau& tableau() const { return data_->tableau; }
-    std::string_view name() const { return data_->tableau.name; }
+    /// The name runs report: the tableau's, and for a tableau file its path too, "name (path)", so that a
+    /// file's method is never taken for another of the same name.
+    std::string_view name() const { return data_->label; }
+    /// The path of the tableau file, or empty for a library tableau.
+    const std::string& file() const { return data_->file; }
     std::string_view summary() const { return data_->tableau.summary; }
     int order() const { return data_->order; }
     int stages() const { return data_->tableau.stages(); }
@@ -158,15 +163,18 @@ private:
         Tableau tableau;
         int order;
         TableauKind kind;
+        std::string file;
+        std::string label;
     };
     std::shared_ptr<const Data> data_;
 
-    static std::shared_ptr<const Data> make_data(Tableau t, int order) {
+    static std::shared_ptr<const Data> make_data(Tableau t, int order, const std::string& file) {
         if (t.stages() < 1 || t.stages() > max_stages) {
             throw std::invalid_argument("a tableau of 1 to 16 stages");
         }
         const TableauKind k = odesim::kind(t);
-        return std::make_shared<const Data>(Data{std::move(t), order, k});
+        std::string label = file.empty() ? t.name : t.name + " (" + file + ")";
+        return std::make_shared<const Data>(Data{std::move(t), order, k, file, std::move(label)});
     }
 
     /// G = h·(bᵀ⊗I)·(I − h·A⊗J)⁻¹·(1⊗I), J = [[0, I], [∂a/∂x, ∂a/∂v]].

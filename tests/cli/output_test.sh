@@ -98,6 +98,23 @@ case_interrupted_run_keeps_old_output() {
 # ---------------------------------------------------------------------------------------------------------
 # Determinism
 
+# The one rule for a run that ends but fails: a diverged run (exit 3) writes its rows up to the divergence
+# and its summary over existing files, as evidence; a refused run (exit 2) touches neither.
+case_diverged_run_replaces_old_output_refused_keeps_it() {
+    echo keep >"$RUN/keep.csv"
+    echo keep >"$RUN/keep.json"
+    run spring --method euler --dt 1 --duration 1000 -q -o keep.csv --summary keep.json
+    assert_rc 3
+    [[ $(head -n 1 "$RUN/keep.csv") == "t_s,y_m,v_mps" ]] || fail "keep.csv does not hold the diverged run's rows"
+    [[ $(wc -l <"$RUN/keep.csv") -gt 100 ]] || fail "keep.csv: $(wc -l <"$RUN/keep.csv") lines"
+    assert_contains "$RUN/keep.json" '"status": "diverged"'
+    echo keep >"$RUN/keep.csv"
+    echo keep >"$RUN/keep.json"
+    run spring --method euler --dt -1 -q -o keep.csv --summary keep.json
+    assert_rc 2
+    [[ $(cat "$RUN/keep.csv") == keep && $(cat "$RUN/keep.json") == keep ]] || fail "a refused run touched its files"
+}
+
 case_deterministic() {
     local scene_file scene file
     for scene_file in "cannon cannon-light-drag.toml" "spring spring-damped.toml"; do

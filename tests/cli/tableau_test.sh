@@ -55,22 +55,22 @@ case_tableau_missing_file() {
 }
 
 # A tableau file wherever a method is named: a run, a sweep's list, the order study, the region of R(z),
-# aim. Its rows carry the tableau's name.
+# aim. Its rows carry the tableau's name and the file's path, "name (path)".
 case_tableau_method_runs() {
     run cannon --method "$LIBRARY/rk38.toml" --summary "$IN/s.json" -q -o "$IN/t.csv"
     assert_rc 0
-    assert_contains "$IN/s.json" '"method": "rk38"'
+    assert_contains "$IN/s.json" "\"method\": \"rk38 ($LIBRARY/rk38.toml)\""
     assert_contains "$IN/s.json" '"status": "landed"'
     run sweep spring --methods "rk4,$LIBRARY/gauss-legendre-4.toml" --dt 0.1 --no-timing
     assert_rc 0
-    assert_contains "$OUT/stdout" $'\nspring,gauss-legendre-4,0.1,200,400,completed,'
+    assert_contains "$OUT/stdout" $'\nspring,gauss-legendre-4 ('"$LIBRARY/gauss-legendre-4.toml"'),0.1,200,400,completed,'
     run order spring --methods "$LIBRARY/radau-iia-5.toml,$LIBRARY/kutta3.toml"
     assert_rc 0
     assert_contains "$OUT/stdout" "radau-iia-5"
     assert_contains "$OUT/stdout" "kutta3"
     run stability --region "$LIBRARY/sdirk2.toml" --re -1:0:2 --im 0:1:2
     assert_rc 0
-    assert_contains "$OUT/stdout" $'\nsdirk2,-1,0,'
+    assert_contains "$OUT/stdout" $'\nsdirk2 ('"$LIBRARY/sdirk2.toml"'),-1,0,'
     run aim --target 0.5,0 --method "$LIBRARY/ssprk3.toml"
     assert_rc 0
 }
@@ -81,6 +81,30 @@ case_tableau_method_bad_file() {
     expect_usage_error "--method: $IN/r.toml: tableau.order: 3 declared, but the order conditions give 2" \
         -- spring --method "$IN/r.toml"
     expect_usage_error "--methods: $IN/none.toml: cannot be read" -- sweep cannon --methods "rk4,$IN/none.toml"
+}
+
+# A file may not take a built-in or library method's name, unless it is that method (the library's own
+# file): its rows would pass for that method's. Two mentions of one method name both sources.
+case_tableau_name_clash() {
+    printf '[tableau]\nname = "rk4"\na = [[0]]\nb = [1]\n' >"$IN/fake.toml"
+    expect_usage_error "--method: $IN/fake.toml: tableau.name: 'rk4' is the name of the built-in method rk4, whose coefficients differ; allowed: a name of its own" \
+        -- cannon --method "$IN/fake.toml"
+    printf '[tableau]\nname = "ralston4"\na = [[0, 0], [1, 0]]\nb = ["1/2", "1/2"]\n' >"$IN/fake2.toml"
+    expect_usage_error "--methods: $IN/fake2.toml: tableau.name: 'ralston4' is the name of the library tableau ralston4" \
+        -- sweep cannon --methods "rk4,$IN/fake2.toml"
+    # symplectic Euler has no tableau: no file is it
+    printf '[tableau]\nname = "symplectic-euler"\na = [[0]]\nb = [1]\n' >"$IN/fake3.toml"
+    expect_usage_error "tableau.name: 'symplectic-euler' is the name of the built-in method symplectic-euler" \
+        -- spring --method "$IN/fake3.toml"
+    # the same coefficients as the built-in: the same method, read from a file
+    printf '[tableau]\nname = "euler"\na = [[0]]\nb = [1]\n' >"$IN/euler.toml"
+    run cannon --method "$IN/euler.toml" --summary "$IN/s.json" -q -o /dev/null
+    assert_rc 0
+    assert_contains "$IN/s.json" "\"method\": \"euler ($IN/euler.toml)\""
+    expect_usage_error "--methods: 'rk4,euler,rk4' names 'rk4' twice: items 1 and 3 are both the built-in method rk4" \
+        -- sweep cannon --methods rk4,euler,rk4
+    expect_usage_error "names '$IN/euler.toml' twice: items 1 and 2 are both the tableau file $IN/euler.toml" \
+        -- sweep cannon --methods "$IN/euler.toml,$IN/euler.toml"
 }
 
 harness_main "$@"
