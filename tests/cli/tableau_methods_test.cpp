@@ -58,11 +58,13 @@ TEST(TableauLibrary, TheCompiledInLibraryIsTheFiles) {
     ASSERT_EQ(compiled.size(), files.size());
     for (std::size_t i = 0; i < files.size(); ++i) {
         const TableauRk from_file = load_tableau(files[i].string());
-        EXPECT_EQ(compiled[i].name(), from_file.name());
-        EXPECT_EQ(compiled[i].tableau().a, from_file.tableau().a) << from_file.name();
-        EXPECT_EQ(compiled[i].tableau().b, from_file.tableau().b) << from_file.name();
-        EXPECT_EQ(compiled[i].tableau().c, from_file.tableau().c) << from_file.name();
-        ASSERT_TRUE(library_tableau(from_file.name()).has_value());
+        const std::string& name = from_file.tableau().name;
+        EXPECT_EQ(compiled[i].name(), name);
+        EXPECT_EQ(from_file.name(), name + " (" + files[i].string() + ")") << "a file's method names its path";
+        EXPECT_EQ(compiled[i].tableau().a, from_file.tableau().a) << name;
+        EXPECT_EQ(compiled[i].tableau().b, from_file.tableau().b) << name;
+        EXPECT_EQ(compiled[i].tableau().c, from_file.tableau().c) << name;
+        ASSERT_TRUE(library_tableau(name).has_value());
     }
     EXPECT_FALSE(library_tableau("rk4").has_value()) << "a built-in, not a library tableau";
 }

@@ -84,7 +84,8 @@ TYPED_TEST(TableauOfBuiltin, ReproducedFromItsTableauFile) {
         ASSERT_TRUE(std::filesystem::is_regular_file(path))
             << "no tableau file " << path << " for " << M::name;
         const TableauRk file = cli::load_tableau(path);
-        EXPECT_EQ(file.name(), M::name);
+        EXPECT_EQ(file.tableau().name, M::name);
+        EXPECT_EQ(file.name(), std::string(M::name) + " (" + path + ")");
         EXPECT_EQ(file.order(), M::order);
         EXPECT_EQ(file.implicit(), M::implicit);
         expect_runs_like_the_builtin<M>(file);
