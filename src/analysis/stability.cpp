@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cmath>
 
 namespace odesim {
 
@@ -13,16 +14,33 @@ std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& m) {
 }
 
 double spectral_radius(const Eigen::Matrix2d& m) {
-    double r = 0.0;
-    for (std::complex<double> l : eigenvalues(Eigen::MatrixXd(m))) {
-        r = std::max(r, std::abs(l));
+    const double half_trace = 0.5 * (m(0, 0) + m(1, 1));
+    const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    const double disc = half_trace * half_trace - det;
+    if (disc < 0.0) {
+        return std::sqrt(det); // |λ|² = λ·conj(λ) = det
     }
-    return r;
+    return std::abs(half_trace) + std::sqrt(disc);
 }
 
-StabilityTheory largest_stable_step(const std::function<double(double)>& radius, double tau_s) {
-    constexpr double tol = 1e-10;
-    auto stable = [&](double h) { return radius(h) <= 1.0 + tol; };
+double partitioned_excess(const Eigen::Matrix2d& m, bool zero_mode, bool imaginary_modes) {
+    const double half_trace = 0.5 * (m(0, 0) + m(1, 1));
+    const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    const double disc = half_trace * half_trace - det;
+    const double tolerance = imaginary_modes ? radius_tolerance : 0.0;
+    if (disc < 0.0) {
+        return std::sqrt(det) - 1.0 - tolerance;
+    }
+    double mu[2] = {half_trace + std::sqrt(disc), half_trace - std::sqrt(disc)};
+    if (zero_mode) {
+        // the zero mode's multiplier, 1 but for round-off: the eigenvalue nearer 1
+        (std::abs(mu[0] - 1.0) <= std::abs(mu[1] - 1.0) ? mu[0] : mu[1]) = 0.0;
+    }
+    return std::max(std::abs(mu[0]), std::abs(mu[1])) - 1.0 - tolerance;
+}
+
+StabilityTheory largest_stable_step(const std::function<double(double)>& excess, double tau_s) {
+    auto stable = [&](double h) { return excess(h) <= 0.0; };
     double lo = 1e-6 * tau_s;
     if (!stable(lo)) {
         return {StabilityKind::none, 0.0};
@@ -35,8 +53,8 @@ StabilityTheory largest_stable_step(const std::function<double(double)>& radius,
             return {StabilityKind::unconditional, 0.0};
         }
     }
-    while (hi - lo > 1e-13 * hi) {
-        const double mid = 0.5 * (lo + hi);
+    // to machine precision: until no double lies between the bounds
+    for (double mid = 0.5 * (lo + hi); mid > lo && mid < hi; mid = 0.5 * (lo + hi)) {
         (stable(mid) ? lo : hi) = mid;
     }
     return {StabilityKind::finite, lo};

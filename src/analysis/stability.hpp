@@ -12,6 +12,7 @@
 #include <cmath>
 #include <complex>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace odesim {
@@ -27,8 +28,15 @@ constexpr const char* to_string(StabilityKind k) {
 /// The eigenvalues of a square matrix (compiled once, in stability.cpp: Eigen's solver is heavy).
 std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& m);
 
-/// The largest |eigenvalue| of a 2×2 matrix.
+/// The largest |eigenvalue| of a 2×2 matrix, from its trace and determinant: when the eigenvalues are a
+/// complex pair, √det, to round-off of the determinant (a symplectic method's is 1 to an ulp or two).
 double spectral_radius(const Eigen::Matrix2d& m);
+
+/// How far above 1 a multiplier |R(h·λ)| may be computed and still count as 1, on a mode λ whose |R| can be
+/// exactly 1 over an interval of steps (λ = ±iω, on the imaginary axis: a symplectic or A-stable method): a
+/// few ulps, as every test of |R| ≤ 1 in odesim allows. On any other mode |R| = 1 only at isolated steps,
+/// where no tolerance applies: the limit found is the root of |R| = 1 itself, to an ulp or two.
+inline constexpr double radius_tolerance = 8.0 * std::numeric_limits<double>::epsilon();
 
 /// Eigenvalues λ (1/s) of the scene's first-order system y' = J·y + c, y = (x, v), J = [[0, I], [Ax, Av]].
 template <int D>
@@ -79,37 +87,70 @@ struct StabilityTheory {
     double dt_max_s = 0.0; ///< when finite
 };
 
-/// The largest dt with spectral radius(dt) ≤ 1 (+1e-10 for round-off on marginal eigenvalues: λ = 0, or
-/// a symplectic method's unit circle), from 10⁻⁶·τ up by factors of 1.1, then by bisection to 10⁻¹³;
-/// `none` when even 10⁻⁶·τ is unstable; `unconditional` when no step up to 10⁸·τ is. (Compiled once,
-/// in stability.cpp.)
-StabilityTheory largest_stable_step(const std::function<double(double)>& radius, double tau_s);
+/// The largest dt with excess(dt) ≤ 0, excess being how far the step's multipliers exceed what is stable
+/// (stability_excess): from 10⁻⁶·τ up by factors of 1.1, then by bisection until the bounds are adjacent
+/// doubles; `none` when even 10⁻⁶·τ is unstable; `unconditional` when no step up to 10⁸·τ is. (Compiled
+/// once, in stability.cpp.)
+StabilityTheory largest_stable_step(const std::function<double(double)>& excess, double tau_s);
+
+/// max over the nonzero eigenvalues λ of |R(h·λ)| − 1 − (radius_tolerance on an imaginary λ, else 0): ≤ 0
+/// when the step is stable. λ = 0 is left out: R(0) = 1 for every consistent method, whatever its round-off.
+template <class R>
+double stability_excess(const std::vector<std::complex<double>>& lambdas, double h, const R& stability) {
+    double e = -1.0;
+    for (std::complex<double> l : lambdas) {
+        if (l == 0.0) {
+            continue;
+        }
+        const bool real = std::abs(l.imag()) <= 1e-12 * std::abs(l);
+        const bool imaginary = std::abs(l.real()) <= 1e-12 * std::abs(l);
+        const std::complex<double> z = real        ? std::complex<double>(h * l.real(), 0.0)
+                                       : imaginary ? std::complex<double>(0.0, h * l.imag())
+                                                   : h * l;
+        e = std::max(e, std::abs(stability(z)) - 1.0 - (imaginary ? radius_tolerance : 0.0));
+    }
+    return e;
+}
 
 /// The largest dt with max |R(dt·λ)| ≤ 1 over the scene's eigenvalues λ, R(z) given by `stability`, as
 /// largest_stable_step finds it. `none` when a nonzero eigenvalue on the imaginary axis grows at every
-/// small step (|R(iy)|² - 1 > 0 as y → 0, judged where
-/// its leading term dominates, y = 0.05). τ is the characteristic time.
+/// small step (|R(iy)|² - 1 > 0 as y → 0, judged where its leading term dominates round-off, y = 0.05).
+/// τ is the characteristic time.
 template <int D, class R>
 StabilityTheory theory_limit_of(const Linearisation<D>& lin, double tau_s, const R& stability) {
     const std::vector<std::complex<double>> lambdas = eigenvalues(lin);
     for (std::complex<double> l : lambdas) {
         if (std::abs(l) > 0.0 && std::abs(l.real()) <= 1e-12 * std::abs(l)) {
             const double g = std::norm(stability(std::complex<double>(0.0, 0.05))) - 1.0;
-            if (g > 1e-12) {
+            if (g > 2.0 * radius_tolerance) {
                 return {StabilityKind::none, 0.0};
             }
         }
     }
-    return largest_stable_step([&](double h) { return max_abs_r(lambdas, h, stability); }, tau_s);
+    return largest_stable_step([&](double h) { return stability_excess(lambdas, h, stability); }, tau_s);
 }
 
-/// theory_limit_of with the method's own R(z); a partitioned method's from its amplification matrix.
+/// stability_excess of a partitioned method's 2×2 step matrix m: its eigenvalues' |μ| − 1, less
+/// radius_tolerance when the scene's modes are imaginary (undamped: the radius may be 1 over an interval of
+/// steps), with none otherwise (|μ| = 1 at isolated steps only); with a zero mode (ω² = 0: the cannon's
+/// position, whose multiplier is exactly 1 for every consistent method) the eigenvalue nearest 1 is left out.
+double partitioned_excess(const Eigen::Matrix2d& m, bool zero_mode, bool imaginary_modes);
+
+/// theory_limit_of with the method's own R(z); a partitioned method's from its amplification matrix
+/// (partitioned_excess).
 template <Method M, int D>
 StabilityTheory theory_limit(const Linearisation<D>& lin, double tau_s) {
     if constexpr (HasStabilityFunction<M>) {
         return theory_limit_of(lin, tau_s, [](std::complex<double> z) { return M::stability(z); });
     } else {
-        return largest_stable_step([&](double h) { return amplification_radius<M>(lin, h); }, tau_s);
+        const double omega2 = -lin.dadx(0, 0);
+        const double gamma = -lin.dadv(0, 0);
+        const bool imaginary_modes = gamma == 0.0 && omega2 > 0.0;
+        return largest_stable_step(
+            [&](double h) {
+                return partitioned_excess(M::stability_matrix(h, omega2, gamma), omega2 == 0.0, imaginary_modes);
+            },
+            tau_s);
     }
 }
 

@@ -15,6 +15,8 @@ namespace odesim {
 namespace {
 
 constexpr int max_order = 6;
+/// Of the order conditions and A's eigenvalues: quantities computed from the coefficients by sums and
+/// products of s² terms, not a bound on |R|.
 constexpr double tolerance = 1e-12;
 
 /// A rooted tree: its order (number of nodes) and the trees at its root's children (indices into the
@@ -108,22 +110,23 @@ int stage_order(const Tableau& t) {
 
 namespace {
 
-/// |R(z)| ≤ 1 (to round-off); a pole is not.
+/// |R(z)| ≤ 1; a pole is not. On the imaginary axis, where |R| may be 1 over an interval, to the few
+/// ulps every test of |R| ≤ 1 in odesim allows (radius_tolerance; R is a ratio of determinants, accurate to
+/// a few ulps at every z); elsewhere exactly, so that a limit is the root of |R| = 1 itself.
 bool bounded_at(const Tableau& t, std::complex<double> z) {
     const std::optional<std::complex<double>> r = stability_function(t, z);
-    return r && std::abs(*r) <= 1.0 + tolerance;
+    return r && std::abs(*r) <= 1.0 + (z.real() == 0.0 ? radius_tolerance : 0.0);
 }
 
 /// The largest x with bounded_at(point(u)) for every u in [0, x], by factors of 1.005 from `from` up to
-/// 10⁶, then bisection to 10⁻¹²; nothing when every point up to 10⁶ is bounded.
+/// 10⁶, then bisection until the bounds are adjacent doubles; nothing when every point up to 10⁶ is bounded.
 std::optional<double> limit_along(const Tableau& t, const std::function<std::complex<double>(double)>& point,
                                   double from) {
     double lo = 0.0;
     for (double x = from; x <= 1e6; x *= 1.005) {
         if (!bounded_at(t, point(x))) {
             double hi = x;
-            while (hi - lo > 1e-12 * hi) {
-                const double mid = 0.5 * (lo + hi);
+            for (double mid = 0.5 * (lo + hi); mid > lo && mid < hi; mid = 0.5 * (lo + hi)) {
                 (bounded_at(t, point(mid)) ? lo : hi) = mid;
             }
             return lo;
@@ -143,7 +146,7 @@ TableauStability stability(const Tableau& t) {
     // interval there; its leading term is judged where it dominates round-off, at y = 0.05, as the
     // stability theory judges it (analysis/stability.hpp).
     const std::optional<std::complex<double>> r_small = stability_function(t, {0.0, 0.05});
-    if (!r_small || std::norm(*r_small) - 1.0 > tolerance) {
+    if (!r_small || std::norm(*r_small) - 1.0 > 2.0 * radius_tolerance) {
         out.imag_axis_limit = 0.0;
     } else {
         out.imag_axis_limit = limit_along(

@@ -12,6 +12,8 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
+
 #include <thread>
 
 namespace odesim::cli {
@@ -107,7 +109,12 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
         row.add("theory_dt_max_s", only_if(theory.kind == StabilityKind::finite, theory.dt_max_s));
         row.add("measured_dt_max_s", measured.dt_max_s);
         row.add("criterion", criterion_text);
-        row.add("horizon_s", measured.dt_max_s * static_cast<double>(criterion.horizon_steps));
+        // The step times the step count, to the 15 digits a product of two such numbers holds: 1600, not
+        // 1600.0000000000002.
+        row.add("horizon_s",
+                std::strtod(fmt::format("{:.15g}", measured.dt_max_s * static_cast<double>(criterion.horizon_steps))
+                                .c_str(),
+                            nullptr));
         std::string note;
         if (measured.capped) {
             note = "bounded at every step tried; measured_dt_max_s is the largest tried";

@@ -17,4 +17,13 @@ std::optional<Eigen::VectorXcd> solve_if_invertible(const Eigen::MatrixXcd& m, c
     return Eigen::VectorXcd(lu.solve(b));
 }
 
+std::optional<std::complex<double>> determinant_ratio_if_invertible(const Eigen::MatrixXcd& n,
+                                                                    const Eigen::MatrixXcd& d) {
+    const Eigen::FullPivLU<Eigen::MatrixXcd> lu(d);
+    if (!lu.isInvertible()) {
+        return std::nullopt;
+    }
+    return Eigen::FullPivLU<Eigen::MatrixXcd>(n).determinant() / lu.determinant();
+}
+
 } // namespace odesim

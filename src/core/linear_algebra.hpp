@@ -29,4 +29,9 @@ Eigen::MatrixXd lu_solve(const Eigen::MatrixXd& m, const Eigen::MatrixXd& b);
 /// singular to its rank threshold: a tableau's stability function at one z.
 std::optional<Eigen::VectorXcd> solve_if_invertible(const Eigen::MatrixXcd& m, const Eigen::VectorXcd& b);
 
+/// det(N)/det(D) through LU factorisations with full pivoting, or nothing when D is singular to its rank
+/// threshold: a tableau's stability function at one z, without the cancellation of 1 + z·bᵀ(I − zA)⁻¹·1.
+std::optional<std::complex<double>> determinant_ratio_if_invertible(const Eigen::MatrixXcd& n,
+                                                                    const Eigen::MatrixXcd& d);
+
 } // namespace odesim

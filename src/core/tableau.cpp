@@ -48,13 +48,14 @@ TableauKind kind(const Tableau& t) {
 }
 
 std::optional<std::complex<double>> stability_function(const Tableau& t, std::complex<double> z) {
+    // R(z) = 1 + z·bᵀ(I − zA)⁻¹·1 = det(I − zA + z·1bᵀ) / det(I − zA) (Hairer & Wanner II, IV.3): the
+    // ratio keeps |R| to a few ulps at every z, where the sum cancels to eps·|z| (10⁻¹⁰ at |z| = 10⁶ for
+    // the trapezoid, whose |R(iy)| is 1).
     const int s = t.stages();
-    const Eigen::MatrixXcd m = Eigen::MatrixXcd::Identity(s, s) - z * t.a.cast<std::complex<double>>();
-    const std::optional<Eigen::VectorXcd> x = solve_if_invertible(m, Eigen::VectorXcd::Ones(s));
-    if (!x) {
-        return std::nullopt;
-    }
-    return 1.0 + z * t.b.cast<std::complex<double>>().dot(*x);
+    const Eigen::MatrixXcd identity = Eigen::MatrixXcd::Identity(s, s);
+    const Eigen::MatrixXd a_minus_1b = t.a - Eigen::VectorXd::Ones(s) * t.b.transpose();
+    return determinant_ratio_if_invertible(identity - z * a_minus_1b.cast<std::complex<double>>(),
+                                           identity - z * t.a.cast<std::complex<double>>());
 }
 
 } // namespace odesim

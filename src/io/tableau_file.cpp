@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -141,7 +142,10 @@ double coefficient(const toml::node& node, const std::string& source, const std:
                            type_name(node)));
     }
     if (!std::isfinite(value)) {
-        refuse(source, key, fmt::format("{}; allowed: a finite number", value));
+        const auto* text = node.as_string();
+        refuse(source, key,
+               text != nullptr ? fmt::format("'{}' is {}; allowed: a finite number", text->get(), value)
+                               : fmt::format("{}; allowed: a finite number", value));
     }
     return value;
 }
@@ -304,10 +308,22 @@ TableauFile parse_tableau_file(std::string_view text, const std::string& source)
                                     fmt::format("{}[{}]", row_key, j + 1));
         }
     }
+    t.c = t.a.rowwise().sum();
     if (const toml::node* c = table->get("c")) {
-        t.c = vector_of(*c, source, "tableau.c", s);
-    } else {
-        t.c = t.a.rowwise().sum();
+        // The scenes are autonomous: a stage's time is never read, and the method a run takes is the one
+        // whose c is A's row sums. A c that says otherwise would have the analysis (the order conditions)
+        // judge another method than the one run, so it is refused, to a few ulps of each row's size.
+        const Eigen::VectorXd given = vector_of(*c, source, "tableau.c", s);
+        for (int i = 0; i < s; ++i) {
+            const double size = t.a.row(i).cwiseAbs().sum();
+            if (std::abs(given(i) - t.c(i)) > 16.0 * std::numeric_limits<double>::epsilon() * std::max(size, 1.0)) {
+                refuse(source, fmt::format("tableau.c[{}]", i + 1),
+                       fmt::format("{} is not the sum of row {} of a, {}; allowed: c = the row sums of a (the "
+                                   "scenes are autonomous: a stage's time is that sum), or no c key",
+                                   given(i), i + 1, t.c(i)));
+            }
+        }
+        t.c = given;
     }
 
     if (const toml::node* order = table->get("order")) {

@@ -56,5 +56,36 @@ TEST(TheoryLimit, MatchesTheClosedForms) {
     EXPECT_NEAR(theory_limit<Euler>(ld, 1 / w).dt_max_s, 3.0 / 15.0, 1e-9);
 }
 
+/// |a - b| in units in the last place of b.
+double ulps(double a, double b) {
+    return std::abs(a - b) / (std::nextafter(std::abs(b), INFINITY) - std::abs(b));
+}
+
+// Where the limit has a closed form, it is found to an ulp or two: no tolerance on a real mode (the root of
+// |R| = 1 itself), a few ulps only where |R| ≡ 1 over an interval (the imaginary axis), and a bisection to
+// adjacent doubles.
+TEST(TheoryLimit, ExactToAFewUlps) {
+    const Linearisation<3> lc = Cannon{CannonParams{}}.linearisation(); // k = 25 /s
+    EXPECT_EQ(theory_limit<Euler>(lc, 0.04).dt_max_s, 0.08);            // 2/k, as printed: 0.08
+    EXPECT_EQ(theory_limit<Midpoint>(lc, 0.04).dt_max_s, 0.08);
+    EXPECT_EQ(theory_limit<Heun>(lc, 0.04).dt_max_s, 0.08);
+    EXPECT_EQ(theory_limit<SymplecticEuler>(lc, 0.04).dt_max_s, 0.08); // through its matrix, zero mode left out
+    // RK4's R(x) > 0 on the real axis; |R| = 1 again where R(x) = 1, the real root of
+    // 1 + x/2 + x²/6 + x³/24 = 0, by Newton in long double: x = -2.785293563405282...
+    long double x = -2.8L;
+    for (int i = 0; i < 50; ++i) {
+        x -= (1 + x / 2 + x * x / 6 + x * x * x / 24) / (0.5L + x / 3 + x * x / 8);
+    }
+    EXPECT_LE(ulps(theory_limit<Rk4>(lc, 0.04).dt_max_s, static_cast<double>(-x / 25.0L)), 4.0);
+    // The springs' imaginary modes: 2/ω for the symplectic methods, 2√2/ω for RK4.
+    for (const auto& [m, k] : {std::pair{5.0, 15.0}, std::pair{10.0, 20.0}}) {
+        const Linearisation<1> ls = spring(m, k, 0).linearisation();
+        const long double w = std::sqrt(static_cast<long double>(k) / static_cast<long double>(m));
+        EXPECT_LE(ulps(theory_limit<SymplecticEuler>(ls, 0.5).dt_max_s, static_cast<double>(2 / w)), 4.0) << m;
+        EXPECT_LE(ulps(theory_limit<Verlet>(ls, 0.5).dt_max_s, static_cast<double>(2 / w)), 4.0) << m;
+        EXPECT_LE(ulps(theory_limit<Rk4>(ls, 0.5).dt_max_s, static_cast<double>(2 * std::sqrt(2.0L) / w)), 4.0) << m;
+    }
+}
+
 } // namespace
 } // namespace odesim::test

@@ -2,6 +2,9 @@
 // A- and L-stability and the stable intervals on the axes (R(z) itself: tests/core/tableau_test.cpp).
 #include "analysis/tableau.hpp"
 
+#include "analysis/stability.hpp"
+#include "io/tableau_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -102,6 +105,55 @@ TEST(TableauStability, KnownLimitsAndStability) {
         const TableauStability s = stability(*t);
         EXPECT_TRUE(s.a_stable) << t->name;
         EXPECT_TRUE(s.l_stable) << t->name;
+    }
+}
+
+// Methods whose |R(iy)| is exactly 1 on the whole imaginary axis (implicit midpoint, the trapezoid, Gauss–
+// Legendre 4 and 6), each written as tableau files in several algebraically equal forms whose coefficients
+// differ in their last bits: every form is A-stable and not L-stable, with no stable limit on either axis.
+// (|R(iy)| computed is 1 to a few ulps; the analysis allows radius_tolerance, 8 ulps, there.)
+TEST(TableauStability, UnitModulusOnTheImaginaryAxisSurvivesRounding) {
+    struct Form {
+        const char* a;
+        const char* b;
+    };
+    const std::vector<Form> forms{
+        // implicit midpoint (Gauss–Legendre 2)
+        {R"t([["1/2"]])t", R"t([1])t"},
+        {R"t([["0.5"]])t", R"t(["0.3*3 + 0.1"])t"},
+        {R"t([["1 - 1/3 - 1/6"]])t", R"t(["3/3"])t"},
+        {R"t([["sqrt(1/4)"]])t", R"t([1])t"},
+        {R"t([["0.1*5"]])t", R"t(["(1/7)*7"])t"},
+        // the trapezoid (Lobatto IIIA, two stages: A singular)
+        {R"t([[0, 0], ["1/2", "1/2"]])t", R"t(["1/2", "1/2"])t"},
+        {R"t([[0, 0], ["0.1*5", "1 - 0.5"]])t", R"t(["0.7 - 0.2", "0.25*2"])t"},
+        {R"t([[0, 0], ["1/3 + 1/6", "2/4"]])t", R"t(["1/3 + 1/6", "sqrt(0.25)"])t"},
+        // Gauss–Legendre 4
+        {R"t([["1/4", "1/4 - sqrt(3)/6"], ["1/4 + sqrt(3)/6", "1/4"]])t", R"t(["1/2", "1/2"])t"},
+        {R"t([["0.25", "(3 - 2*sqrt(3))/12"], ["(3 + 2*sqrt(3))/12", "0.25"]])t", R"t(["0.5", "0.5"])t"},
+        {R"t([["1/4", "1/4 - 1/(2*sqrt(3))"], ["1/4 + 1/(2*sqrt(3))", "1/4"]])t", R"t(["1/2", "1/2"])t"},
+        {R"t([["1/4", "1/4 - sqrt(1/12)"], ["1/4 + sqrt(1/12)", "1/4"]])t", R"t(["1 - 1/2", "1/2"])t"},
+        // Gauss–Legendre 6, as the library writes it and with sqrt(15) spelt otherwise
+        {R"t([["5/36", "2/9 - sqrt(15)/15", "5/36 - sqrt(15)/30"],
+             ["5/36 + sqrt(15)/24", "2/9", "5/36 - sqrt(15)/24"],
+             ["5/36 + sqrt(15)/30", "2/9 + sqrt(15)/15", "5/36"]])t",
+         R"t(["5/18", "4/9", "5/18"])t"},
+        {R"t([["5/36", "2/9 - 1/sqrt(15)", "5/36 - sqrt(15/900)"],
+             ["5/36 + sqrt(15/576)", "8/36", "5/36 - sqrt(15)/24"],
+             ["5/36 + sqrt(60)/60", "2/9 + sqrt(15)/15", "(1/6)*(5/6)"]])t",
+         R"t(["10/36", "(2/3)*(2/3)", "5/18"])t"},
+    };
+    for (const Form& f : forms) {
+        const std::string text = std::string("[tableau]\nname = \"form\"\na = ") + f.a + "\nb = " + f.b + "\n";
+        const Tableau t = parse_tableau_file(text, "form").tableau;
+        const TableauStability st = stability(t);
+        EXPECT_TRUE(st.a_stable) << f.a;
+        EXPECT_FALSE(st.l_stable) << f.a;
+        EXPECT_FALSE(st.real_axis_limit.has_value()) << f.a << ": " << *st.real_axis_limit;
+        EXPECT_FALSE(st.imag_axis_limit.has_value()) << f.a << ": " << *st.imag_axis_limit;
+        for (double y : {1e-3, 0.5, 10.0, 1e3, 1e6}) {
+            EXPECT_NEAR(std::abs(*stability_function(t, {0.0, y})), 1.0, radius_tolerance) << f.a << " at " << y;
+        }
     }
 }
 

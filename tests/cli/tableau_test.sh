@@ -83,6 +83,19 @@ case_tableau_method_bad_file() {
     expect_usage_error "--methods: $IN/none.toml: cannot be read" -- sweep cannon --methods "rk4,$IN/none.toml"
 }
 
+# A coefficient that is not finite names its expression; a c that is not A's row sums is refused.
+case_tableau_infinite_coefficient_and_inconsistent_c() {
+    printf '[tableau]\nname = "x"\na = [[0, 0], ["1/0", 0]]\nb = ["1/2", "1/2"]\n' >"$IN/z.toml"
+    expect_usage_error "$IN/z.toml: tableau.a[2][1]: '1/0' is inf; allowed: a finite number" -- methods --check "$IN/z.toml"
+    printf '[tableau]\nname = "x"\na = [[0, 0], [1, 0]]\nb = ["1/2", "1/2"]\nc = [0, "1/2"]\n' >"$IN/c.toml"
+    expect_usage_error "$IN/c.toml: tableau.c[2]: 0.5 is not the sum of row 2 of a, 1; allowed: c = the row sums of a" \
+        -- methods --check "$IN/c.toml"
+    # c given as the row sums, in other words: accepted
+    printf '[tableau]\nname = "x"\na = [[0, 0], ["2/3", 0]]\nb = ["1/4", "3/4"]\nc = [0, "1 - 1/3"]\n' >"$IN/ok.toml"
+    run methods --check "$IN/ok.toml"
+    assert_rc 0
+}
+
 # A file may not take a built-in or library method's name, unless it is that method (the library's own
 # file): its rows would pass for that method's. Two mentions of one method name both sources.
 case_tableau_name_clash() {
