@@ -86,6 +86,7 @@ void CannonSetup::add_fields(Summary& s, const Outcome& outcome, const Compariso
         const double miss_m = std::hypot(impact.x(0) - (*target)[0], impact.x(2) - (*target)[1]);
         s.add("miss_m", only_if(landed, miss_m));
         s.add("hit", only_if(landed, miss_m <= flags_given.hit_radius_m));
+        s.add("hit_radius_m", flags_given.hit_radius_m);
     }
 }
 

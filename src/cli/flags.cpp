@@ -116,6 +116,12 @@ void hide(CLI::App& app, std::string_view name) {
     app.get_option(std::string(name))->group("");
 }
 
+void hide_if_declared(CLI::App& app, std::string_view name) {
+    if (CLI::Option* opt = app.get_option_no_throw(std::string(name))) {
+        opt->group("");
+    }
+}
+
 void needs(CLI::App& app, std::string_view name, std::string_view other) {
     app.get_option(std::string(name))->needs(app.get_option(std::string(other)));
 }

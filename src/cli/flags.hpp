@@ -87,6 +87,9 @@ void needs(CLI::App& app, std::string_view name, std::string_view other);
 /// scenario file's key it overrides), not one it offers.
 void hide(CLI::App& app, std::string_view name);
 
+/// hide() when the flag is declared on `app` (the scene has it).
+void hide_if_declared(CLI::App& app, std::string_view name);
+
 /// Makes a declared flag required.
 void require(CLI::App& app, std::string_view name);
 /// A method with a stability function R(z); none by default.

@@ -56,12 +56,20 @@ void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
             }
             add_path(app, "-o,--output", opt.output_path, "CSV path; - is stdout");
             add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
-            add_switch(app, "-q,--quiet", opt.quiet,
-                       "as on a run; a study writes nothing on stderr but errors");
-            add_switch(
-                app, "--no-timing", opt.no_timing,
-                "time nothing: the timing columns (ns_per_step, ...) are left empty, so that identical "
-                "runs give identical CSV (a study without them accepts it as is)");
+            if (flags.quiet) {
+                add_switch(app, "-q,--quiet", opt.quiet,
+                           "no announcement of a grid of more than a million rows, and no progress line");
+            }
+            if (flags.timing) {
+                add_switch(app, "--no-timing", opt.no_timing,
+                           "time nothing: the timing columns (ns_per_step, ...) are left empty, so that "
+                           "identical runs give identical CSV");
+            }
+            if (!flags.target) {
+                // a study of errors and limits reports no miss: refused with the reason (refuse_target)
+                hide_if_declared(app, "--target");
+                hide_if_declared(app, "--hit-radius");
+            }
             if (flags.verdict) {
                 add_warn_above(app, opt.warn_above_pct);
             }
@@ -70,6 +78,13 @@ void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
             }
         },
         flags.grid);
+}
+
+void refuse_target(const char* study) {
+    throw UsageError(fmt::format("--target: the {} study reports errors, not a miss (a target given here or in "
+                                 "the scenario file); allowed: odesim cannon --target X,Z, or odesim sweep cannon "
+                                 "--target X,Z for miss and hit columns",
+                                 study));
 }
 
 void check_points(std::size_t n, const char* flag, const RunBounds& bounds) {

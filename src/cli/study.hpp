@@ -23,7 +23,7 @@ struct StudyOptions {
     std::vector<double> steps; ///< of --dt or --dt-range; empty: not given (each study has its default)
     std::string output_path = "-";
     std::int64_t max_steps = 1'000'000'000;
-    bool quiet = false;     ///< -q, as on a run (a study writes nothing on stderr but errors)
+    bool quiet = false;     ///< -q: no announcement or progress of a big sweep
     bool no_timing = false; ///< --no-timing: the studies that time (sweep, timing) leave those columns empty
     double warn_above_pct = default_warn_above_pct; ///< --warn-above, for the studies that judge runs
 
@@ -40,6 +40,9 @@ struct StudyFlags {
     std::string dt_default; ///< what --help shows as the steps' default: the study's own
     bool grid = false;      ///< the scene's number flags take lists and ranges (the sweep's grid)
     bool verdict = false;   ///< --warn-above: the study judges its runs (a warning column)
+    bool timing = false;    ///< --no-timing: the study times its runs
+    bool quiet = false;     ///< -q: the study writes to stderr besides errors (the sweep's announcement)
+    bool target = false;    ///< --target and --hit-radius: the study reports a miss (the sweep's columns)
 };
 
 /// Gives the study subcommand `study` a subcommand per scene, carrying the scene's flags, -o,
@@ -53,11 +56,21 @@ void apply_bounds(StudyOptions& opt, const RunBounds& bounds);
 /// Refuses a list of more than the caller's points, naming the flag.
 void check_points(std::size_t n, const char* flag, const RunBounds& bounds);
 
+/// Refuses a target (from the command line or a scenario file) in a study that reports no miss.
+void refuse_target(const char* study);
+
 /// Runs `run(setup)` with the setup of the scene subcommand given; without one, a usage error naming the
-/// study.
+/// study. These studies report no miss: a scene's target is refused.
 template <class Run>
 int with_scene(const StudyOptions& opt, const char* study, Run&& run) {
-    if (const std::optional<int> code = opt.scene.visit(run)) {
+    if (const std::optional<int> code = opt.scene.visit([&](const auto& setup) {
+            if constexpr (requires { setup.flags_given.target; }) {
+                if (setup.flags_given.target) {
+                    refuse_target(study);
+                }
+            }
+            return run(setup);
+        })) {
         return *code;
     }
     throw UsageError(fmt::format("{}: a scene is required; allowed: odesim {} {} [flags]", study, study,

@@ -112,6 +112,18 @@ private:
         return {};
     }
 
+    /// With a target (the cannon's --target): the row's miss_m, hit and hit_radius_m, from the run's summary
+    /// (empty for a refused row), so that a --hit-radius list gives rows that differ.
+    static void add_target_columns(Summary& row, const Setup& setup, const Summary* measured) {
+        if constexpr (requires { setup.flags_given.target; }) {
+            if (setup.flags_given.target) {
+                for (const char* key : {"miss_m", "hit", "hit_radius_m"}) {
+                    measured != nullptr ? copy_field(row, *measured, key) : row.add(key, SummaryValue{});
+                }
+            }
+        }
+    }
+
     Summary measure_row(const Setup& setup, const AnyMethod& method, double dt) const {
         Summary row;
         const std::string refused = refusal(setup, dt);
@@ -126,6 +138,7 @@ private:
             }
             row.add("ns_per_sim_s", SummaryValue{});
             row.add(std::string(Setup::sweep_key), SummaryValue{});
+            add_target_columns(row, setup, nullptr);
             add_parameter_columns(row, setup);
             row.add("note", refused);
             return row;
@@ -145,6 +158,7 @@ private:
         }
         row.add("ns_per_sim_s", ns_per_sim_s);
         copy_field(row, m.summary, Setup::sweep_key);
+        add_target_columns(row, setup, &m.summary);
         add_parameter_columns(row, setup);
         row.add("note", SummaryValue{});
         return row;
@@ -193,7 +207,7 @@ int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& 
 Runner setup_sweep(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
     auto flags = std::make_shared<SweepFlags>();
-    add_study(app, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ",")), .grid = true, .verdict = true},
+    add_study(app, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ",")), .grid = true, .verdict = true, .timing = true, .quiet = true, .target = true},
               [flags](CLI::App& sub) {
                   add_jobs(sub, flags->jobs);
                   add_chunk(sub, flags->chunk);

@@ -3,6 +3,7 @@
 #include "analysis/timing.hpp"
 #include "cli/command.hpp"
 #include "cli/flags.hpp"
+#include "cli/measure.hpp"
 #include "cli/study.hpp"
 #include "core/observers.hpp"
 
@@ -88,7 +89,19 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
                 timing_sink = last.state.x(0);
                 return out;
             };
-            rows.push_back(timing_row(Setup::name, info(method), dt, once, min_time_s, !opt.no_timing));
+            Summary row = timing_row(Setup::name, info(method), dt, once, min_time_s, !opt.no_timing);
+            // The verdict of the scene's own run at this method and step (what odesim cannon|spring would
+            // say of it): a timing is worth as much as the accuracy it buys. None for a step longer than
+            // that run, or one of more steps than --max-steps.
+            std::optional<Verdict> verdict;
+            if (dt <= setup.span_s() && setup.span_s() / dt <= static_cast<double>(opt.max_steps)) {
+                Comparison<S> comparison(setup.scene);
+                RunOutput<S> none;
+                verdict = measure(setup, method, dt, opt.max_steps, comparison, none, 0.0, opt.warn_above_pct).verdict;
+            }
+            row.add("error_of_scale_pct", verdict ? std::optional<double>(verdict->error_pct) : std::nullopt);
+            row.add("warning", verdict ? warning_code(*verdict) : std::string());
+            rows.push_back(std::move(row));
         }
     }
     write_table(rows, opt.output_path);
@@ -101,7 +114,8 @@ Runner setup_timing(CLI::App& study) {
     auto opt = std::make_shared<StudyOptions>();
     auto timing = std::make_shared<TimingOptions>();
     add_study(
-        study, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ","))}, [timing](CLI::App& app) {
+        study, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ",")), .verdict = true, .timing = true},
+        [timing](CLI::App& app) {
             add_whole(app, "--steps", timing->steps, "steps per timed run", 1, 100'000'000);
             add_number(app, "--min-time-ms", timing->min_time_ms,
                        "measure each (method, dt) for at least this long", between(0.0, 60'000.0, true));

@@ -475,6 +475,18 @@ def sweep_warnings(csv_path, expected):
         check((pct > 10) == (r[col["warning"]] != ""), f"row {r}: error_of_scale_pct {pct} against its warning")
 
 
+@cli_check
+def sweep_hits(csv_path, expected):
+    """The sweep's rows with a target: HIT_RADIUS=HIT,... in order, each with miss_m and the radius."""
+    header, rows = read_csv(csv_path)
+    col = {k: i for i, k in enumerate(header)}
+    check(all(k in col for k in ("miss_m", "hit", "hit_radius_m")), f"header {header}")
+    got = [f"{r[col['hit_radius_m']]}={r[col['hit']]}" for r in rows]
+    check(got == expected.split(","), f"rows {got}, expected {expected.split(',')}")
+    for r in rows:
+        check((float(r[col["miss_m"]]) <= float(r[col["hit_radius_m"]])) == (r[col["hit"]] == "true"), f"row {r}")
+
+
 # The verdict's property (verdict_test.sh): over every built-in and library method, both scenes and a dt
 # grid past every method's stability limit, a run warns exactly where its error, recomputed here from the
 # summary's own error keys and the scene's scale computed here, exceeds 10 % of that scale.

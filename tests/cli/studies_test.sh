@@ -64,7 +64,7 @@ case_order_refuses_exact_methods() {
 case_timing_columns() {
     run timing spring --methods euler,rk4 --steps 500 --dt 0.02,0.05,0.5 --min-time-ms 1
     assert_rc 0
-    check_table "$OUT/stdout" "scene,method,dt_s,steps,rhs_evals_per_step,repeats,min_us,median_us,max_us,ns_per_step,status" 6
+    check_table "$OUT/stdout" "scene,method,dt_s,steps,rhs_evals_per_step,repeats,min_us,median_us,max_us,ns_per_step,status,error_of_scale_pct,warning" 6
     py timing_columns "$OUT/stdout"
 }
 
@@ -116,6 +116,37 @@ case_stability_map_verlet_and_rk4() {
     assert_rc 0
     check_table "$OUT/stdout" "method,re,im,bounded,growth_per_step,theory_abs_r" 12
     [[ $(awk -F, 'NR > 1 && $6 == "" { n++ } END { print n + 0 }' "$OUT/stdout") == 0 ]] || fail "rk4 rows without |R(z)|"
+}
+
+# No study accepts a flag it would not use. The sweep uses --target: miss, hit and radius columns, so that a
+# --hit-radius list gives rows that differ; the studies of errors and limits refuse it (also from a scenario
+# file) and do not list it; those that time nothing refuse --no-timing, and all but the sweep -q.
+case_studies_use_or_refuse_their_flags() {
+    run sweep cannon --target 0.5,0 --hit-radius 0.05,1 --method rk4 --dt 0.01 --no-timing
+    assert_rc 0
+    py sweep_hits "$OUT/stdout" "0.05=false,1=true"
+    local study
+    for study in order stability timing; do
+        run "$study" cannon --target 0.5,0
+        assert_rc 2
+        assert_contains "$OUT/stderr" "odesim: error: --target: the $study study reports errors, not a miss"
+        printf '[cannon]\ntarget = "1,2"\n' >"$RUN/aimed.toml"
+        run "$study" cannon --config aimed.toml
+        assert_rc 2
+        assert_contains "$OUT/stderr" "odesim: error: --target: the $study study reports errors, not a miss"
+        rm "$RUN/aimed.toml"
+        run "$study" cannon --help
+        ! grep -qE -- "--(target|hit-radius)" "$OUT/stdout" || fail "$study cannon --help lists --target"
+    done
+    for study in order stability; do
+        for flag in --no-timing -q; do
+            run "$study" spring "$flag"
+            assert_rc 2
+            assert_contains "$OUT/stderr" "odesim: error: $flag: not a flag of odesim $study spring"
+        done
+    done
+    run timing spring -q
+    assert_rc 2
 }
 
 harness_main "$@"

@@ -93,8 +93,11 @@ case_summary_no_timing() {
     for column in repeats min_us median_us max_us ns_per_step; do
         py column_empty "$RUN/t1.csv" "$column"
     done
-    run order spring --no-timing --method rk4 -o order.csv # a study that times nothing accepts it
-    assert_rc 0
+    # a study that times nothing refuses it, as it refuses every flag it would not use
+    run order spring --no-timing --method rk4 -o order.csv
+    assert_rc 2
+    assert_contains "$OUT/stderr" "odesim: error: --no-timing: not a flag of odesim order spring"
+    [[ ! -e "$RUN/order.csv" ]] || fail "a refused study wrote order.csv"
 }
 
 harness_main "$@"
