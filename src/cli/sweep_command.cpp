@@ -8,6 +8,7 @@
 #include "cli/study.hpp"
 #include "io/ordered_rows.hpp"
 #include "io/output_file.hpp"
+#include "io/progress.hpp"
 
 #include <algorithm>
 #include <array>
@@ -43,6 +44,41 @@ constexpr const char* row_keys[] = {"scene",
 
 /// A grid's rows, at most: far beyond any run's patience, well within std::size_t's range.
 constexpr double max_grid_rows = 1e12;
+
+/// A sweep of more rows than this says first how many, and what they will cost.
+constexpr std::size_t announced_rows = 1'000'000;
+
+/// Rows a big sweep measures to estimate the whole: spread over the grid, as its points differ.
+constexpr std::size_t sampled_rows = 16;
+
+/// "odesim: sweep: 4e+10 rows, about 3.2e+06 s (37 days) on 2 threads and 6.2 TB of CSV, estimated from 16 of
+/// its rows": the rows of this process, their time on `threads` and their size, from sampled_rows of them,
+/// run and formatted as the sweep will.
+template <class Rows>
+std::string announcement(const Rows& rows, std::size_t threads) {
+    typename Rows::Cache cache{};
+    double seconds = 0.0;
+    double bytes = 0.0;
+    for (std::size_t k = 0; k < sampled_rows; ++k) {
+        const std::size_t i = 1 + k * (rows.rows() - 1) / sampled_rows; // not 0: its line has the header
+        const double start = Progress::steady_clock_s();
+        bytes += static_cast<double>(rows.line(i, cache).size());
+        seconds += Progress::steady_clock_s() - start;
+    }
+    const auto n = static_cast<double>(rows.rows());
+    const double total_s = seconds / static_cast<double>(sampled_rows) * n / static_cast<double>(threads);
+    const double total_bytes = bytes / static_cast<double>(sampled_rows) * n;
+    const std::string readable = total_s >= 86400.0 ? fmt::format(" ({:.3g} days)", total_s / 86400.0)
+                                 : total_s >= 3600.0 ? fmt::format(" ({:.3g} h)", total_s / 3600.0)
+                                                     : "";
+    const double gb = total_bytes / 1e9;
+    const std::string size = gb >= 1000.0 ? fmt::format("{:.3g} TB", gb / 1000.0)
+                             : gb >= 1.0  ? fmt::format("{:.3g} GB", gb)
+                                          : fmt::format("{:.3g} MB", total_bytes / 1e6);
+    return fmt::format("odesim: sweep: {} rows, about {:.3g} s{} on {} thread{} and {} of CSV, estimated from {} of "
+                       "its rows (-q: no word of it)",
+                       rows.rows(), total_s, readable, threads, threads == 1 ? "" : "s", size, sampled_rows);
+}
 
 /// One grid point: a scene point, a method, a step.
 struct GridPoint {
@@ -197,7 +233,13 @@ int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& 
     OutputFile out(opt.output_path);
     const std::size_t threads = flags.jobs > 0 ? static_cast<std::size_t>(flags.jobs)
                                                : std::max(1U, std::thread::hardware_concurrency());
-    write_in_order(rows, threads, out);
+    if (!opt.quiet && rows.rows() > announced_rows) {
+        fmt::print(stderr, "{}\n", announcement(rows, threads));
+    }
+    Progress progress(static_cast<double>(rows.rows()), opt.quiet ? nullptr : Progress::stderr_if_terminal(),
+                      Progress::Counting::rows);
+    write_in_order(rows, threads, out, [&](std::size_t written) { progress.show(static_cast<double>(written)); });
+    progress.clear();
     out.commit();
     return exit_ok;
 }

@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -25,9 +26,11 @@ constexpr std::size_t block_rows = 64;
 /// written; the writer (the calling thread) writes each block as it is ready. `rows` gives rows() (how
 /// many), line(r, cache) (the text of row r, given a worker's own Rows::Cache, value-initialised) and must
 /// be safe to call from several threads at once. The first exception of a worker, or of out.write, stops
-/// the others and is rethrown here, after every thread has ended.
+/// the others and is rethrown here, after every thread has ended. `on_written`, when given, is called by the
+/// writer after each block with the number of rows written so far (a progress line).
 template <class Rows, class Out>
-void write_in_order(const Rows& rows, std::size_t jobs, Out& out) {
+void write_in_order(const Rows& rows, std::size_t jobs, Out& out,
+                    const std::function<void(std::size_t)>& on_written = {}) {
     const std::size_t n = rows.rows();
     const std::size_t blocks = (n + block_rows - 1) / block_rows;
     const std::size_t window = std::min(blocks, window_per_job * jobs / block_rows + 1);
@@ -88,6 +91,9 @@ void write_in_order(const Rows& rows, std::size_t jobs, Out& out) {
         block_written.notify_all();
         try {
             out.write(text.data(), text.size());
+            if (on_written) {
+                on_written(std::min(n, (b + 1) * block_rows)); // the rows written so far
+            }
         } catch (...) { // the writer's own failure (a full disk, say): the workers stop, then it is rethrown
             std::lock_guard lock(mutex);
             failure = std::current_exception();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <string>
 #include <unistd.h>
 
 namespace odesim {
@@ -22,6 +23,10 @@ double Progress::steady_clock_s() {
 Progress::Progress(double t_end_s, std::FILE* terminal, Clock clock)
     : t_end_s_(t_end_s), terminal_(terminal), clock_(clock), start_s_(clock_()), last_shown_s_(start_s_) {}
 
+Progress::Progress(double end, std::FILE* terminal, Counting counting, Clock clock) : Progress(end, terminal, clock) {
+    counting_ = counting;
+}
+
 std::FILE* Progress::stderr_if_terminal() {
     return ::isatty(STDERR_FILENO) == 1 ? stderr : nullptr;
 }
@@ -32,10 +37,15 @@ void Progress::update(double t_s) {
     if (running_s < show_after_s || (shown_ && now_s - last_shown_s_ < refresh_every_s)) {
         return;
     }
-    const double pct = t_end_s_ > 0.0 ? std::clamp(100.0 * t_s / t_end_s_, 0.0, 100.0) : 0.0;
+    const double fraction = t_end_s_ > 0.0 ? std::clamp(t_s / t_end_s_, 0.0, 1.0) : 0.0;
+    // what is left, at the pace so far
+    const std::string left =
+        fraction > 0.0 ? fmt::format(", about {:.0f} s left", running_s * (1.0 - fraction) / fraction) : "";
+    const std::string where = counting_ == Counting::time ? fmt::format("t = {:.6g} s of {:.6g} s", t_s, t_end_s_)
+                                                          : fmt::format("row {:.0f} of {:.0f}", t_s, t_end_s_);
     // \r and "erase to the end of the line": the line is rewritten in place.
-    fmt::print(terminal_, "\rodesim: {:.0f} % (t = {:.6g} s of {:.6g} s, {:.0f} s elapsed)\x1b[K", pct, t_s,
-               t_end_s_, running_s);
+    fmt::print(terminal_, "\rodesim: {:.0f} % ({}, {:.0f} s elapsed{})\x1b[K", 100.0 * fraction, where, running_s,
+               left);
     std::fflush(terminal_);
     shown_ = true;
     last_shown_s_ = now_s;

@@ -6,8 +6,9 @@
 
 namespace odesim {
 
-/// An observer that, once a run has taken about a second, shows "odesim: 42 % (t = 4.2 s of 10 s)" on a
-/// terminal, rewritten in place a few times a second and erased when the run ends. Inert without a
+/// An observer that, once a run has taken about a second, shows
+/// "odesim: 42 % (t = 4.2 s of 10 s, 1 s elapsed, about 2 s left)" on a terminal, rewritten in place a few
+/// times a second and erased when the run ends (a sweep's says "row 1200 of 40000"). Inert without a
 /// terminal (runs get stderr only when it is one, so the line never reaches a file, a pipe or the CSV).
 /// Its cost in the loop is one test of the step count per step; the clock is read every 65536 steps.
 class Progress {
@@ -23,6 +24,19 @@ public:
     /// terminal: where the line goes, nullptr for none; clock: where the time comes from (not null),
     /// read once here (the run's start) and then only at the steps the line is checked at.
     Progress(double t_end_s, std::FILE* terminal, Clock clock = steady_clock_s);
+
+    /// What the line counts: a run's time ("t = 4.2 s of 10 s"), or a study's rows ("row 1200 of 40000").
+    enum class Counting { time, rows };
+    Progress(double end, std::FILE* terminal, Counting counting, Clock clock = steady_clock_s);
+
+    /// Shows the line for `done` of the end (when the clock says so), outside a time loop: a sweep's rows.
+    void show(double done) {
+        if (terminal_ != nullptr) {
+            update(done);
+        }
+    }
+    /// Erases the line, if shown.
+    void clear() { erase(); }
 
     /// stderr when it is a terminal, else nullptr.
     static std::FILE* stderr_if_terminal();
@@ -46,6 +60,7 @@ private:
 
     double t_end_s_;
     std::FILE* terminal_;
+    Counting counting_ = Counting::time;
     Clock clock_;
     bool shown_ = false;
     double start_s_;      // clock_() when the run started

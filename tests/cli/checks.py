@@ -595,6 +595,70 @@ def progress_on_terminal_only(odesim, run):
 
 
 @cli_check
+def big_sweep_announces_itself(odesim, run):
+    """A sweep of more than 10^6 rows says first, on stderr, how many rows and what they will cost; on a
+    terminal its progress follows; with -q, neither. Each run is interrupted once there is something to see
+    (SIGTERM: no partial CSV is left)."""
+    import os
+    import pty
+    import re
+    import select
+    import signal
+    import subprocess
+    import time
+    # 2,000 x 1,000 points x 1 method x 1 step = 2e6 rows
+    args = [odesim, "sweep", "cannon", "--drag", "0:100:2000", "--elevation", "1:89:1000", "--method", "rk4",
+            "--dt", "0.01", "--no-timing", "--jobs", "1", "-o", "big.csv"]
+
+    def read_until(fd, p, done, seconds):
+        seen, deadline = b"", time.time() + seconds
+        while not done(seen) and time.time() < deadline and p.poll() is None:
+            if select.select([fd], [], [], 0.2)[0]:
+                try:
+                    seen += os.read(fd, 4096)
+                except OSError:  # a terminal whose other end has closed
+                    break
+        return seen
+
+    r, w = os.pipe()
+    p = subprocess.Popen(args, cwd=run, stderr=w)
+    os.close(w)
+    seen = read_until(r, p, lambda b: b"\n" in b, 30)
+    time.sleep(1.5)  # past the second after which a terminal would get the progress line: this is no terminal
+    check(p.poll() is None, f"the sweep ended early, exit status {p.returncode}: {seen!r}")
+    seen += read_until(r, p, lambda b: False, 0.3)
+    check(seen.count(b"\n") == 1 and b"\r" not in seen, f"more than the announcement on a pipe: {seen!r}")
+    p.send_signal(signal.SIGTERM)
+    p.wait()
+    os.close(r)
+    line = seen.decode().split("\n")[0]
+    check(re.fullmatch(r"odesim: sweep: 2000000 rows, about \S+ s( \(\S+ (h|days)\))? on 1 thread and \S+ [MGT]B of "
+                       r"CSV, estimated from 16 of its rows \(-q: no word of it\)", line), f"announcement: {line!r}")
+    size = float(line.split(" and ")[1].split()[0])
+    unit = line.split(" and ")[1].split()[1]
+    total = size * {"MB": 1e6, "GB": 1e9, "TB": 1e12}[unit]
+    check(1e8 < total < 1e9, f"2e6 rows of about 250 bytes estimated as {size} {unit}")
+    check(not os.path.exists(os.path.join(run, "big.csv")), "an interrupted sweep left big.csv")
+    # on a terminal, the progress line follows
+    master, slave = pty.openpty()
+    p = subprocess.Popen(args, cwd=run, stderr=slave)
+    os.close(slave)
+    seen = read_until(master, p, lambda b: b"s left)\x1b[K" in b, 30)
+    p.send_signal(signal.SIGTERM)
+    p.wait()
+    check(re.search(rb"\rodesim: \d+ % \(row \d+ of 2000000, \d+ s elapsed, about \d+ s left\)\x1b\[K", seen),
+          f"no progress line on the terminal: {seen[-300:]!r}")
+    # -q: nothing, on a terminal either
+    master, slave = pty.openpty()
+    p = subprocess.Popen(args + ["-q"], cwd=run, stderr=slave)
+    os.close(slave)
+    seen = read_until(master, p, lambda b: len(b) > 0, 2.0)
+    p.send_signal(signal.SIGTERM)
+    p.wait()
+    check(seen == b"", f"-q: {seen[:200]!r}")
+
+
+@cli_check
 def column_empty(path, column):
     """Every cell of the column is empty, and there is at least one row."""
     h, rows = read_csv(path)

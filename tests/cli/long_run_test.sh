@@ -20,4 +20,10 @@ case_progress_on_terminal_only() {
     py progress_on_terminal_only "$ODESIM" "$RUN"
 }
 
+# A sweep of more than a million rows announces its size, time and output before it starts, and shows its
+# progress with an estimate of the time left on a terminal; -q silences both.
+case_big_sweep_announces_itself() {
+    py big_sweep_announces_itself "$ODESIM" "$RUN"
+}
+
 harness_main "$@"

@@ -77,12 +77,12 @@ TEST_F(ProgressTest, AfterASecondTheLineIsShownInPlaceAndErased) {
     EXPECT_EQ(written(), "");
     now_s = 101.1;
     p(2 * checked, 4.2, any_state);
-    EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed)"));
+    EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed, about 2 s left)"));
     now_s = 102.0;
     p(2 * checked + 1, 4.3, any_state); // not a step the line is checked at: no second line
-    EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed)"));
+    EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed, about 2 s left)"));
     p.finish(2 * checked + 1, 10.0, any_state);
-    EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed)") + erase) << "erased at the end";
+    EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed, about 2 s left)") + erase) << "erased at the end";
     EXPECT_EQ(written().find('\n'), std::string::npos) << "the line must be rewritten in place";
 }
 
@@ -99,9 +99,9 @@ TEST_F(ProgressTest, RefreshedAtMostEveryQuarterSecond) {
     at(1.4375, 5, 6.0);
     at(2.25, 6, 25.0);     // shown, at most 100 %
     at(2.484375, 7, 26.0); // too soon, if only just (0.234375 s)
-    EXPECT_EQ(written(), line("10 % (t = 2 s of 20 s, 1 s elapsed)") +
-                             line("20 % (t = 4 s of 20 s, 1 s elapsed)") +
-                             line("100 % (t = 25 s of 20 s, 2 s elapsed)"));
+    EXPECT_EQ(written(), line("10 % (t = 2 s of 20 s, 1 s elapsed, about 9 s left)") +
+                             line("20 % (t = 4 s of 20 s, 1 s elapsed, about 5 s left)") +
+                             line("100 % (t = 25 s of 20 s, 2 s elapsed, about 0 s left)"));
     p.finish(7 * checked, 26.0, any_state);
     const std::string all = written();
     EXPECT_EQ(all.substr(all.size() - erase.size()), erase);
@@ -134,6 +134,22 @@ TEST_F(ProgressTest, TheDefaultClockIsSteady) {
     Progress p(10.0, nullptr); // the callers' form: the steady clock by default
     p(0, 0.0, any_state);
     p.finish(0, 0.0, any_state);
+    Progress rows(10.0, nullptr, Progress::Counting::rows, fake_clock); // without a terminal: inert
+    now_s = 1e6;
+    rows.show(5.0);
+    rows.clear();
+}
+
+// A sweep's line counts rows, shown through show() and erased by clear().
+TEST_F(ProgressTest, RowsOfAStudy) {
+    Progress p(40000.0, f_, Progress::Counting::rows, fake_clock);
+    p.show(100.0); // before a second: nothing
+    EXPECT_EQ(written(), "");
+    now_s = 102.0;
+    p.show(10000.0);
+    EXPECT_EQ(written(), line("25 % (row 10000 of 40000, 2 s elapsed, about 6 s left)"));
+    p.clear();
+    EXPECT_EQ(written(), line("25 % (row 10000 of 40000, 2 s elapsed, about 6 s left)") + erase);
 }
 
 } // namespace
