@@ -109,6 +109,7 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
         rows.push_back(order_row(Setup::name, info(method), "max_abs",
                                  estimate_order(steps, max_abs, floor_rel * scale_m, ceiling_rel * scale_m),
                                  warning));
+        add_parameter_columns(rows.back(), setup); // what ran, as a sweep's rows say it
         if (extra) {
             OrderEstimate e;
             if (extra->scale_m) {
@@ -118,6 +119,7 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
                 e.note = std::string(extra->no_scale_note);
             }
             rows.push_back(order_row(Setup::name, info(method), extra->name, e, warning));
+            add_parameter_columns(rows.back(), setup);
         }
     }
     write_table(rows, opt.output_path);

@@ -96,6 +96,11 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
     const Linearisation<S::dim> lin = setup.scene.linearisation();
     const double tau = characteristic_time_s(lin, setup.span_s() / 10);
     const StabilityCriterion criterion;
+    if (opt.max_steps < criterion.horizon_steps) {
+        throw UsageError(fmt::format("--max-steps: {}; allowed: at least {}, the steps of each of the stability "
+                                     "study's measured runs",
+                                     opt.max_steps, criterion.horizon_steps));
+    }
     const std::string criterion_text =
         fmt::format("max_n |p_n - p(t_n)| <= {} x max(max_n |p(t_n)|, 1 m) over {} steps",
                     criterion.error_factor, criterion.horizon_steps);
@@ -125,6 +130,7 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
             note = "A-stable here: the measured figure is where accuracy, not stability, fails the criterion";
         }
         row.add("note", note);
+        add_parameter_columns(row, setup); // what ran, as a sweep's rows say it
         rows.push_back(std::move(row));
     }
     write_table(rows, opt.output_path);

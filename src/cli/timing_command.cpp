@@ -101,6 +101,7 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
             }
             row.add("error_of_scale_pct", verdict ? std::optional<double>(verdict->error_pct) : std::nullopt);
             row.add("warning", verdict ? warning_code(*verdict) : std::string());
+            add_parameter_columns(row, setup); // what ran, as a sweep's rows say it
             rows.push_back(std::move(row));
         }
     }

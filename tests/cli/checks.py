@@ -487,6 +487,184 @@ def sweep_hits(csv_path, expected):
         check((float(r[col["miss_m"]]) <= float(r[col["hit_radius_m"]])) == (r[col["hit"]] == "true"), f"row {r}")
 
 
+# ---------------------------------------------------------------------------------------------------------
+# Every flag used or refused (help_test.sh): for every subcommand, every flag its --help lists changes what
+# the command writes (stdout, stderr, files, exit code; timing figures masked), or is refused with exit 2.
+
+WALK_BASE = {
+    "cannon": [], "spring": [],
+    "sweep cannon": ["--methods", "euler,rk4", "--dt", "0.01"],
+    "sweep spring": ["--methods", "euler,rk4", "--dt", "0.01"],
+    "order cannon": ["--methods", "euler,rk4"], "order spring": ["--methods", "euler,rk4"],
+    "timing cannon": ["--methods", "euler", "--dt", "0.01", "--steps", "20", "--min-time-ms", "1"],
+    "timing spring": ["--methods", "euler", "--dt", "0.01", "--steps", "20", "--min-time-ms", "1"],
+    "stability cannon": ["--methods", "euler,rk4"], "stability spring": ["--methods", "euler,rk4"],
+    "stability": ["--region", "rk4", "--re", "-1:0:3", "--im", "0:1:3"],
+    "aim": ["--target", "0.3,0"],
+    "methods": [],
+}
+# The values a flag is tried with (the first that differs from the base's), where --help's type does not
+# say enough.
+WALK_VALUES = {
+    "--method": ["euler", "rk4"], "--methods": ["euler", "rk4"], "--dt": ["0.02", "0.03"],
+    "--dt-range": ["0.01:0.02:2"], "--every": ["5"], "--summary": ["s.json"], "-o": ["out.csv"],
+    "--max-steps": ["3"], "--warn-above": ["1e-9", "1e6"], "--target": ["0.3,0.1"], "--hit-radius": ["0.01"],
+    "--chunk": ["1/2"], "--solve": ["powder"], "--arc": ["both"], "--region": ["euler"], "--map": ["euler"],
+    "--re": ["-2:0:3"], "--im": ["0:2:3"], "--steps": ["30"], "--check": ["TABLEAU"], "--min-time-ms": ["300"],
+    "--azimuth": ["30"], "--y0": ["1"], "--v0": ["1"], "--damping": ["1"],
+}
+# A flag that means something only beside another, or that excludes one the base has: (add, remove).
+WALK_CONTEXT = {
+    "--hit-radius": (["--target", "0.3,0"], []), "--dt-range": ([], ["--dt"]), "--method": ([], ["--methods"]),
+    "--methods": ([], ["--method"]), "--map": ([], ["--region"]),
+    "--steps@stability": (["--map", "euler"], ["--region"]),
+}
+# Used, but by design they change nothing a single small run writes; each is checked where it acts.
+WALK_EXEMPT = {
+    "--jobs": "the rows are the same on every number of threads, by design (cli.grid_* compare them)",
+    "-q@sweep": "silences a big grid's announcement and progress (cli.big_sweep_announces_itself)",
+}
+WALK_MASKED = ("ns_per_step", "ns_per_sim_s", "repeats", "min_us", "median_us", "max_us")
+
+
+def _walk_mask(text):
+    import re
+    lines = text.split("\n")
+    out = []
+    header = None
+    for line in lines:
+        m = re.match(r"^(\s*(?:%s)\s+)[0-9.e+-]+\s*$" % "|".join(WALK_MASKED), line)
+        if m:
+            out.append(m.group(1) + "<t>")
+            continue
+        line = re.sub(r'("(?:%s)": )[0-9.e+-]+' % "|".join(WALK_MASKED), r"\1<t>", line)
+        cells = line.split(",")
+        if any(c in WALK_MASKED for c in cells):
+            header = cells
+        elif header is not None and len(cells) == len(header) and "\"" not in line:
+            cells = ["<t>" if h in WALK_MASKED and re.fullmatch(r"[0-9.e+-]+", c) else c for h, c in zip(header, cells)]
+        out.append(",".join(cells))
+    return "\n".join(out)
+
+
+def _walk_run(odesim, args, workdir):
+    import os
+    import shutil
+    import subprocess
+    import tempfile
+    import time
+    d = tempfile.mkdtemp(dir=workdir)
+    start = time.time()
+    p = subprocess.run([odesim] + args, cwd=d, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                       timeout=60)
+    seconds = time.time() - start
+    files = {}
+    for name in sorted(os.listdir(d)):
+        with open(os.path.join(d, name), encoding="utf-8", errors="replace") as f:
+            files[name] = _walk_mask(f.read())
+    shutil.rmtree(d)
+    return (p.returncode, _walk_mask(p.stdout), _walk_mask(p.stderr), files), seconds, p.stderr
+
+
+def _walk_flags(help_text):
+    import re
+    flags = []
+    for line in help_text.split("\n"):
+        m = re.match(r"^  (?:(-\w),)?(--[a-z0-9-]+)(?: (\S.*))?$", line)
+        if m and m.group(2) not in ("--help", "--version"):
+            flags.append((m.group(1), m.group(2), m.group(3) or ""))
+    return flags
+
+
+def _walk_values(long, short, typ, base, tableau):
+    """The values to try the flag with, in order (None: a switch)."""
+    names = [long] + ([short] if short else [])
+    if any(n in WALK_VALUES for n in names):
+        values = WALK_VALUES.get(long) or WALK_VALUES.get(short)
+        current = next((base[i + 1] for i, a in enumerate(base[:-1]) if a in names), None)
+        return [tableau if v == "TABLEAU" else v for v in values if v != current]
+    return [_walk_value(long, short, typ, base, tableau)]
+
+
+def _walk_value(long, short, typ, base, tableau):
+    import re
+    names = [long] + ([short] if short else [])
+    if any(n in WALK_VALUES for n in names):
+        values = WALK_VALUES.get(long) or WALK_VALUES.get(short)
+        values = [tableau if v == "TABLEAU" else v for v in values]
+        current = next((base[i + 1] for i, a in enumerate(base[:-1]) if a in names), None)
+        return next((v for v in values if v != current), values[0])
+    if not typ:
+        return None  # a switch
+    m = re.search(r"\{([^}]*)\}=(\S+)", typ)
+    if m:
+        return next(c for c in m.group(1).split(",") if c != m.group(2))
+    m = re.search(r"=(\S+)$", typ)
+    if m:
+        try:
+            d = float(m.group(1).split(",")[0])
+            return repr(d * 1.5 if d != 0 else 1.0)
+        except ValueError:
+            pass
+    return "1"
+
+
+@cli_check
+def flags_used_or_refused(odesim, run, path):
+    """Every flag of `odesim PATH --help` changes the output or is refused (exit 2, naming it)."""
+    import os
+    words = path.split()
+    h = __import__("subprocess").run([odesim] + words + ["--help"], stdout=__import__("subprocess").PIPE,
+                                     text=True, check=True).stdout
+    flags = _walk_flags(h)
+    check(flags, f"no flags in odesim {path} --help")
+    base = WALK_BASE[path]
+    tableau = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                           "src", "methods", "tableaus", "rk38.toml")
+    checked = []
+    for short, long, typ in flags:
+        key = f"{long}@{words[0]}" if f"{long}@{words[0]}" in WALK_CONTEXT else long
+        if short and f"{short}@{words[0]}" in WALK_EXEMPT or long in WALK_EXEMPT:
+            continue
+        add, remove = WALK_CONTEXT.get(key, ([], []))
+        before = []
+        skip = False
+        for a in base:
+            if skip:
+                skip = False
+                continue
+            if a in remove or a in (long, short):
+                skip = not a.startswith("-") or True
+                # drop the flag and its value (every flag the base holds takes one)
+                continue
+            before.append(a)
+        before = words + before + add
+        first, _, _ = _walk_run(odesim, before, run)
+        again, base_seconds, _ = _walk_run(odesim, before, run)
+        check(first == again, f"odesim {' '.join(before)} is not deterministic once timings are masked")
+        used = False
+        for value in _walk_values(long, short, typ, base, tableau):
+            after = before + [long] + ([value] if value is not None else [])
+            changed, seconds, err = _walk_run(odesim, after, run)
+            if long == "--min-time-ms":  # what it changes is how long the masked timings run
+                check(seconds > base_seconds + 0.2,
+                      f"--min-time-ms {value}: {seconds:.2f} s against {base_seconds:.2f} s")
+                used = True
+                break
+            if changed[0] == 2:
+                check(long in err or (short and short in err),
+                      f"odesim {' '.join(after)}: refused without naming {long}: {err.strip()}")
+                used = True
+                break
+            if changed != first:
+                used = True
+                break
+        check(used, f"odesim {' '.join(after)}: {long} accepted and changes nothing "
+                    f"(against odesim {' '.join(before)})")
+        checked.append(long)
+    print(f"ok: odesim {path}: {len(checked)} flags, each used or refused")
+
+
 # The verdict's property (verdict_test.sh): over every built-in and library method, both scenes and a dt
 # grid past every method's stability limit, a run warns exactly where its error, recomputed here from the
 # summary's own error keys and the scene's scale computed here, exceeds 10 % of that scale.
@@ -768,8 +946,8 @@ def order_study(path, methods_csv):
     """The order study recovers every method's declared order (max_abs norm)."""
     names = list(method_rows(methods_csv))
     h, rows = read_csv(path)
-    check(",".join(h) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,note,warning",
-          f"header {h}")
+    check(",".join(h[:11]) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,note,warning"
+          and h[11] == "mass_kg", f"header {h}: then the scene's parameters")
     col = {k: i for i, k in enumerate(h)}
     import re
     for r in rows:

@@ -107,4 +107,41 @@ case_readme_flags_spring() {
     py readme_flags "$SCENARIOS/../README.md" "Spring flags" "$OUT/stdout"
 }
 
+# No flag is accepted and ignored: every flag each subcommand's --help lists changes what it writes (stdout,
+# stderr, its files, its exit code; timing figures masked, the base run checked deterministic) or is refused
+# with exit 2 naming it. checks.py's flags_used_or_refused has each path's base run and the values tried;
+# --jobs and sweep's -q are checked where they act (the grid and big-sweep cases).
+flags_walk() { py flags_used_or_refused "$ODESIM" "$RUN" "$*"; }
+case_flags_used_cannon() { flags_walk cannon; }
+case_flags_used_spring() { flags_walk spring; }
+case_flags_used_sweep_cannon() { flags_walk sweep cannon; }
+case_flags_used_sweep_spring() { flags_walk sweep spring; }
+case_flags_used_order_cannon() { flags_walk order cannon; }
+case_flags_used_order_spring() { flags_walk order spring; }
+case_flags_used_timing_cannon() { flags_walk timing cannon; }
+case_flags_used_timing_spring() { flags_walk timing spring; }
+case_flags_used_stability_cannon() { flags_walk stability cannon; }
+case_flags_used_stability_spring() { flags_walk stability spring; }
+case_flags_used_stability() { flags_walk stability; }
+case_flags_used_aim() { flags_walk aim; }
+case_flags_used_methods() { flags_walk methods; }
+# Every subcommand's walk is above: a new one must be added (and given a base run in checks.py).
+case_flags_walk_covers_every_subcommand() {
+    local listed
+    listed=$(declare -F | awk '$3 ~ /^case_flags_used_/ { sub("case_flags_used_", "", $3); print $3 }' | sort | tr '\n' ' ')
+    local tree=() top sub
+    for top in $("$ODESIM" --help | awk '/^Subcommands:$/ { s = 1; next } /^$/ { s = 0 } s && /^  [^ ]/ { print $1 }'); do
+        # a command with flags of its own besides --help and --version
+        if "$ODESIM" "$top" --help | grep -E '^  (-[a-z],)?--[a-z]' | grep -qvE -- '--(help|version)'; then
+            tree+=("$top")
+        fi
+        for sub in $("$ODESIM" "$top" --help | awk '/^Subcommands:$/ { s = 1; next } /^$/ { s = 0 } s && /^  [^ ]/ { print $1 }'); do
+            tree+=("${top}_$sub")
+        done
+    done
+    local expected
+    expected=$(printf '%s\n' "${tree[@]}" | sort | tr '\n' ' ')
+    [[ "$listed" == "$expected" ]] || fail "flag walks for '$listed', subcommands '$expected'"
+}
+
 harness_main "$@"

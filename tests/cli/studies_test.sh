@@ -64,7 +64,7 @@ case_order_refuses_exact_methods() {
 case_timing_columns() {
     run timing spring --methods euler,rk4 --steps 500 --dt 0.02,0.05,0.5 --min-time-ms 1
     assert_rc 0
-    check_table "$OUT/stdout" "scene,method,dt_s,steps,rhs_evals_per_step,repeats,min_us,median_us,max_us,ns_per_step,status,error_of_scale_pct,warning" 6
+    check_table "$OUT/stdout" "scene,method,dt_s,steps,rhs_evals_per_step,repeats,min_us,median_us,max_us,ns_per_step,status,error_of_scale_pct,warning,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s" 6
     py timing_columns "$OUT/stdout"
 }
 
@@ -79,7 +79,7 @@ case_stability_spring() {
     load_methods
     run_to stability.csv stability spring --config "$SCENARIOS/spring-5kg.toml"
     assert_rc 0
-    check_table "$OUT/stability.csv" "scene,method,theory,theory_dt_max_s,measured_dt_max_s,criterion,horizon_s,note" "${#METHODS[@]}"
+    check_table "$OUT/stability.csv" "scene,method,theory,theory_dt_max_s,measured_dt_max_s,criterion,horizon_s,note,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s" "${#METHODS[@]}"
     mkdir "$OUT/regions" || fail "cannot create $OUT/regions"
     local m
     for m in "${METHODS[@]}"; do
