@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include <thread>
@@ -90,6 +91,11 @@ int run_map(const RegionOptions& opt) {
     return exit_ok;
 }
 
+/// How far a measured limit may lie from a finite theory limit without a warning: the measurement is within
+/// 0.1 % below the boundary it finds, and the criterion's growth of 100 over 20,000 steps moves that boundary
+/// above theory's by 1 to 2 % on these scenes (tests/cli/stability_limits_test.cpp).
+constexpr double measured_agreement = 0.05;
+
 template <SceneSetup Setup>
 int run_stability(const Setup& setup, const StudyOptions& opt) {
     using S = typename Setup::SceneType;
@@ -130,6 +136,22 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
             note = "A-stable here: the measured figure is where accuracy, not stability, fails the criterion";
         }
         row.add("note", note);
+        // The study's own verdict: a measured limit that theory does not predict (the linear theory is exact
+        // on these scenes, so a disagreement beyond the criterion's reach is a fault of the method's step or
+        // its declared stability function).
+        const bool disagrees = theory.kind == StabilityKind::finite && !measured.capped &&
+                               std::abs(measured.dt_max_s / theory.dt_max_s - 1.0) > measured_agreement;
+        std::string warning;
+        if (disagrees) {
+            // past theory's limit, the growth per step at the measured limit, and over the measured runs
+            const double r = step_stability(setup, method, measured.dt_max_s).amplification_per_step;
+            warning = fmt::format("measured {:.3g} x theory: weakly unstable there ({:.6g} per step, {:.3g}-fold over "
+                                  "{} steps), too slowly for the error to exceed {} x the motion",
+                                  measured.dt_max_s / theory.dt_max_s, r,
+                                  std::pow(r, static_cast<double>(criterion.horizon_steps)), criterion.horizon_steps,
+                                  criterion.error_factor);
+        }
+        row.add("warning", warning);
         add_parameter_columns(row, setup); // what ran, as a sweep's rows say it
         rows.push_back(std::move(row));
     }

@@ -845,6 +845,16 @@ def column_empty(path, column):
 
 
 @cli_check
+def column_values_where(path, column, expected):
+    """The rows whose COLUMN is not empty are exactly EXPECTED: METHOD=PREFIX,... ('' for none)."""
+    h, rows = read_csv(path)
+    check(column in h and rows, f"no column {column} in {h}, or no rows")
+    got = {r[h.index("method")]: r[h.index(column)] for r in rows if r[h.index(column)]}
+    want = dict(e.split("=", 1) for e in expected.split(",")) if expected else {}
+    check(set(got) == set(want) and all(got[m].startswith(want[m]) for m in want), f"{column}: {got}, expected {want}")
+
+
+@cli_check
 def column_values(path, column, values):
     """The column's cells, top to bottom, are exactly `values` (comma-separated)."""
     h, rows = read_csv(path)

@@ -79,7 +79,7 @@ case_stability_spring() {
     load_methods
     run_to stability.csv stability spring --config "$SCENARIOS/spring-5kg.toml"
     assert_rc 0
-    check_table "$OUT/stability.csv" "scene,method,theory,theory_dt_max_s,measured_dt_max_s,criterion,horizon_s,note,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s" "${#METHODS[@]}"
+    check_table "$OUT/stability.csv" "scene,method,theory,theory_dt_max_s,measured_dt_max_s,criterion,horizon_s,note,warning,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s" "${#METHODS[@]}"
     mkdir "$OUT/regions" || fail "cannot create $OUT/regions"
     local m
     for m in "${METHODS[@]}"; do
@@ -147,6 +147,21 @@ case_studies_use_or_refuse_their_flags() {
     done
     run timing spring -q
     assert_rc 2
+}
+
+# The stability study's warning: a measured limit that theory does not predict. Every built-in and library
+# method agrees with its theory within 5 % on both scenes, but dopri5 on the undamped spring, whose growth
+# just past theory's limit is too slow for the criterion to see.
+case_stability_warning_where_measured_and_theory_differ() {
+    load_methods
+    local all
+    all=$(tail -n +2 "$METHODS_CSV" | cut -d, -f1 | paste -sd,)
+    run stability cannon --methods "$all"
+    assert_rc 0
+    py column_values_where "$OUT/stdout" warning ""
+    run stability spring --methods "$all"
+    assert_rc 0
+    py column_values_where "$OUT/stdout" warning "dopri5=measured 1.19 x theory: weakly unstable there"
 }
 
 harness_main "$@"
