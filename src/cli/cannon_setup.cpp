@@ -16,24 +16,24 @@ namespace {
 using Flags = CannonSetup::Flags;
 // Bounds: wide enough for any physical case, narrow enough that no intermediate quantity (muzzle speed,
 // the closed forms) overflows.
-constexpr std::array<SceneFlag<Flags>, 10> flag_table{{
-    {"--mass", &Flags::mass_kg, "kg", between(1e-6, 1e6), "projectile mass", "mass_kg"},
-    {"--powder", &Flags::powder_kg, "kg", between(1e-6, 1e6), "powder mass", "powder_kg"},
-    {"--force-per-kg", &Flags::force_per_kg_n, "N/kg", between(1.0, 1e9),
+constexpr std::array flag_table{
+    SceneFlag<Flags>{"--mass", &Flags::mass_kg, "kg", between(1e-6, 1e6), "projectile mass", "mass_kg"},
+    SceneFlag<Flags>{"--powder", &Flags::powder_kg, "kg", between(1e-6, 1e6), "powder mass", "powder_kg"},
+    SceneFlag<Flags>{"--force-per-kg", &Flags::force_per_kg_n, "N/kg", between(1.0, 1e9),
      "force one kilogram of powder produces", "force_per_kg_n"},
-    {"--contact-time", &Flags::contact_time_s, "s", between(1e-9, 1.0), "how long the powder's force acts",
+    SceneFlag<Flags>{"--contact-time", &Flags::contact_time_s, "s", between(1e-9, 1.0), "how long the powder's force acts",
      "contact_time_s"},
-    {"--azimuth", &Flags::azimuth_deg, "deg", between(-360.0, 360.0), "from +X toward +Z", "azimuth_deg"},
-    {"--elevation", &Flags::elevation_deg, "deg", between(0.0, 90.0, true), "above the ground plane",
+    SceneFlag<Flags>{"--azimuth", &Flags::azimuth_deg, "deg", between(-360.0, 360.0), "from +X toward +Z", "azimuth_deg"},
+    SceneFlag<Flags>{"--elevation", &Flags::elevation_deg, "deg", between(0.0, 90.0, true), "above the ground plane",
      "elevation_deg"},
-    {"--drag", &Flags::drag_kg_per_s, "kg/s", between(0.0, 1e6), "linear air friction, F = -drag*v",
+    SceneFlag<Flags>{"--drag", &Flags::drag_kg_per_s, "kg/s", between(0.0, 1e6), "linear air friction, F = -drag*v",
      "drag_kg_per_s"},
-    {"--gravity", &Flags::gravity_mps2, "m/s^2", between(1e-3, 1e3), "gravitational acceleration",
+    SceneFlag<Flags>{"--gravity", &Flags::gravity_mps2, "m/s^2", between(1e-3, 1e3), "gravitational acceleration",
      "gravity_mps2"},
-    {"--target", &Flags::target, "", {}, "X,Z on the ground (m): the summary reports the miss distance", ""},
-    {"--hit-radius", &Flags::hit_radius_m, "m", between(0.0, max_point_m),
+    SceneFlag<Flags>{"--target", &Flags::target, "", {}, "X,Z on the ground (m): the summary reports the miss distance", ""},
+    SceneFlag<Flags>{"--hit-radius", &Flags::hit_radius_m, "m", between(0.0, max_point_m),
      "with --target: a landing this close is a hit", "", "--target"},
-}};
+};
 } // namespace
 
 std::span<const SceneFlag<Flags>> CannonSetup::flags() {

@@ -22,14 +22,14 @@ constexpr std::array<Command, sizeof...(S)> run_commands(SceneList<S...>) {
     return {Command{S::name, S::description, &setup_run<S>}...};
 }
 
-constexpr std::array<Command, 6> other_commands{{
-    {"sweep", "error and cost for every (method, dt)", &setup_sweep},
-    {"order", "convergence order of each method", &setup_order},
-    {"timing", "time for N steps of each method", &setup_timing},
-    {"stability", "largest stable step of each method", &setup_stability},
-    {"aim", "find the elevation (or powder) that hits --target", &setup_aim},
-    {"methods", "list the integration methods as CSV", &setup_methods},
-}};
+constexpr std::array other_commands{
+    Command{"sweep", "error and cost for every (method, dt)", &setup_sweep},
+    Command{"order", "convergence order of each method", &setup_order},
+    Command{"timing", "time for N steps of each method", &setup_timing},
+    Command{"stability", "largest stable step of each method", &setup_stability},
+    Command{"aim", "find the elevation (or powder) that hits --target", &setup_aim},
+    Command{"methods", "list the integration methods as CSV", &setup_methods},
+};
 
 constexpr auto table = [] {
     constexpr auto runs = run_commands(Scenes{});

@@ -2,6 +2,7 @@
 #include "cli/config_file.hpp"
 
 #include "cli/errors.hpp"
+#include "cli/scenes.hpp"
 
 #include <fmt/format.h>
 
@@ -88,9 +89,8 @@ void apply_config(CLI::App& command, std::string_view scene, const std::string& 
             fmt::format("--config: '{}' cannot be read; allowed: the path of a scenario file", path));
     }
     const std::string not_scenario = fmt::format(
-        "--config: '{}' is not a scenario file; allowed: TOML with one [cannon] or [spring] section "
-        "of flag = value lines",
-        path);
+        "--config: '{}' is not a scenario file; allowed: TOML with one {} section of flag = value lines",
+        path, scene_names(" or ", "[{}]"));
     bool has_section = false; // an empty file, or one of comments only, is not a scenario
     for (const CLI::ConfigItem& item : items) {
         has_section = has_section || (item.parents.size() == 1 && item.parents.front() == scene);

@@ -92,6 +92,8 @@ class Sweep {
 public:
     using Flags = typename Setup::Flags;
     using S = typename Setup::SceneType;
+    /// A worker's scene point and its setup, kept between the rows of one point (write_in_order's cache).
+    using Cache = std::optional<std::pair<std::size_t, Setup>>;
 
     Sweep(const SceneGrid<Flags>& grid, const StudyOptions& opt, const std::vector<double>& steps)
         : grid_(grid), opt_(opt), steps_(steps) {}
@@ -117,7 +119,7 @@ public:
 
     /// The CSV line of the i-th row written (with the header line first for i = 0). `setup` caches the
     /// scene point's setup between the rows of one worker.
-    std::string line(std::size_t i, std::optional<std::pair<std::size_t, Setup>>& setup) const {
+    std::string line(std::size_t i, Cache& setup) const {
         const std::size_t r = begin_ + i;
         const GridPoint p = point(r);
         if (!setup || setup->first != p.scene) {
@@ -201,12 +203,6 @@ private:
     }
 };
 
-template <SceneSetup Setup>
-struct SweepRows : Sweep<Setup> {
-    using Sweep<Setup>::Sweep;
-    using Cache = std::optional<std::pair<std::size_t, Setup>>;
-};
-
 /// The sweep's own flags, beside the study's.
 struct SweepFlags {
     std::int64_t jobs = 0;                   ///< 0: one per core
@@ -228,7 +224,7 @@ int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& 
                         rows_in_grid, max_grid_rows));
     }
     check_points(grid.points(), "sweep: the grid's scene points", bounds); // after: it cannot overflow now
-    SweepRows<Setup> rows(grid, opt, steps);
+    Sweep<Setup> rows(grid, opt, steps);
     rows.set_chunk(static_cast<std::size_t>(flags.chunk[0]), static_cast<std::size_t>(flags.chunk[1]));
     OutputFile out(opt.output_path);
     const std::size_t threads = flags.jobs > 0 ? static_cast<std::size_t>(flags.jobs)

@@ -132,8 +132,7 @@ template <Scene S, class MakeStepper, class Event, class Observer>
         // Unrolled twice: the state's registers then alternate between the two copies of the step
         // instead of being moved back at the end of each (for explicit Euler on the cannon, 7 register
         // moves in a step of 58 instructions), and the loop's count and branch are shared by two steps.
-        // The same arithmetic in the same order; 5–17 % less time a step on the cannon (README,
-        // Performance).
+        // The same arithmetic in the same order.
 #if defined(__clang__)
 #pragma clang loop unroll_count(2)
 #elif defined(__GNUC__)

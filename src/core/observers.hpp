@@ -5,14 +5,6 @@
 
 namespace odesim {
 
-/// An observer that records nothing: what the timing runs use.
-struct NullObserver {
-    template <class St>
-    void operator()(std::int64_t /*n*/, double /*t_s*/, const St& /*s*/) {}
-    template <class St>
-    void finish(std::int64_t /*n*/, double /*t_s*/, const St& /*s*/) {}
-};
-
 /// Keeps the final state only: timing runs read it so that the work cannot be optimised away.
 template <class St>
 struct FinalState {

@@ -28,7 +28,6 @@ public:
 
     explicit Spring(const SpringParams& p);
 
-    const SpringParams& params() const { return p_; }
 
     /// a = -(k/m)·y - (c/m)·v - g (m/s²).
     Vec<1> acceleration(const Vec<1>& y, const Vec<1>& v) const {
