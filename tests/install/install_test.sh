@@ -93,6 +93,34 @@ expected=$("$odesim" methods | tail -n +2 | cut -d, -f1 | grep '^r' | sort)
 [ "$(complete_words odesim spring --config spring-d)" = spring-damped ] ||
     fail "odesim spring --config spring-d<TAB>: '$(complete_words odesim spring --config spring-d)'"
 [ "$(complete_words odesim sweep c)" = cannon ] || fail "odesim sweep c<TAB>: '$(complete_words odesim sweep c)'"
+# --map and --region take methods (--region those with an R(z): not the partitioned ones)
+[ "$(complete_words odesim stability --map r)" = "$expected" ] ||
+    fail "odesim stability --map r<TAB>: '$(complete_words odesim stability --map r)', expected '$expected'"
+region=$(complete_words odesim stability --region '')
+grep -qx rk4 <<<"$region" && ! grep -qxE 'symplectic-euler|verlet' <<<"$region" ||
+    fail "odesim stability --region <TAB>: '$region'"
+# a choice flag's values
+[ "$(complete_words odesim aim --arc '' | tr '\n' ' ')" = "both high low " ] ||
+    fail "odesim aim --arc <TAB>: '$(complete_words odesim aim --arc '')'"
+[ "$(complete_words odesim aim --solve p)" = powder ] || fail "odesim aim --solve p<TAB>: '$(complete_words odesim aim --solve p)'"
+# a tableau file beside the names that match
+printf '[tableau]\nname = "r3"\na = [[0]]\nb = [1]\n' >ralston3.toml
+[ "$(complete_words odesim cannon --method ral | tr '\n' ' ')" = "ralston ralston3.toml ralston4 " ] ||
+    fail "odesim cannon --method ral<TAB>: '$(complete_words odesim cannon --method ral)'"
+rm ralston3.toml
+# --methods: all first, and no method twice in a list
+complete_words odesim sweep cannon --methods '' | grep -qx all || fail "odesim sweep cannon --methods <TAB> lacks all"
+listed=$(complete_words odesim sweep cannon --methods rk4,)
+grep -qx rk4,euler <<<"$listed" && ! grep -qx rk4,rk4 <<<"$listed" && ! grep -qx rk4,all <<<"$listed" ||
+    fail "odesim sweep cannon --methods rk4,<TAB>: '$listed'"
+# --config: the scenarios of the scene typed
+for scene in cannon spring; do
+    for words in "$scene" "sweep $scene"; do
+        # shellcheck disable=SC2086  # the words are words
+        got=$(complete_words odesim $words --config '')
+        [ -n "$got" ] && ! grep -qv "^$scene-" <<<"$got" || fail "odesim $words --config <TAB>: '$got'"
+    done
+done
 
 # 5. The Debian package.
 cpack --config "$build/CPackConfig.cmake" -G DEB -B "$tmp/deb" >"$tmp/cpack.log" 2>&1 || { cat "$tmp/cpack.log" >&2; fail "cpack -G DEB failed"; }
