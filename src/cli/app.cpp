@@ -21,6 +21,10 @@
 #include <span>
 #include <stdexcept>
 #include <string_view>
+#include <vector>
+
+#include <sys/ioctl.h>
+#include <unistd.h>
 
 namespace odesim::cli {
 
@@ -30,10 +34,11 @@ namespace {
 std::string footer_help() {
     const std::string sections = scene_names(" or ", "[{}]");
     return fmt::format(
-        "--config FILE (anywhere on the line) reads a scenario: a TOML file with a {}\n"
-        "section of flag = value lines, or an installed one by name (--config cannon-drag-free).\n"
-        "Flags on the command line override it.\n"
-        "Exit codes: 0 success, 1 I/O failure, 2 usage or invalid input, 3 diverged, 4 unreachable target.",
+        "--config FILE (anywhere on the line) reads a scenario: a TOML file with a\n"
+        "{} section of flag = value lines, or an installed one by name\n"
+        "(--config cannon-drag-free). Flags on the command line override it.\n"
+        "Exit codes: 0 success, 1 I/O failure, 2 usage or invalid input, 3 diverged,\n"
+        "4 unreachable target.",
         sections);
 }
 
@@ -53,6 +58,172 @@ CLI::App* leaf(CLI::App* app) {
     const std::vector<CLI::App*> parsed = app->get_subcommands();
     return parsed.empty() ? app : leaf(parsed.front());
 }
+
+/// The width --help wraps to: the terminal's, when stdout is one, else 80 columns.
+std::size_t help_width() {
+    winsize w{};
+    if (::isatty(STDOUT_FILENO) == 1 && ::ioctl(STDOUT_FILENO, TIOCGWINSZ, &w) == 0 && w.ws_col >= 40) {
+        return std::min<std::size_t>(w.ws_col, 200);
+    }
+    return 80;
+}
+
+/// `text` wrapped into lines of at most `width` characters (a longer word stands alone), each after the first
+/// indented by `indent` spaces.
+std::string wrapped(const std::string& text, std::size_t width, std::size_t indent) {
+    std::string out;
+    std::size_t column = 0;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find(' ', start);
+        if (end == std::string::npos) {
+            end = text.size();
+        }
+        const std::string_view word(text.data() + start, end - start);
+        if (column > 0 && column + 1 + word.size() > width) { // \x01 binds words: "in [1, 10]" stays whole
+            out += "\n" + std::string(indent, ' ');
+            column = 0;
+        } else if (column > 0) {
+            out += ' ';
+            ++column;
+        }
+        out += word;
+        column += word.size();
+        start = end + 1;
+    }
+    std::replace(out.begin(), out.end(), '\x01', ' ');
+    return out;
+}
+
+/// odesim's --help: each flag as `--mass KG  projectile mass [default: 2; in [1e-06, 1000000]]`, the value's
+/// name first and what it means next, its default and what is allowed after, wrapped to the terminal.
+class HelpFormatter : public CLI::Formatter {
+public:
+    HelpFormatter() { column_width(26); }
+
+    std::string make_option(const CLI::Option* opt, bool is_positional) const override {
+        const std::string left = "  " + make_option_name(opt, is_positional) + value_name(opt);
+        const std::size_t width = help_width();
+        const std::size_t column = 26;
+        const std::string text = wrapped(explanation(opt), width > column + 20 ? width - column : 20, column);
+        if (left.size() + 2 > column) {
+            return left + "\n" + std::string(column, ' ') + text + "\n";
+        }
+        return left + std::string(column - left.size(), ' ') + text + "\n";
+    }
+
+    std::string make_subcommand(const CLI::App* sub) const override {
+        const std::string left = "  " + sub->get_display_name(true);
+        const std::size_t column = 26;
+        const std::string text = wrapped(sub->get_description(), help_width() - column, column);
+        if (left.size() + 2 > column) {
+            return left + "\n" + std::string(column, ' ') + text + "\n";
+        }
+        return left + std::string(column - left.size(), ' ') + text + "\n";
+    }
+
+private:
+    /// The type CLI11 shows (FLOAT, INT, TEXT, PATH) and what its validators say of it, after the ':'.
+    static std::pair<std::string, std::string> type_and_check(const CLI::Option* opt) {
+        const std::string type = opt->get_type_name();
+        const std::size_t colon = type.find(':');
+        return colon == std::string::npos ? std::pair{type, std::string()}
+                                          : std::pair{type.substr(0, colon), type.substr(colon + 1)};
+    }
+
+    /// The unit the description ends with, "(kg)", when it is one word.
+    static std::string unit_of(const std::string& description) {
+        if (description.size() < 3 || description.back() != ')') {
+            return {};
+        }
+        const std::size_t open = description.rfind('(');
+        const std::string unit = open == std::string::npos ? "" : description.substr(open + 1, description.size() - open - 2);
+        return unit.find(' ') == std::string::npos ? unit : "";
+    }
+
+    /// " KG", " N", " PATH", " LO:HI:N", " {low,high,both}": what the flag takes; empty for a switch.
+    static std::string value_name(const CLI::Option* opt) {
+        if (opt->get_type_size() == 0) {
+            return {};
+        }
+        if (!opt->get_option_text().empty()) {
+            return " " + opt->get_option_text();
+        }
+        const auto [type, check] = type_and_check(opt);
+        std::string unit = unit_of(opt->get_description());
+        if (!unit.empty()) {
+            std::transform(unit.begin(), unit.end(), unit.begin(), [](unsigned char c) { return std::toupper(c); });
+            return " " + unit;
+        }
+        if (type == "FLOAT") {
+            return " X";
+        }
+        if (type == "INT") {
+            return " N";
+        }
+        if (type == "TEXT" && !check.empty()) {
+            const std::string shape = check.substr(0, check.find(" ("));
+            if (shape.starts_with("{") || (shape.size() <= 24 && shape.find(' ') == std::string::npos)) {
+                return " " + shape;
+            }
+            return shape.starts_with("one of:") ? " NAME" : " VALUE";
+        }
+        return " " + type;
+    }
+
+    /// The description, then [default: D; allowed; needs and excludes].
+    static std::string explanation(const CLI::Option* opt) {
+        std::string text = opt->get_description();
+        const std::string unit = unit_of(text);
+        if (!unit.empty() && opt->get_type_size() != 0 && opt->get_option_text().empty()) {
+            text = text.substr(0, text.size() - unit.size() - 2); // the unit is the value's name now
+            while (!text.empty() && text.back() == ' ') {
+                text.pop_back();
+            }
+        }
+        std::vector<std::string> notes;
+        if (opt->get_type_size() != 0 && !opt->get_default_str().empty()) {
+            notes.push_back("default:\x01" + opt->get_default_str()); // not broken across lines
+        }
+        const auto [type, check] = type_and_check(opt);
+        if (!check.empty()) {
+            const std::size_t paren = check.find(" (");
+            std::string allowed = type == "TEXT" ? (paren == std::string::npos ? "" : check.substr(paren + 2, check.size() - paren - 3))
+                                                 : check;
+            if (type == "TEXT" && paren == std::string::npos && !check.starts_with("{") &&
+                (check.size() > 24 || check.find(' ') != std::string::npos)) {
+                allowed = check; // a method's names, say: too long to stand as the value's name
+            }
+            if (type == "TEXT" && paren != std::string::npos && !allowed.starts_with("a ")) {
+                allowed.clear(); // "X,Z (m)": the unit, which the description gives
+            }
+            for (const char* prefix : {"a finite number ", "a whole number "}) {
+                if (allowed.starts_with(prefix)) {
+                    allowed = (type == "TEXT" ? "each " : "") + allowed.substr(std::string_view(prefix).size());
+                }
+            }
+            if (!allowed.empty()) {
+                if (allowed.find('[') != std::string::npos || allowed.find('(') != std::string::npos) {
+                    std::replace(allowed.begin(), allowed.end(), ' ', '\x01'); // an interval is not broken
+                }
+                notes.push_back(allowed);
+            }
+        }
+        if (opt->get_required()) {
+            notes.emplace_back("required");
+        }
+        for (const CLI::Option* other : opt->get_needs()) {
+            notes.push_back("needs " + other->get_name());
+        }
+        for (const CLI::Option* other : opt->get_excludes()) {
+            notes.push_back("excludes " + other->get_name());
+        }
+        if (!notes.empty()) {
+            text += (text.empty() ? "[" : " [") + fmt::format("{}", fmt::join(notes, "; ")) + "]";
+        }
+        return text;
+    }
+};
 
 bool is_subcommand(std::string_view name) {
     const std::span<const Command> all = commands();
@@ -99,7 +270,9 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
     // Every level: the footer, and --config passed up to the top from wherever it is written.
     const std::string footer = footer_help();
     std::vector<CLI::App*> all{&app};
+    const auto formatter = std::make_shared<HelpFormatter>();
     for (std::size_t i = 0; i < all.size(); ++i) {
+        all[i]->formatter(formatter);
         all[i]->footer(footer);
         all[i]->fallthrough();
         for (CLI::App* sub : all[i]->get_subcommands({})) {
@@ -114,6 +287,15 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
         command = &check_words(app, words);
     } catch (const UsageError& e) {
         return fail(exit_usage, e.what());
+    }
+    if (argc <= 1) {
+        // Bare odesim: what there is to run, a line each.
+        std::string list;
+        for (const Command& c : commands()) {
+            list += fmt::format("  {:<22}  {}\n", c.name, c.description);
+        }
+        fmt::print(stderr, "odesim: error: a subcommand is required; allowed:\n{}(see odesim --help)\n", list);
+        return exit_usage;
     }
     const std::string hint = help_hint(*command);
     try {

@@ -18,7 +18,20 @@ case_bad_flag_unknown_study() { expect_usage_error --bogus -- sweep spring --bog
 case_bad_flag_of_other_scene() { expect_usage_error --k -- cannon --k 3 "${OUTS[@]}"; }
 case_bad_flag_single_dash() { expect_usage_error -mass -- cannon -mass 2 "${OUTS[@]}"; }
 case_bad_subcommand_unknown() { expect_usage_error bogus "allowed: cannon, spring, sweep, order, timing, stability, aim, methods" -- bogus "${OUTS[@]}"; }
-case_bad_subcommand_missing() { expect_usage_error subcommand --; }
+# Bare odesim: the error line, then every subcommand with its description, a line each, and its help's hint.
+case_bad_subcommand_missing() {
+    run
+    assert_rc 2
+    assert_empty "$OUT/stdout"
+    [[ $(head -n 1 "$OUT/stderr") == "odesim: error: a subcommand is required; allowed:" ]] ||
+        fail "first line: $(head -n 1 "$OUT/stderr")"
+    local sub
+    for sub in cannon spring sweep order timing stability aim methods; do
+        grep -qE "^  $sub +[a-z]" "$OUT/stderr" || fail "no line for $sub: $(cat "$OUT/stderr")"
+    done
+    [[ $(tail -n 1 "$OUT/stderr") == "(see odesim --help)" ]] || fail "last line: $(tail -n 1 "$OUT/stderr")"
+    assert_run_dir_empty
+}
 case_bad_subcommand_scene_unknown() { expect_usage_error moon -- sweep moon -o out.csv; }
 # Mistakes of form: odesim's own words (the nearest name when one is close), the command's own help.
 case_bad_flag_misspelt() { expect_usage_error "--metod: not a flag of odesim cannon" "did you mean --method?" "(see odesim cannon --help)" -- cannon --metod rk4 "${OUTS[@]}"; }

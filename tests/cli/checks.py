@@ -533,16 +533,16 @@ def _walk_mask(text):
     out = []
     header = None
     for line in lines:
-        m = re.match(r"^(\s*(?:%s)\s+)[0-9.e+-]+\s*$" % "|".join(WALK_MASKED), line)
+        m = re.match(r"^(\s*(?:%s)\s+)[0-9][0-9.e+-]*\s*$" % "|".join(WALK_MASKED), line)
         if m:
             out.append(m.group(1) + "<t>")
             continue
-        line = re.sub(r'("(?:%s)": )[0-9.e+-]+' % "|".join(WALK_MASKED), r"\1<t>", line)
+        line = re.sub(r'("(?:%s)": )[0-9][0-9.e+-]*' % "|".join(WALK_MASKED), r"\1<t>", line)
         cells = line.split(",")
         if any(c in WALK_MASKED for c in cells):
             header = cells
         elif header is not None and len(cells) == len(header) and "\"" not in line:
-            cells = ["<t>" if h in WALK_MASKED and re.fullmatch(r"[0-9.e+-]+", c) else c for h, c in zip(header, cells)]
+            cells = ["<t>" if h in WALK_MASKED and re.fullmatch(r"[0-9][0-9.e+-]*", c) else c for h, c in zip(header, cells)]
         out.append(",".join(cells))
     return "\n".join(out)
 
@@ -566,14 +566,25 @@ def _walk_run(odesim, args, workdir):
     return (p.returncode, _walk_mask(p.stdout), _walk_mask(p.stderr), files), seconds, p.stderr
 
 
-def _walk_flags(help_text):
+def help_entries(help_text):
+    """[(short, long, value name, explanation)] of each flag an --help lists, its wrapped lines joined:
+    `  --mass KG               projectile mass [default: 2; in [1e-06, 1000000]]`."""
     import re
-    flags = []
+    entries = []
     for line in help_text.split("\n"):
-        m = re.match(r"^  (?:(-\w),)?(--[a-z0-9-]+)(?: (\S.*))?$", line)
-        if m and m.group(2) not in ("--help", "--version"):
-            flags.append((m.group(1), m.group(2), m.group(3) or ""))
-    return flags
+        m = re.match(r"^  (?:(-\w),)?(--[a-z0-9-]+)(?: (\S+))?(?:\s{2,}(\S.*))?$", line)
+        if m:
+            entries.append([m.group(1), m.group(2), m.group(3) or "", m.group(4) or ""])
+        elif entries and re.match(r"^ {20,}\S", line):
+            entries[-1][3] = (entries[-1][3] + " " + line.strip()).strip()
+        elif not line.startswith("  "):
+            entries.append(None)  # a section ends: no continuation past it
+    return [tuple(e) for e in entries if e is not None]
+
+
+def _walk_flags(help_text):
+    return [(short, long, (value + " " + text) if value else "") for short, long, value, text in help_entries(help_text)
+            if long not in ("--help", "--version")]
 
 
 def _walk_values(long, short, typ, base, tableau):
@@ -596,10 +607,10 @@ def _walk_value(long, short, typ, base, tableau):
         return next((v for v in values if v != current), values[0])
     if not typ:
         return None  # a switch
-    m = re.search(r"\{([^}]*)\}=(\S+)", typ)
+    m = re.search(r"\{([^}]*)\}.*\[default: ([^;\]]+)", typ)
     if m:
         return next(c for c in m.group(1).split(",") if c != m.group(2))
-    m = re.search(r"=(\S+)$", typ)
+    m = re.search(r"\[default: ([^;\]]+)", typ)
     if m:
         try:
             d = float(m.group(1).split(",")[0])
@@ -1126,25 +1137,23 @@ def readme_flags(readme, section, help_path):
     run_flags = {f.lstrip("-").split()[0] for f, _ in table("Flags of both scenes")}
     rows = dict(table(section))
     check(rows, f"no flag table under ### {section}")
-    helps = {}
-    for line in open(help_path, encoding="utf-8"):
-        m = re.match(r"\s+(?:-\w,)?(--[a-z0-9-]+)( \S.*)?$", line.rstrip())
-        if m:
-            helps[m.group(1)] = (m.group(2) or "").strip()
+    helps = {long: text for short, long, _, text in help_entries(open(help_path, encoding="utf-8").read())
+             if not (short and short.lstrip("-") in run_flags)}
     scene_flags = {f for f in helps if f.lstrip("-") not in run_flags | {"help", "version", "o", "output"}}
     check(set(rows) == scene_flags,
           f"README ### {section} lists {sorted(rows)}; --help has {sorted(scene_flags)}")
     for flag, cells in rows.items():
         shown = helps[flag]
-        m = re.match(r"FLOAT:a finite number in ([\[(])(\S+), (\S+)\]=(\S+)", shown)
-        if not m:
-            continue  # a point or text flag: no interval to compare
+        m = re.search(r"\[default: (\S+); in ([\[(])(\S+), (\S+)\][];]", shown)
+        if cells[2] == "none":
+            continue  # a point flag: no default, no interval to compare
+        check(m, f"{flag}: no '[default: D; in [LO, HI]' in --help's '{shown}'")
         default = cells[2]
-        check(float(default) == float(m.group(4)), f"{flag}: README default {default}, --help {m.group(4)}")
+        check(float(default) == float(m.group(1)), f"{flag}: README default {default}, --help {m.group(1)}")
         interval = re.search(r"in ([\[(])([^,\]]+), ([^\]]+)\]", cells[3])
         check(interval, f"{flag}: the README gives no interval in '{cells[3]}'")
-        check(interval.group(1) == m.group(1), f"{flag}: README interval opens with {interval.group(1)}")
-        for readme_end, help_end in ((interval.group(2), m.group(2)), (interval.group(3), m.group(3))):
+        check(interval.group(1) == m.group(2), f"{flag}: README interval opens with {interval.group(1)}")
+        for readme_end, help_end in ((interval.group(2), m.group(3)), (interval.group(3), m.group(4))):
             check(math.isclose(_readme_number(readme_end), float(help_end), rel_tol=1e-12),
                   f"{flag}: README bound {readme_end}, --help {help_end}")
 

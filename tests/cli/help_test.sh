@@ -40,6 +40,31 @@ case_help_spring() {
     ! grep -qF -- "--elevation" "$OUT/stdout" || fail "spring --help lists the cannon's --elevation"
 }
 
+# The format a person reads: each flag's value name and meaning, then its default and what is allowed;
+# wrapped to 80 columns when stdout is not a terminal; an interval is never broken across lines.
+case_help_format() {
+    local path
+    for path in "" cannon spring "sweep cannon" "order spring" "timing cannon" "stability" "stability cannon" aim methods; do
+        # shellcheck disable=SC2086  # the words are words
+        run $path --help
+        assert_rc 0
+        local long
+        long=$(awk 'length($0) > 80' "$OUT/stdout")
+        [[ -z "$long" ]] || fail "odesim $path --help: lines over 80 columns: $long"
+    done
+    run cannon --help
+    grep -qxF "  --mass KG               projectile mass [default: 2; in [1e-06, 1000000]]" "$OUT/stdout" ||
+        fail "the --mass line: $(grep -- --mass "$OUT/stdout")"
+    grep -qxF "  --elevation DEG         above the ground plane [default: 45; in (0, 90]]" "$OUT/stdout" ||
+        fail "the --elevation line: $(grep -- --elevation "$OUT/stdout")"
+    grep -qE "^ +in \[1e-09, 1\]\]$" "$OUT/stdout" || fail "--contact-time's interval is broken across lines"
+    grep -qxF "  --exact                 append the closed-form positions and the error to each" "$OUT/stdout" ||
+        fail "a switch takes no value name"
+    run aim --help
+    grep -qF -- "--arc {low,high,both}   which solutions of an elevation solve [default: low]" "$OUT/stdout" ||
+        fail "the --arc line: $(grep -- --arc "$OUT/stdout")"
+}
+
 case_help_methods() {
     run methods --help
     assert_rc 0
