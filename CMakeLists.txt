@@ -191,7 +191,8 @@ find_program(ODESIM_HELP2MAN help2man)
 if(ODESIM_HELP2MAN)
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/odesim.1
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/manpage $<TARGET_FILE:odesim> ${CMAKE_BINARY_DIR}/odesim.1
-    DEPENDS odesim ${PROJECT_SOURCE_DIR}/scripts/manpage VERBATIM)
+    DEPENDS odesim ${PROJECT_SOURCE_DIR}/scripts/manpage ${PROJECT_SOURCE_DIR}/scripts/manpage.py
+            ${PROJECT_SOURCE_DIR}/README.md VERBATIM)
   add_custom_target(odesim_man ALL DEPENDS ${CMAKE_BINARY_DIR}/odesim.1)
   install(FILES ${CMAKE_BINARY_DIR}/odesim.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 else()

@@ -74,6 +74,22 @@ check_documented() { # check_documented WORD...: odesim WORD... and every flag o
 check_documented
 [ "$checked" -ge 8 ] || fail "only $checked subcommands found in odesim --help"
 grep -q "^EXIT STATUS" <<<"$page" || fail "the man page has no EXIT STATUS section"
+# A manual, not only the help: a DESCRIPTION of its own (not NAME again), the README's recipes as EXAMPLES,
+# the scenario and tableau file formats under FILES, the columns and summary keys under OUTPUT; every
+# section the README's text, which scripts/manpage.py takes from it.
+man_section() { awk -v s="$1" '$0 == s { on = 1; next } /^[A-Z][A-Z ]+$/ { on = 0 } on' <<<"$page"; }
+description=$(man_section DESCRIPTION) examples=$(man_section EXAMPLES) files=$(man_section FILES) output=$(man_section OUTPUT)
+for s in description examples files output; do
+    [ -n "${!s}" ] || fail "the man page has no ${s^^} section"
+done
+grep -qF "compares fixed-step ODE integrators" <<<"$description" || fail "DESCRIPTION: $(head -3 <<<"$description")"
+! grep -qF "odesim: fixed-step ODE integrators compared" <<<"$description" || fail "DESCRIPTION repeats NAME"
+grep -qF "odesim sweep spring --methods euler,midpoint,rk4" <<<"$examples" || fail "EXAMPLES lacks the first recipe"
+grep -qF "[tableau]" <<<"$files" && grep -qF "[cannon] or [spring]" <<<"$files" ||
+    fail "FILES lacks the scenario or the tableau file format"
+for key in error_of_scale_pct warning impact_error_m sign-flip; do
+    grep -qF "$key" <<<"$output" || fail "OUTPUT does not describe $key"
+done
 
 # 4. The completion, asked as bash asks it (COMP_WORDS, COMP_CWORD), with the installed odesim first on PATH.
 complete_words() { # complete_words WORD...: the completions of the last word, one a line, sorted
