@@ -676,6 +676,72 @@ def flags_used_or_refused(odesim, run, path):
     print(f"ok: odesim {path}: {len(checked)} flags, each used or refused")
 
 
+# ---------------------------------------------------------------------------------------------------------
+# Bad numbers (bad_number_test.sh), derived from --help: every numeric flag of a subcommand, with each kind
+# of value that its interval refuses, is a usage error naming the flag and quoting the value.
+
+def bad_values(value_name, text):
+    """The values the flag's --help bracket refuses: [(kind, value)]; [] for a flag that is not a number."""
+    import re
+    m = re.search(r"\[default: [^;\]]*; (each )?(in ([\[(])(\S+), (\S+)([\])])|>= (\S+))[];]", text)
+    if not m:
+        return []
+    whole = value_name == "N" or (m.group(7) is not None and "." not in m.group(7) and value_name == "N")
+    if m.group(2).startswith("in"):
+        lo, hi = float(m.group(4)), float(m.group(5))
+        lo_open, hi_open = m.group(3) == "(", m.group(6) == ")"
+    else:
+        lo, hi, lo_open, hi_open = float(m.group(7)), math.inf, False, True
+    values = [("text", "abc"), ("empty", ""), ("nan", "nan")]
+    if whole:
+        values += [("frac", "1.5"), ("exp", "1e3"), ("huge", "99999999999999999999")]
+        if lo >= 1:
+            values += [("zero", "0"), ("neg", "-1")]
+        if hi < 1e15:
+            values.append(("above", str(int(hi) + 1)))
+        return values
+    values += [("inf", "inf"), ("ninf", "-inf"), ("overflow", "1e999")]
+    below = "0" if lo_open and lo == 0 else "-1" if lo >= 0 else repr(2 * lo)
+    values.append(("below", below))
+    if lo > 0:
+        values.append(("zero", "0"))
+    values.append(("above", "1e300" if hi >= 1e6 else repr(hi * 10 if hi > 0 else hi + 1)))
+    return values
+
+
+@cli_check
+def bad_numbers_walk(odesim, run, path):
+    """Every numeric flag of `odesim PATH --help`, with each kind of value its interval refuses: exit 2, one
+    'odesim: error:' line on stderr naming the flag and quoting the value, nothing on stdout, no file."""
+    import os
+    import shutil
+    import subprocess
+    import tempfile
+    words = path.split()
+    h = subprocess.run([odesim] + words + ["--help"], stdout=subprocess.PIPE, text=True, check=True).stdout
+    base = [a for a in WALK_BASE[path]]
+    tried = 0
+    for short, long, value_name, text in help_entries(h):
+        for kind, value in bad_values(value_name, text):
+            d = tempfile.mkdtemp(dir=run)
+            # the base without the flag under test (and its value)
+            kept = [a for i, a in enumerate(base) if a != long and not (i > 0 and base[i - 1] == long)]
+            args = [odesim] + words + kept + [long, value]
+            p = subprocess.run(args, cwd=d, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
+            left = os.listdir(d)
+            shutil.rmtree(d)
+            shown = " ".join(args[1:])
+            check(p.returncode == 2, f"odesim {shown} ({kind}): exit {p.returncode}: {p.stderr.strip()}")
+            check(p.stdout == "" and not left, f"odesim {shown}: wrote stdout or files {left}")
+            lines = p.stderr.strip().split("\n")
+            check(len(lines) == 1 and lines[0].startswith("odesim: error: "), f"odesim {shown}: stderr {p.stderr!r}")
+            check(f"{long}:" in lines[0] and f"'{value}'" in lines[0],
+                  f"odesim {shown}: the message does not name {long} and '{value}': {lines[0]}")
+            tried += 1
+    check(tried > 0 or path == "methods", f"odesim {path}: no numeric flag found in --help")
+    print(f"ok: odesim {path}: {tried} bad numbers refused")
+
+
 # The verdict's property (verdict_test.sh): over every built-in and library method, both scenes and a dt
 # grid past every method's stability limit, a run warns exactly where its error, recomputed here from the
 # summary's own error keys and the scene's scale computed here, exceeds 10 % of that scale.
