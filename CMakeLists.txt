@@ -80,24 +80,25 @@ add_library(odesim_core STATIC
   src/io/progress.cpp
   src/io/summary.cpp
   src/io/tableau_file.cpp
-  src/cli/tableau_methods.cpp
-  src/cli/validators.cpp
-  src/cli/flags.cpp
-  src/cli/scene_setup.cpp
-  src/cli/cannon_setup.cpp
-  src/cli/spring_setup.cpp
-  src/cli/run_options.cpp
-  src/cli/study.cpp
+  src/cli/flags/tableau_methods.cpp
+  src/cli/flags/validators.cpp
+  src/cli/flags/flags.cpp
+  src/cli/scenes/scene_setup.cpp
+  src/cli/scenes/cannon_setup.cpp
+  src/cli/scenes/spring_setup.cpp
+  src/cli/scenes/run_options.cpp
+  src/cli/scenes/scenes.cpp
+  src/cli/commands/study.cpp
   src/cli/config_file.cpp
-  src/cli/words.cpp
+  src/cli/flags/words.cpp
   src/cli/commands.cpp
-  src/cli/sweep_command.cpp
-  src/cli/order_command.cpp
-  src/cli/timing_command.cpp
-  src/cli/stability_command.cpp
-  src/cli/verdict_warning.cpp
-  src/cli/aim_command.cpp
-  src/cli/methods_command.cpp
+  src/cli/commands/sweep_command.cpp
+  src/cli/commands/order_command.cpp
+  src/cli/commands/timing_command.cpp
+  src/cli/commands/stability_command.cpp
+  src/cli/scenes/verdict_warning.cpp
+  src/cli/commands/aim_command.cpp
+  src/cli/commands/methods_command.cpp
   src/cli/version.cpp
   src/cli/app.cpp
 )
@@ -145,7 +146,7 @@ target_precompile_headers(odesim_core PRIVATE ${ODESIM_HEAVY_HEADERS})
 # CLI11 2.1 is header-only and has no precompiled mode: every translation unit that calls it compiles the
 # inline functions it calls. Its four includers are compiled as one (the others one by one).
 set_target_properties(odesim_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-set_source_files_properties(src/cli/app.cpp src/cli/flags.cpp src/cli/config_file.cpp src/cli/words.cpp
+set_source_files_properties(src/cli/app.cpp src/cli/flags/flags.cpp src/cli/config_file.cpp src/cli/flags/words.cpp
                             TARGET_DIRECTORY odesim_core PROPERTIES UNITY_GROUP cli11)
 # That unit, the largest, does without the precompiled header, so that it compiles while the header does
 # (everything else waits for the header): 3 s more of its own CPU, 2 s less of the build's wall time (two

@@ -12,14 +12,14 @@ add_executable(odesim_tests
   analysis/verdict_test.cpp
   cli/app_test.cpp
   cli/commands_test.cpp
-  cli/flags_test.cpp
-  cli/measure_test.cpp
-  cli/scene_flags_test.cpp
-  cli/stability_limits_test.cpp
-  cli/study_test.cpp
-  cli/tableau_methods_test.cpp
-  cli/validators_test.cpp
-  cli/words_test.cpp
+  cli/flags/flags_test.cpp
+  cli/scenes/measure_test.cpp
+  cli/scenes/scene_flags_test.cpp
+  cli/scenes/stability_limits_test.cpp
+  cli/commands/study_test.cpp
+  cli/flags/tableau_methods_test.cpp
+  cli/flags/validators_test.cpp
+  cli/flags/words_test.cpp
   core/ground_impact_test.cpp
   core/integrate_test.cpp
   core/step_times_test.cpp
@@ -59,8 +59,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND NOT ODESIM_SANITIZE AND NOT ODESIM
   # (the setups' run loops, on objects of the point's own). tests/cli runs the threaded CLI cases against
   # it (tsan.<case>, label tsan_grid) and scripts/tsan runs them; scripts/tsan --whole instruments all of
   # odesim instead, in a build of its own.
-  add_executable(odesim_tsan ${PROJECT_SOURCE_DIR}/src/main.cpp ${PROJECT_SOURCE_DIR}/src/cli/sweep_command.cpp
-                 ${PROJECT_SOURCE_DIR}/src/cli/stability_command.cpp ${PROJECT_SOURCE_DIR}/src/cli/scene_setup.cpp
+  add_executable(odesim_tsan ${PROJECT_SOURCE_DIR}/src/main.cpp ${PROJECT_SOURCE_DIR}/src/cli/commands/sweep_command.cpp
+                 ${PROJECT_SOURCE_DIR}/src/cli/commands/stability_command.cpp ${PROJECT_SOURCE_DIR}/src/cli/scenes/scene_setup.cpp
                  ${PROJECT_SOURCE_DIR}/src/io/summary.cpp)
   target_compile_options(odesim_tsan PRIVATE -fsanitize=thread -gline-tables-only)
   target_link_options(odesim_tsan PRIVATE -fsanitize=thread)
@@ -73,7 +73,7 @@ target_link_libraries(odesim_tests PRIVATE odesim_core odesim_warnings GTest::gt
 target_precompile_headers(odesim_tests PRIVATE ${ODESIM_HEAVY_HEADERS} <gtest/gtest.h>)
 # The tests that call CLI11 are compiled as one translation unit, as its includers in src/ are.
 set_target_properties(odesim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-set_source_files_properties(cli/flags_test.cpp cli/scene_flags_test.cpp cli/study_test.cpp cli/words_test.cpp
+set_source_files_properties(cli/flags/flags_test.cpp cli/scenes/scene_flags_test.cpp cli/commands/study_test.cpp cli/flags/words_test.cpp
                             PROPERTIES UNITY_GROUP cli11)
 # Without the precompiled header, as src/'s CLI11 unit: it compiles while the header does. And without
 # optimisation: these tests parse a few command lines each, and the optimiser and code generator spent

@@ -2,12 +2,12 @@
 // its exit code.
 #include "cli/app.hpp"
 
-#include "cli/command.hpp"
+#include "cli/base/command.hpp"
 #include "cli/config_file.hpp"
-#include "cli/errors.hpp"
-#include "cli/flags.hpp"
-#include "cli/scenes.hpp"
-#include "cli/words.hpp"
+#include "cli/base/errors.hpp"
+#include "cli/flags/flags.hpp"
+#include "cli/scenes/scenes.hpp"
+#include "cli/flags/words.hpp"
 #include "io/output_file.hpp"
 
 #include <CLI/CLI.hpp>

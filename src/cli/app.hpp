@@ -2,7 +2,7 @@
 // code. main() calls it with no bounds; the fuzzer calls it with tight ones.
 #pragma once
 
-#include "cli/command.hpp"
+#include "cli/base/command.hpp"
 
 namespace odesim::cli {
 

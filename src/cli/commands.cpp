@@ -1,8 +1,8 @@
 // The one table of subcommands: a run subcommand per scene of the scene list, then one row per command.
-#include "cli/command.hpp"
+#include "cli/base/command.hpp"
 
-#include "cli/run_command.hpp"
-#include "cli/scenes.hpp"
+#include "cli/commands/run_command.hpp"
+#include "cli/scenes/scenes.hpp"
 
 #include <array>
 

@@ -1,8 +1,8 @@
 // Scenario files applied to the command being run.
 #include "cli/config_file.hpp"
 
-#include "cli/errors.hpp"
-#include "cli/scenes.hpp"
+#include "cli/base/errors.hpp"
+#include "cli/scenes/scenes.hpp"
 
 #include <fmt/format.h>
 

@@ -1,5 +1,5 @@
 // The version string every level of the CLI reports: the CMake project version and the commit built.
-#include "cli/command.hpp"
+#include "cli/base/command.hpp"
 
 namespace odesim::cli {
 

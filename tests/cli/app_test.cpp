@@ -2,7 +2,7 @@
 // and its lazily declared parser, which must answer every command line as the fully declared one does.
 #include "cli/app.hpp"
 
-#include "cli/run_options.hpp"
+#include "cli/scenes/run_options.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The table of subcommands: a run subcommand per scene of the scene list first, then the rest; each name
 // once, each with a description and a setup.
-#include "cli/command.hpp"
-#include "cli/scenes.hpp"
+#include "cli/base/command.hpp"
+#include "cli/scenes/scenes.hpp"
 
 #include <gtest/gtest.h>
 

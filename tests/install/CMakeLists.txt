@@ -14,3 +14,6 @@ endif()
 find_program(ODESIM_PYTHON3 NAMES python3 REQUIRED)
 add_test(NAME install.programs COMMAND ${ODESIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/programs_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.programs PROPERTIES LABELS install TIMEOUT 120)
+# The layers of src/ and of src/cli/: each file includes only its own layer and those it may use.
+add_test(NAME install.layers COMMAND ${ODESIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.layers PROPERTIES LABELS install TIMEOUT 60)

@@ -1,0 +1,104 @@
+// `odesim cannon|spring`: one run of a scene — its trajectory CSV, then its summary. The subcommand of
+// every scene of the scene list; the run loops themselves are compiled in the scene's setup file.
+#pragma once
+
+#include "cli/base/command.hpp"
+#include "cli/scenes/measure.hpp"
+#include "cli/scenes/run_options.hpp"
+#include "cli/scenes/scene_setup.hpp"
+#include "cli/scenes/stability_limits.hpp"
+#include "io/output_file.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+namespace odesim::cli {
+
+/// How long a run's ns_per_step is measured for, at least (s): short, so that a default run takes a few
+/// milliseconds from start to exit (`odesim timing` measures longer).
+inline constexpr double summary_timing_s = 0.001;
+
+template <SceneSetup Setup>
+struct RunCommandOptions {
+    typename Setup::Flags scene;
+    RunOptions run;
+};
+
+/// Integrates the setup's scene as `opt` says and writes the trajectory; then, unless the summary would
+/// be shown nowhere, times the integration alone and writes the summary. Returns the exit code.
+template <SceneSetup Setup>
+int run_scene(const Setup& setup, const RunOptions& opt) {
+    using S = typename Setup::SceneType;
+    check_steps(setup, {opt.dt_s}, opt.max_steps);
+    if (opt.summary_path == "-" && opt.output_path == "-") {
+        throw UsageError("--summary: '-' is stdout, where the trajectory goes too; allowed: - with -o FILE "
+                         "(or a PATH.json|PATH.csv)");
+    }
+    OutputFile out(opt.output_path);
+    Comparison<S> comparison(setup.scene);
+    TrajectoryCsv<S, Comparison<S>> csv(out, opt.every, opt.exact ? &comparison : nullptr);
+    Progress progress(setup.span_s(), Progress::stderr_if_terminal());
+    const bool wanted = !opt.quiet || !opt.summary_path.empty();
+    // Compared always: the verdict reads the comparison, and -q does not silence it.
+    RunOutput<S> output{&csv, &progress, true};
+    Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output,
+                         wanted && !opt.no_timing ? summary_timing_s : 0.0, opt.warn_above_pct);
+    // What the theory says of this step: in the summary, and in the verdict's reasons.
+    const StepStability st = step_stability(setup, opt.method, opt.dt_s);
+    m.summary.add("amplification_per_step", st.amplification_per_step);
+    m.summary.add("stable_dt_max_s",
+                  only_if(st.theory.kind != StabilityKind::unconditional,
+                          st.theory.kind == StabilityKind::finite ? st.theory.dt_max_s : 0.0));
+    const std::string warning = verdict_warning(info(opt.method), opt.dt_s, m, st, setup.motion_scale_m(),
+                                                Setup::motion_scale_text, opt.warn_above_pct);
+    add_parameter_columns(m.summary, setup); // what ran, as a sweep's rows say it
+
+    std::optional<OutputFile> summary_file;
+    if (!opt.quiet) {
+        fmt::print(stderr, "{} · {} · dt {} s\n{}", Setup::name, info(opt.method).name, opt.dt_s,
+                   to_text(m.summary));
+    }
+    if (!opt.summary_path.empty()) {
+        summary_file.emplace(opt.summary_path);
+        const std::string text = format_for_path(m.summary, opt.summary_path);
+        summary_file->write(text.data(), text.size());
+    }
+    // Both files appear only once everything has been written.
+    out.commit();
+    if (summary_file) {
+        summary_file->commit();
+    }
+    if (!warning.empty()) {
+        fmt::print(stderr, "{}\n", warning); // --quiet silences the summary, not the verdict
+    }
+    if (m.outcome.status == Status::diverged) {
+        if (m.outcome.out_of_steps) {
+            fmt::print(stderr, "odesim: diverged: no ground impact within --max-steps {} steps (t = {} s)\n",
+                       opt.max_steps, m.outcome.t_end_s);
+        } else {
+            fmt::print(stderr, "odesim: diverged at step {} (t = {} s): the state left every bound\n",
+                       m.outcome.steps, m.outcome.t_end_s);
+        }
+        return exit_diverged;
+    }
+    return exit_ok;
+}
+
+/// The scene's flags, then the run's.
+template <SceneSetup Setup>
+Runner setup_run(CLI::App& app) {
+    auto opt = std::make_shared<RunCommandOptions<Setup>>();
+    add_scene_flags<Setup>(app, opt->scene);
+    add_run_options(app, opt->run);
+    return {[] { return Setup::name; },
+            [opt](const RunBounds& bounds) {
+                opt->run.max_steps = std::min(opt->run.max_steps, bounds.max_steps);
+                return run_scene(Setup(opt->scene), opt->run);
+            }};
+}
+
+} // namespace odesim::cli

@@ -1,0 +1,108 @@
+#include "cli/flags/tableau_methods.hpp"
+
+#include "cli/base/errors.hpp"
+#include "io/tableau_file.hpp"
+#include "methods/registry.hpp"
+#include "methods/tableau_library.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+namespace odesim::cli {
+
+TableauAnalysis analyse(const Tableau& t) {
+    return {kind(t), order(t), stage_order(t), stability(t)};
+}
+
+namespace {
+
+/// A tableau file read, checked against its order conditions; `path` names it in messages, and `file` is
+/// the path the method is reported with (empty for the library's).
+TableauRk checked(TableauFile file, const std::string& path, const std::string& reported_file) {
+    const int computed = order(file.tableau);
+    if (computed == 0) {
+        throw UsageError(fmt::format("{}: tableau.b: the weights sum to {}, so the method is not consistent "
+                                     "(order 0); allowed: weights that sum to 1",
+                                     path, file.tableau.b.sum()));
+    }
+    if (file.declared_order && *file.declared_order != computed) {
+        throw UsageError(fmt::format("{}: tableau.order: {} declared, but the order conditions give {}; "
+                                     "allowed: {} (or no order key)",
+                                     path, *file.declared_order, computed, computed));
+    }
+    return TableauRk(std::move(file.tableau), computed, reported_file);
+}
+
+} // namespace
+
+TableauRk load_tableau(const std::string& path) {
+    TableauFile file;
+    try {
+        file = read_tableau_file(path);
+    } catch (const TableauFileError& e) {
+        throw UsageError(e.what());
+    }
+    // A file may not pass for a method odesim has, unless it is that method (the library's own file, read
+    // by its path): its rows would be taken for that method's.
+    const std::string& name = file.tableau.name;
+    std::optional<Tableau> taken;
+    const char* clash = nullptr;
+    if (const std::optional<AnyMethod> builtin = method_by_name(name)) {
+        clash = "built-in method";
+        std::visit(
+            [&]<class M>(const M&) {
+                if constexpr (HasTableau<M>) {
+                    taken = M::tableau();
+                }
+            },
+            *builtin);
+    } else if (std::optional<TableauRk> library = library_tableau(name)) {
+        clash = "library tableau";
+        taken = library->tableau();
+    }
+    const Tableau& t = file.tableau;
+    const bool same = taken && taken->stages() == t.stages() && taken->a == t.a && taken->b == t.b &&
+                      taken->c == t.c; // the sizes first: Eigen compares equal sizes only
+    if (clash != nullptr && !same) {
+        throw UsageError(fmt::format("{}: tableau.name: '{}' is the name of the {} {}, whose coefficients "
+                                     "differ; allowed: a name of its own (odesim methods lists those taken)",
+                                     path, name, clash, name));
+    }
+    return checked(std::move(file), path, path);
+}
+
+std::optional<TableauRk> library_tableau(std::string_view name) {
+    for (const LibraryTableau& entry : tableau_library()) {
+        if (entry.name == name) {
+            // A library file that fails its checks is a bug of the build, not of the command line.
+            const std::string source = fmt::format("src/methods/tableaus/{}.toml", entry.name);
+            try {
+                return checked(parse_tableau_file(entry.text, source), source, {});
+            } catch (const std::exception& e) {
+                throw std::logic_error(e.what());
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+std::vector<TableauRk> library_tableaus() {
+    std::vector<TableauRk> all;
+    for (const LibraryTableau& entry : tableau_library()) {
+        all.push_back(*library_tableau(entry.name));
+    }
+    return all;
+}
+
+std::string library_names() {
+    std::string names;
+    for (const LibraryTableau& entry : tableau_library()) {
+        names += fmt::format("{}{}", names.empty() ? "" : ", ", entry.name);
+    }
+    return names;
+}
+
+} // namespace odesim::cli

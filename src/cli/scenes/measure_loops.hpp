@@ -1,0 +1,157 @@
+// The definitions of measure() and stability_limits(): the run loops of every method on one scene. Included
+// only by the scene's setup file, which instantiates it once for its scene, so that these loops are compiled
+// in one place.
+#pragma once
+
+#include "analysis/timing.hpp"
+#include "cli/scenes/measure.hpp"
+#include "cli/scenes/stability_limits.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace odesim::cli {
+
+/// The observers of a measured run, called out of line: one copy per scene instead of one inlined into
+/// each method's loop (the comparison's closed form and the CSV's formatting are most of a loop's code,
+/// and a call per step is nothing beside them).
+template <Scene S>
+struct Observed {
+    Comparison<S>& comparison; // first: the CSV's exact columns read it
+    RunOutput<S>& output;
+    [[gnu::noinline]] void operator()(std::int64_t n, double t_s, const typename S::StateType& s) {
+        if (output.compared) {
+            comparison(n, t_s, s);
+        }
+        output(n, t_s, s);
+    }
+    [[gnu::noinline]] void finish(std::int64_t n, double t_s, const typename S::StateType& s) {
+        if (output.compared) {
+            comparison.finish(n, t_s, s);
+        }
+        output.finish(n, t_s, s);
+    }
+};
+
+/// A run's timing reruns at most its first timing_steps_max steps: a fixed-step loop costs the same at every
+/// step, so its first 65,536 time it as well as the whole would, and the summary of a run of millions of
+/// steps costs a few milliseconds instead of a second run.
+inline constexpr std::int64_t timing_steps_max = std::int64_t{1} << 16;
+
+/// The horizon of a run's timing: its first timing_steps_max steps when it took more.
+inline Horizon timing_horizon(Horizon horizon, std::int64_t steps, double dt_s) {
+    if (steps > timing_steps_max) {
+        horizon.max_steps = timing_steps_max;
+        if (std::isfinite(horizon.t_end_s)) {
+            horizon.t_end_s = static_cast<double>(timing_steps_max) * dt_s;
+        }
+    }
+    return horizon;
+}
+
+template <class Setup>
+Outcome timed_loop(const Setup& setup, const AnyMethod& method, double dt_s, const Horizon& horizon,
+                   FinalState<typename Setup::SceneType::StateType>& last) {
+    return integrate(method, setup.scene, dt_s, horizon, setup.event(), last);
+}
+
+template <class Setup>
+Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
+                 Comparison<typename Setup::SceneType>& comparison,
+                 RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct) {
+    using S = typename Setup::SceneType;
+    const Horizon horizon = setup.horizon(max_steps);
+    Observed<S> observers{comparison, output};
+    Measured m;
+    m.outcome = integrate(method, setup.scene, dt_s, horizon, setup.event(), observers);
+    const Outcome& out = m.outcome;
+    std::optional<double> ns_per_step;
+    if (timing_s > 0.0 && out.status != Status::diverged) {
+        const Horizon timed = timing_horizon(horizon, out.steps, dt_s);
+        ns_per_step = median_ns_per_step(
+            [&] {
+                FinalState<typename S::StateType> last;
+                const std::int64_t steps = timed_loop(setup, method, dt_s, timed, last).steps;
+                timing_sink = last.state.x(0);
+                return steps;
+            },
+            timing_s);
+    }
+    Summary& s = m.summary;
+    s.add("scene", std::string(Setup::name));
+    s.add("method", std::string(info(method).name));
+    s.add("dt_s", dt_s);
+    s.add("steps", out.steps);
+    s.add("rhs_evals", out.rhs_evals);
+    s.add("status", to_string(out.status));
+    s.add("t_end_s", out.t_end_s);
+    const bool compared = comparison.count() > 0;
+    s.add("mean_rel_error_pct", only_if(compared, setup.mean_rel_error_pct(comparison)));
+    s.add("max_abs_error_m", only_if(compared, comparison.max_error_m()));
+    s.add("rms_error_m", only_if(compared, comparison.rms_error_m()));
+    s.add("final_error_m", only_if(compared, comparison.error_m()));
+    // The verdict: a run with no state compared (none after the first) is judged on none.
+    m.modes = step_modes(setup, method, dt_s);
+    m.verdict = judge(compared ? setup.verdict_error_m(out, comparison) : 0.0, setup.motion_scale_m(),
+                      warn_above_pct, out.steps, m.modes);
+    s.add("motion_scale_m", setup.motion_scale_m());
+    s.add("error_of_scale_pct", only_if(compared, m.verdict.error_pct));
+    s.add("warning", warning_code(m.verdict));
+    s.add("ns_per_step", ns_per_step);
+    setup.add_fields(s, out, comparison);
+    return m;
+}
+
+template <class Setup>
+StepModes step_modes(const Setup& setup, const AnyMethod& method, double dt_s) {
+    const auto lin = setup.scene.linearisation();
+    return std::visit(
+        [&]<class M>(const M& m) {
+            if constexpr (std::is_same_v<M, TableauRk>) {
+                return step_modes_of(eigenvalues(lin), dt_s, [&](std::complex<double> z) { return m.stability(z); });
+            } else {
+                return odesim::step_modes<M>(lin, dt_s);
+            }
+        },
+        method);
+}
+
+template <class Setup>
+StabilityLimits stability_limits(const Setup& setup, const AnyMethod& method, double tau_s,
+                                 const StabilityCriterion& criterion) {
+    const auto lin = setup.scene.linearisation();
+    using S = typename Setup::SceneType;
+    return std::visit(
+        [&]<class M>(const M& m) {
+            if constexpr (std::is_same_v<M, TableauRk>) {
+                return StabilityLimits{
+                    theory_limit_of(lin, tau_s, [&](std::complex<double> z) { return m.stability(z); }),
+                    measured_limit_with(setup.scene, tau_s, criterion,
+                                        [&](double h, const Horizon& horizon, BoundedRun<S>& check) {
+                                            return integrate(m, setup.scene, h, horizon, NoEvent{}, check);
+                                        })};
+            } else {
+                return StabilityLimits{theory_limit<M>(lin, tau_s),
+                                       measured_limit<M>(setup.scene, tau_s, criterion)};
+            }
+        },
+        method);
+}
+
+template <class Setup>
+StepStability step_stability(const Setup& setup, const AnyMethod& method, double dt_s) {
+    const auto lin = setup.scene.linearisation();
+    const double tau = characteristic_time_s(lin, setup.span_s() / 10);
+    return std::visit(
+        [&]<class M>(const M& m) {
+            if constexpr (std::is_same_v<M, TableauRk>) {
+                const auto r = [&](std::complex<double> z) { return m.stability(z); };
+                return StepStability{max_abs_r(eigenvalues(lin), dt_s, r), theory_limit_of(lin, tau, r)};
+            } else {
+                return StepStability{amplification_radius<M>(lin, dt_s), theory_limit<M>(lin, tau)};
+            }
+        },
+        method);
+}
+
+} // namespace odesim::cli
