@@ -161,4 +161,41 @@ inline std::vector<double> crossings(const RangeOf& range, double target_m, doub
     return roots;
 }
 
+/// The arcs of an elevation solve, from the crossings of the target's distance in increasing elevation and
+/// the elevation of the maximum range: the low arc is the smallest crossing at or below it, the high arc the
+/// largest at or above it (a jagged simulated range may cross more often; these are the two a gunner means).
+struct Arcs {
+    std::optional<double> low;
+    std::optional<double> high;
+};
+inline Arcs arcs_of(const std::vector<double>& crossing, double peak) {
+    Arcs a;
+    if (!crossing.empty() && crossing.front() <= peak) {
+        a.low = crossing.front();
+    }
+    if (!crossing.empty() && crossing.back() >= peak) {
+        a.high = crossing.back();
+    }
+    return a;
+}
+
+/// A bracket [lo, hi] of powders whose ranges straddle target_m: doubling from `from` (range grows with the
+/// powder), at most 60 times; `reached` says whether hi's range reached the target.
+struct PowderBracket {
+    double lo;
+    double hi;
+    double range_hi_m;
+    bool reached;
+};
+inline PowderBracket bracket_powder(const RangeOf& range, double target_m, double from) {
+    PowderBracket b{from * 1e-9, from, range(from), false};
+    for (int doublings = 0; b.range_hi_m < target_m && doublings < 60; ++doublings) {
+        b.lo = b.hi;
+        b.hi *= 2.0;
+        b.range_hi_m = range(b.hi);
+    }
+    b.reached = b.range_hi_m >= target_m;
+    return b;
+}
+
 } // namespace odesim

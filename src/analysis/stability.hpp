@@ -148,7 +148,8 @@ StabilityTheory theory_limit(const Linearisation<D>& lin, double tau_s) {
         const bool imaginary_modes = gamma == 0.0 && omega2 > 0.0;
         return largest_stable_step(
             [&](double h) {
-                return partitioned_excess(M::stability_matrix(h, omega2, gamma), omega2 == 0.0, imaginary_modes);
+                return partitioned_excess(M::stability_matrix(h, omega2, gamma), omega2 == 0.0,
+                                          imaginary_modes);
             },
             tau_s);
     }

@@ -107,7 +107,6 @@ int stage_order(const Tableau& t) {
     return q;
 }
 
-
 namespace {
 
 /// |R(z)| ≤ 1; a pole is not. On the imaginary axis, where |R| may be 1 over an interval, to the few

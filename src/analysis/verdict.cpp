@@ -37,7 +37,8 @@ std::array<std::complex<double>, 2> eigenvalues2(const Eigen::Matrix2d& m) {
 Verdict judge(double error_m, double scale_m, double threshold_pct, std::int64_t steps,
               const StepModes& modes) {
     Verdict v;
-    v.error_pct = std::isfinite(error_m) ? 100.0 * error_m / scale_m : std::numeric_limits<double>::infinity();
+    v.error_pct =
+        std::isfinite(error_m) ? 100.0 * error_m / scale_m : std::numeric_limits<double>::infinity();
     v.far = !(v.error_pct <= threshold_pct);
     if (!v.far) {
         return v;
@@ -58,8 +59,10 @@ Verdict judge(double error_m, double scale_m, double threshold_pct, std::int64_t
 }
 
 namespace {
-constexpr std::pair<Reason, const char*> reason_names[] = {
-    {growth, "growth"}, {sign_flip, "sign-flip"}, {under_resolved, "under-resolved"}, {ended_early, "few-steps"}};
+constexpr std::pair<Reason, const char*> reason_names[] = {{growth, "growth"},
+                                                           {sign_flip, "sign-flip"},
+                                                           {under_resolved, "under-resolved"},
+                                                           {ended_early, "few-steps"}};
 } // namespace
 
 std::string warning_code(const Verdict& v) {
@@ -80,19 +83,20 @@ std::string explain_reasons(const Verdict& v, const StepModes& modes, std::int64
                             bool has_stability_function, const std::string& stable_text) {
     std::vector<std::string> parts;
     if ((v.reasons & growth) != 0U) {
-        parts.push_back(fmt::format("growth: {} = {:.6g} per step > 1{}",
-                                    has_stability_function ? "|R(dt·λ)|" : "the amplification matrix's radius",
-                                    modes.amplification_per_step,
-                                    stable_text.empty() ? "" : fmt::format(" ({})", stable_text)));
+        parts.push_back(fmt::format(
+            "growth: {} = {:.6g} per step > 1{}",
+            has_stability_function ? "|R(dt·λ)|" : "the amplification matrix's radius",
+            modes.amplification_per_step, stable_text.empty() ? "" : fmt::format(" ({})", stable_text)));
     }
     if ((v.reasons & sign_flip) != 0U) {
-        parts.push_back(std::isnan(modes.flip_lambda)
-                            ? fmt::format("sign-flip: the step map has the eigenvalue {:.4g} < 0, so a decaying "
-                                          "mode flips sign every step",
-                                          modes.flip_multiplier)
-                            : fmt::format("sign-flip: R(dt·λ) = {:.4g} < 0 on λ = {:.4g} 1/s, so a decaying "
-                                          "mode flips sign every step",
-                                          modes.flip_multiplier, modes.flip_lambda));
+        parts.push_back(
+            std::isnan(modes.flip_lambda)
+                ? fmt::format("sign-flip: the step map has the eigenvalue {:.4g} < 0, so a decaying "
+                              "mode flips sign every step",
+                              modes.flip_multiplier)
+                : fmt::format("sign-flip: R(dt·λ) = {:.4g} < 0 on λ = {:.4g} 1/s, so a decaying "
+                              "mode flips sign every step",
+                              modes.flip_multiplier, modes.flip_lambda));
     }
     if ((v.reasons & under_resolved) != 0U) {
         parts.push_back(fmt::format("under-resolved: {:.3g} steps per {} of {:.4g} s (about {:.0f} needed)",

@@ -14,7 +14,8 @@
 
 namespace odesim {
 
-/// The threshold of a run's error, in percent of the motion's scale, above which it is flagged (--warn-above).
+/// The threshold of a run's error, in percent of the motion's scale, above which it is flagged
+/// (--warn-above).
 inline constexpr double default_warn_above_pct = 10.0;
 
 /// At least this many steps per period (or decay time) resolve a mode.
@@ -120,7 +121,8 @@ struct Verdict {
 
 /// Judges a run of `steps` steps whose error is error_m (m) on a motion of scale scale_m (> 0), against
 /// the threshold in percent, with the theory of its step.
-Verdict judge(double error_m, double scale_m, double threshold_pct, std::int64_t steps, const StepModes& modes);
+Verdict judge(double error_m, double scale_m, double threshold_pct, std::int64_t steps,
+              const StepModes& modes);
 
 /// The verdict's word for a table: "" when the run is not far; else its reasons' names joined by '+'
 /// (growth, sign-flip, under-resolved, few-steps), or "inaccurate" when the theory names none.

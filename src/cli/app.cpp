@@ -3,11 +3,11 @@
 #include "cli/app.hpp"
 
 #include "cli/base/command.hpp"
-#include "cli/config_file.hpp"
 #include "cli/base/errors.hpp"
+#include "cli/config_file.hpp"
 #include "cli/flags/flags.hpp"
-#include "cli/scenes/scenes.hpp"
 #include "cli/flags/words.hpp"
+#include "cli/scenes/scenes.hpp"
 #include "io/output_file.hpp"
 
 #include <CLI/CLI.hpp>
@@ -33,13 +33,12 @@ namespace {
 /// --config, and the exit codes, under every level's help.
 std::string footer_help() {
     const std::string sections = scene_names(" or ", "[{}]");
-    return fmt::format(
-        "--config FILE (anywhere on the line) reads a scenario: a TOML file with a\n"
-        "{} section of flag = value lines, or an installed one by name\n"
-        "(--config cannon-drag-free). Flags on the command line override it.\n"
-        "Exit codes: 0 success, 1 I/O failure, 2 usage or invalid input, 3 diverged,\n"
-        "4 unreachable target.",
-        sections);
+    return fmt::format("--config FILE (anywhere on the line) reads a scenario: a TOML file with a\n"
+                       "{} section of flag = value lines, or an installed one by name\n"
+                       "(--config cannon-drag-free). Flags on the command line override it.\n"
+                       "Exit codes: 0 success, 1 I/O failure, 2 usage or invalid input, 3 diverged,\n"
+                       "4 unreachable target.",
+                       sections);
 }
 
 /// One line on stderr: "odesim: error: <what>", control characters (from a file or an argument) shown as '?'.
@@ -137,7 +136,8 @@ private:
             return {};
         }
         const std::size_t open = description.rfind('(');
-        const std::string unit = open == std::string::npos ? "" : description.substr(open + 1, description.size() - open - 2);
+        const std::string unit =
+            open == std::string::npos ? "" : description.substr(open + 1, description.size() - open - 2);
         return unit.find(' ') == std::string::npos ? unit : "";
     }
 
@@ -152,7 +152,8 @@ private:
         const auto [type, check] = type_and_check(opt);
         std::string unit = unit_of(opt->get_description());
         if (!unit.empty()) {
-            std::transform(unit.begin(), unit.end(), unit.begin(), [](unsigned char c) { return std::toupper(c); });
+            std::transform(unit.begin(), unit.end(), unit.begin(),
+                           [](unsigned char c) { return std::toupper(c); });
             return " " + unit;
         }
         if (type == "FLOAT") {
@@ -188,8 +189,10 @@ private:
         const auto [type, check] = type_and_check(opt);
         if (!check.empty()) {
             const std::size_t paren = check.find(" (");
-            std::string allowed = type == "TEXT" ? (paren == std::string::npos ? "" : check.substr(paren + 2, check.size() - paren - 3))
-                                                 : check;
+            std::string allowed =
+                type == "TEXT"
+                    ? (paren == std::string::npos ? "" : check.substr(paren + 2, check.size() - paren - 3))
+                    : check;
             if (type == "TEXT" && paren == std::string::npos && !check.starts_with("{") &&
                 (check.size() > 24 || check.find(' ') != std::string::npos)) {
                 allowed = check; // a method's names, say: too long to stand as the value's name
@@ -199,7 +202,8 @@ private:
             }
             for (const char* prefix : {"a finite number ", "a whole number "}) {
                 if (allowed.starts_with(prefix)) {
-                    allowed = (type == "TEXT" ? "each " : "") + allowed.substr(std::string_view(prefix).size());
+                    allowed =
+                        (type == "TEXT" ? "each " : "") + allowed.substr(std::string_view(prefix).size());
                 }
             }
             if (!allowed.empty()) {
@@ -294,7 +298,8 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
         for (const Command& c : commands()) {
             list += fmt::format("  {:<22}  {}\n", c.name, c.description);
         }
-        fmt::print(stderr, "odesim: error: a subcommand is required; allowed:\n{}(see odesim --help)\n", list);
+        fmt::print(stderr, "odesim: error: a subcommand is required; allowed:\n{}(see odesim --help)\n",
+                   list);
         return exit_usage;
     }
     const std::string hint = help_hint(*command);

@@ -23,7 +23,8 @@ double Progress::steady_clock_s() {
 Progress::Progress(double t_end_s, std::FILE* terminal, Clock clock)
     : t_end_s_(t_end_s), terminal_(terminal), clock_(clock), start_s_(clock_()), last_shown_s_(start_s_) {}
 
-Progress::Progress(double end, std::FILE* terminal, Counting counting, Clock clock) : Progress(end, terminal, clock) {
+Progress::Progress(double end, std::FILE* terminal, Counting counting, Clock clock)
+    : Progress(end, terminal, clock) {
     counting_ = counting;
 }
 
@@ -41,11 +42,12 @@ void Progress::update(double t_s) {
     // what is left, at the pace so far
     const std::string left =
         fraction > 0.0 ? fmt::format(", about {:.0f} s left", running_s * (1.0 - fraction) / fraction) : "";
-    const std::string where = counting_ == Counting::time ? fmt::format("t = {:.6g} s of {:.6g} s", t_s, t_end_s_)
-                                                          : fmt::format("row {:.0f} of {:.0f}", t_s, t_end_s_);
+    const std::string where = counting_ == Counting::time
+                                  ? fmt::format("t = {:.6g} s of {:.6g} s", t_s, t_end_s_)
+                                  : fmt::format("row {:.0f} of {:.0f}", t_s, t_end_s_);
     // \r and "erase to the end of the line": the line is rewritten in place.
-    fmt::print(terminal_, "\rodesim: {:.0f} % ({}, {:.0f} s elapsed{})\x1b[K", 100.0 * fraction, where, running_s,
-               left);
+    fmt::print(terminal_, "\rodesim: {:.0f} % ({}, {:.0f} s elapsed{})\x1b[K", 100.0 * fraction, where,
+               running_s, left);
     std::fflush(terminal_);
     shown_ = true;
     last_shown_s_ = now_s;

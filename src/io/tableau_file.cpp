@@ -316,11 +316,13 @@ TableauFile parse_tableau_file(std::string_view text, const std::string& source)
         const Eigen::VectorXd given = vector_of(*c, source, "tableau.c", s);
         for (int i = 0; i < s; ++i) {
             const double size = t.a.row(i).cwiseAbs().sum();
-            if (std::abs(given(i) - t.c(i)) > 16.0 * std::numeric_limits<double>::epsilon() * std::max(size, 1.0)) {
-                refuse(source, fmt::format("tableau.c[{}]", i + 1),
-                       fmt::format("{} is not the sum of row {} of a, {}; allowed: c = the row sums of a (the "
-                                   "scenes are autonomous: a stage's time is that sum), or no c key",
-                                   given(i), i + 1, t.c(i)));
+            if (std::abs(given(i) - t.c(i)) >
+                16.0 * std::numeric_limits<double>::epsilon() * std::max(size, 1.0)) {
+                refuse(
+                    source, fmt::format("tableau.c[{}]", i + 1),
+                    fmt::format("{} is not the sum of row {} of a, {}; allowed: c = the row sums of a (the "
+                                "scenes are autonomous: a stage's time is that sum), or no c key",
+                                given(i), i + 1, t.c(i)));
             }
         }
         t.c = given;

@@ -27,7 +27,8 @@ public:
 
     /// A checked tableau (the caller has verified its form and computed its order); `file`, the path of
     /// the tableau file it was read from, or empty for the library's.
-    TableauRk(Tableau t, int order, const std::string& file = {}) : data_(make_data(std::move(t), order, file)) {}
+    TableauRk(Tableau t, int order, const std::string& file = {})
+        : data_(make_data(std::move(t), order, file)) {}
 
     const Tableau& tableau() const { return data_->tableau; }
     /// The name runs report: the tableau's, and for a tableau file its path too, "name (path)", so that a

@@ -30,7 +30,6 @@ public:
 
     explicit Cannon(const CannonParams& p);
 
-
     /// Muzzle speed from the impulse of the powder: |v0| = powder·force_per_kg·contact_time / mass (m/s).
     double muzzle_speed_mps() const { return muzzle_speed_mps_; }
 

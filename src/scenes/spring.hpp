@@ -28,7 +28,6 @@ public:
 
     explicit Spring(const SpringParams& p);
 
-
     /// a = -(k/m)·y - (c/m)·v - g (m/s²).
     Vec<1> acceleration(const Vec<1>& y, const Vec<1>& v) const {
         return -omega2_ * y - gamma_ * v - Vec<1>::Constant(p_.gravity_mps2);

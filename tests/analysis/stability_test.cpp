@@ -69,7 +69,8 @@ TEST(TheoryLimit, ExactToAFewUlps) {
     EXPECT_EQ(theory_limit<Euler>(lc, 0.04).dt_max_s, 0.08);            // 2/k, as printed: 0.08
     EXPECT_EQ(theory_limit<Midpoint>(lc, 0.04).dt_max_s, 0.08);
     EXPECT_EQ(theory_limit<Heun>(lc, 0.04).dt_max_s, 0.08);
-    EXPECT_EQ(theory_limit<SymplecticEuler>(lc, 0.04).dt_max_s, 0.08); // through its matrix, zero mode left out
+    EXPECT_EQ(theory_limit<SymplecticEuler>(lc, 0.04).dt_max_s,
+              0.08); // through its matrix, zero mode left out
     // RK4's R(x) > 0 on the real axis; |R| = 1 again where R(x) = 1, the real root of
     // 1 + x/2 + x²/6 + x³/24 = 0, by Newton in long double: x = -2.785293563405282...
     long double x = -2.8L;
@@ -81,9 +82,12 @@ TEST(TheoryLimit, ExactToAFewUlps) {
     for (const auto& [m, k] : {std::pair{5.0, 15.0}, std::pair{10.0, 20.0}}) {
         const Linearisation<1> ls = spring(m, k, 0).linearisation();
         const long double w = std::sqrt(static_cast<long double>(k) / static_cast<long double>(m));
-        EXPECT_LE(ulps(theory_limit<SymplecticEuler>(ls, 0.5).dt_max_s, static_cast<double>(2 / w)), 4.0) << m;
+        EXPECT_LE(ulps(theory_limit<SymplecticEuler>(ls, 0.5).dt_max_s, static_cast<double>(2 / w)), 4.0)
+            << m;
         EXPECT_LE(ulps(theory_limit<Verlet>(ls, 0.5).dt_max_s, static_cast<double>(2 / w)), 4.0) << m;
-        EXPECT_LE(ulps(theory_limit<Rk4>(ls, 0.5).dt_max_s, static_cast<double>(2 * std::sqrt(2.0L) / w)), 4.0) << m;
+        EXPECT_LE(ulps(theory_limit<Rk4>(ls, 0.5).dt_max_s, static_cast<double>(2 * std::sqrt(2.0L) / w)),
+                  4.0)
+            << m;
     }
 }
 

@@ -144,7 +144,8 @@ TEST(TableauStability, UnitModulusOnTheImaginaryAxisSurvivesRounding) {
          R"t(["10/36", "(2/3)*(2/3)", "5/18"])t"},
     };
     for (const Form& f : forms) {
-        const std::string text = std::string("[tableau]\nname = \"form\"\na = ") + f.a + "\nb = " + f.b + "\n";
+        const std::string text =
+            std::string("[tableau]\nname = \"form\"\na = ") + f.a + "\nb = " + f.b + "\n";
         const Tableau t = parse_tableau_file(text, "form").tableau;
         const TableauStability st = stability(t);
         EXPECT_TRUE(st.a_stable) << f.a;
@@ -152,7 +153,8 @@ TEST(TableauStability, UnitModulusOnTheImaginaryAxisSurvivesRounding) {
         EXPECT_FALSE(st.real_axis_limit.has_value()) << f.a << ": " << *st.real_axis_limit;
         EXPECT_FALSE(st.imag_axis_limit.has_value()) << f.a << ": " << *st.imag_axis_limit;
         for (double y : {1e-3, 0.5, 10.0, 1e3, 1e6}) {
-            EXPECT_NEAR(std::abs(*stability_function(t, {0.0, y})), 1.0, radius_tolerance) << f.a << " at " << y;
+            EXPECT_NEAR(std::abs(*stability_function(t, {0.0, y})), 1.0, radius_tolerance)
+                << f.a << " at " << y;
         }
     }
 }

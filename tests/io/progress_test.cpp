@@ -82,7 +82,8 @@ TEST_F(ProgressTest, AfterASecondTheLineIsShownInPlaceAndErased) {
     p(2 * checked + 1, 4.3, any_state); // not a step the line is checked at: no second line
     EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed, about 2 s left)"));
     p.finish(2 * checked + 1, 10.0, any_state);
-    EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed, about 2 s left)") + erase) << "erased at the end";
+    EXPECT_EQ(written(), line("42 % (t = 4.2 s of 10 s, 1 s elapsed, about 2 s left)") + erase)
+        << "erased at the end";
     EXPECT_EQ(written().find('\n'), std::string::npos) << "the line must be rewritten in place";
 }
 

@@ -1,13 +1,13 @@
 // `odesim aim`: the elevation (or the powder) that lands a shot on --target, solved on the simulated flight
 // of the chosen method and step, with the closed form's answer beside it.
 #include "analysis/fire_control.hpp"
-#include "cli/scenes/cannon_setup.hpp"
 #include "cli/base/command.hpp"
+#include "cli/commands/study.hpp"
 #include "cli/flags/flags.hpp"
+#include "cli/scenes/cannon_setup.hpp"
 #include "cli/scenes/measure.hpp"
 #include "cli/scenes/run_options.hpp"
 #include "cli/scenes/stability_limits.hpp"
-#include "cli/commands/study.hpp"
 
 #include <fmt/format.h>
 
@@ -59,8 +59,8 @@ Verdict judge_shot(const AimOptions& opt, const CannonParams& p, std::string_vie
     const CannonSetup setup(flags);
     Comparison<Cannon> comparison(setup.scene);
     RunOutput<Cannon> none;
-    const Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, none, 0.0,
-                               opt.warn_above_pct);
+    const Measured m =
+        measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, none, 0.0, opt.warn_above_pct);
     const std::string warning =
         verdict_warning(info(opt.method), opt.dt_s, m, step_stability(setup, opt.method, opt.dt_s),
                         setup.motion_scale_m(), CannonSetup::motion_scale_text, opt.warn_above_pct);
@@ -73,13 +73,16 @@ Verdict judge_shot(const AimOptions& opt, const CannonParams& p, std::string_vie
 
 /// Refuses the flags aim would otherwise accept and not use, naming each and why.
 void refuse_unused(const AimOptions& opt, const std::vector<std::string>& given) {
-    auto was_given = [&](std::string_view name) { return std::find(given.begin(), given.end(), name) != given.end(); };
+    auto was_given = [&](std::string_view name) {
+        return std::find(given.begin(), given.end(), name) != given.end();
+    };
     if (was_given("--azimuth")) {
         throw UsageError("--azimuth: aim computes the azimuth from --target; allowed: --target X,Z alone");
     }
     if (was_given("--hit-radius")) {
-        throw UsageError("--hit-radius: aim reports each solution's miss_m, not a hit; allowed: odesim cannon "
-                         "--target X,Z --hit-radius R to judge one shot");
+        throw UsageError(
+            "--hit-radius: aim reports each solution's miss_m, not a hit; allowed: odesim cannon "
+            "--target X,Z --hit-radius R to judge one shot");
     }
     if (opt.solve == "elevation" && was_given("--elevation")) {
         throw UsageError("--elevation: an elevation solve finds the elevation; allowed: --elevation with "
@@ -91,132 +94,141 @@ void refuse_unused(const AimOptions& opt, const std::vector<std::string>& given)
     }
 }
 
-int run_aim(const AimOptions& opt) {
-    const PointXz target = *opt.scene.target; // a required flag
-    const double target_m = std::hypot(target[0], target[1]);
-    CannonParams base = opt.scene;
-    base.azimuth_deg = target_m > 0.0 ? std::atan2(target[1], target[0]) * deg_per_rad : 0.0;
+/// One aim: the target, the shot it starts from (azimuth toward the target), and the range of a shot as a
+/// function of the parameter solved for, simulated by the method and in closed form.
+struct Aim {
+    const AimOptions& opt;
+    PointXz target;
+    double target_m;
+    CannonParams base;
+    std::string method;
 
-    // range as a function of the solved-for parameter, simulated and closed-form
-    auto with = [&](double value) {
+    explicit Aim(const AimOptions& o)
+        : opt(o), target(*o.scene.target), target_m(std::hypot(target[0], target[1])), base(o.scene),
+          method(info(o.method).name) {
+        base.azimuth_deg = target_m > 0.0 ? std::atan2(target[1], target[0]) * deg_per_rad : 0.0;
+    }
+    /// The base shot with the solved-for parameter (elevation or powder) set.
+    CannonParams with(double value) const {
         CannonParams p = base;
         (opt.solve == "powder" ? p.powder_kg : p.elevation_deg) = value;
         return p;
-    };
-    const RangeOf simulated = [&](double v) {
-        const Landing l = landing(opt.method, with(v), opt.dt_s, opt.max_steps);
-        return l.landed ? l.range_m() : 0.0;
-    };
-    const RangeOf exact = [&](double v) { return exact_landing(with(v)).range_m(); };
-    const std::string method(info(opt.method).name);
-
-    std::vector<Solution> found;
-    if (opt.solve == "elevation") {
-        const Maximum best = scan_maximum(simulated, min_elevation_deg, 90.0);
-        const Maximum best_exact = scan_maximum(exact, min_elevation_deg, 90.0);
-        if (target_m == 0.0) {
-            found.push_back({"vertical", 90.0, base.powder_kg, 90.0, std::nullopt});
-        } else if (target_m > best.range_m) {
-            // The range is flat at its maximum: the elevation is known to about 1e-6 deg, so 4 decimals.
-            fmt::print(stderr,
-                       "odesim: unreachable: target at {} m, maximum range {} m at elevation {:.4f} deg\n",
-                       target_m, best.range_m, best.at);
-            judge_shot(opt, with(best.at), "the shot of the maximum range");
-            return exit_unreachable;
-        } else {
-            // The low arc is the smallest elevation that lands on the target, the high arc the largest, each
-            // on its side of the maximum range.
-            const std::vector<double> roots = crossings(simulated, target_m, min_elevation_deg, 90.0, best);
-            const std::vector<double> exact_roots =
-                crossings(exact, target_m, min_elevation_deg, 90.0, best_exact);
-            auto low_of = [](const std::vector<double>& r, double peak) {
-                return !r.empty() && r.front() <= peak ? std::optional<double>(r.front()) : std::nullopt;
-            };
-            auto high_of = [](const std::vector<double>& r, double peak) {
-                return !r.empty() && r.back() >= peak ? std::optional<double>(r.back()) : std::nullopt;
-            };
-            const std::pair<const char*, bool> arcs[] = {{"low", opt.arc != "high"}, {"high", opt.arc != "low"}};
-            std::vector<std::string> missing; // why each arc asked for has no row
-            for (const auto& [arc, asked] : arcs) {
-                if (!asked) {
-                    continue;
-                }
-                const bool low = std::string_view(arc) == "low";
-                const std::optional<double> el = low ? low_of(roots, best.at) : high_of(roots, best.at);
-                if (!el) {
-                    missing.push_back(fmt::format(
-                        "no {}-arc solution for {} at dt {} s: its simulated flight reaches {} m only at "
-                        "elevations {} that of its maximum range ({} m at {:.4f} deg)",
-                        arc, method, opt.dt_s, target_m, low ? "above" : "below", best.range_m, best.at));
-                    continue;
-                }
-                found.push_back({arc, *el, base.powder_kg,
-                                 low ? low_of(exact_roots, best_exact.at) : high_of(exact_roots, best_exact.at),
-                                 std::nullopt});
-            }
-            // Some rows: each arc missing is a warning. None: the target is unreachable with this method.
-            for (const std::string& why : missing) {
-                fmt::print(stderr, "odesim: {}: {}\n", found.empty() ? "unreachable" : "warning", why);
-            }
-            if (found.empty()) {
-                return exit_unreachable;
-            }
-        }
-    } else {
-        // Range grows with the powder: bracket it by doubling from the given powder.
-        double lo = base.powder_kg * 1e-9;
-        double hi = base.powder_kg;
-        double range_hi = simulated(hi);
-        for (int doublings = 0; range_hi < target_m && doublings < 60; ++doublings) {
-            lo = hi;
-            hi *= 2.0;
-            range_hi = simulated(hi);
-        }
-        if (range_hi < target_m) {
-            fmt::print(stderr,
-                       "odesim: unreachable: target at {} m, beyond the {} m of {} kg of powder at elevation "
-                       "{} deg\n",
-                       target_m, range_hi, hi, base.elevation_deg);
-            judge_shot(opt, with(hi), "the shot of the most powder tried");
-            return exit_unreachable;
-        }
-        const std::optional<double> powder = solve(simulated, target_m, lo, hi);
-        if (!powder) {
-            fmt::print(stderr,
-                       "odesim: unreachable: the simulated range of {} at dt {} s does not cross {} m between {} "
-                       "and {} kg of powder\n",
-                       method, opt.dt_s, target_m, lo, hi);
-            return exit_unreachable;
-        }
-        double hi_exact = hi;
-        for (int i = 0; i < 60 && exact(hi_exact) < target_m; ++i) {
-            hi_exact *= 2.0;
-        }
-        found.push_back(
-            {"powder", base.elevation_deg, *powder, std::nullopt, solve(exact, target_m, lo, hi_exact)});
     }
+    RangeOf simulated() const {
+        return [this](double v) {
+            const Landing l = landing(opt.method, with(v), opt.dt_s, opt.max_steps);
+            return l.landed ? l.range_m() : 0.0;
+        };
+    }
+    RangeOf exact() const {
+        return [this](double v) { return exact_landing(with(v)).range_m(); };
+    }
+};
 
+/// The elevation solve: a row per arc asked for, or why it has none; exit_unreachable when no arc has one.
+std::optional<int> solve_elevation(const Aim& aim, std::vector<Solution>& found) {
+    const RangeOf simulated = aim.simulated();
+    const RangeOf exact = aim.exact();
+    const Maximum best = scan_maximum(simulated, min_elevation_deg, 90.0);
+    if (aim.target_m == 0.0) {
+        found.push_back({"vertical", 90.0, aim.base.powder_kg, 90.0, std::nullopt});
+        return std::nullopt;
+    }
+    if (aim.target_m > best.range_m) {
+        // The range is flat at its maximum: the elevation is known to about 1e-6 deg, so 4 decimals.
+        fmt::print(stderr,
+                   "odesim: unreachable: target at {} m, maximum range {} m at elevation {:.4f} deg\n",
+                   aim.target_m, best.range_m, best.at);
+        judge_shot(aim.opt, aim.with(best.at), "the shot of the maximum range");
+        return exit_unreachable;
+    }
+    const Arcs arcs = arcs_of(crossings(simulated, aim.target_m, min_elevation_deg, 90.0, best), best.at);
+    const Maximum best_exact = scan_maximum(exact, min_elevation_deg, 90.0);
+    const Arcs exact_arcs =
+        arcs_of(crossings(exact, aim.target_m, min_elevation_deg, 90.0, best_exact), best_exact.at);
+    std::vector<std::string> missing; // why each arc asked for has no row
+    for (const bool low : {true, false}) {
+        const char* arc = low ? "low" : "high";
+        if (aim.opt.arc != "both" && aim.opt.arc != arc) {
+            continue;
+        }
+        if (const std::optional<double> el = low ? arcs.low : arcs.high) {
+            found.push_back(
+                {arc, *el, aim.base.powder_kg, low ? exact_arcs.low : exact_arcs.high, std::nullopt});
+        } else {
+            missing.push_back(fmt::format(
+                "no {}-arc solution for {} at dt {} s: its simulated flight reaches {} m "
+                "only at elevations {} that of its maximum range ({} m at {:.4f} deg)",
+                arc, aim.method, aim.opt.dt_s, aim.target_m, low ? "above" : "below", best.range_m, best.at));
+        }
+    }
+    // Some rows: each arc missing is a warning. None: the target is unreachable with this method.
+    for (const std::string& why : missing) {
+        fmt::print(stderr, "odesim: {}: {}\n", found.empty() ? "unreachable" : "warning", why);
+    }
+    return found.empty() ? std::optional<int>(exit_unreachable) : std::nullopt;
+}
+
+/// The powder solve: its row, or exit_unreachable and why.
+std::optional<int> solve_powder(const Aim& aim, std::vector<Solution>& found) {
+    const RangeOf simulated = aim.simulated();
+    const PowderBracket b = bracket_powder(simulated, aim.target_m, aim.base.powder_kg);
+    if (!b.reached) {
+        fmt::print(
+            stderr,
+            "odesim: unreachable: target at {} m, beyond the {} m of {} kg of powder at elevation {} deg\n",
+            aim.target_m, b.range_hi_m, b.hi, aim.base.elevation_deg);
+        judge_shot(aim.opt, aim.with(b.hi), "the shot of the most powder tried");
+        return exit_unreachable;
+    }
+    const std::optional<double> powder = solve(simulated, aim.target_m, b.lo, b.hi);
+    if (!powder) {
+        fmt::print(stderr,
+                   "odesim: unreachable: the simulated range of {} at dt {} s does not cross {} m between {} "
+                   "and {} kg "
+                   "of powder\n",
+                   aim.method, aim.opt.dt_s, aim.target_m, b.lo, b.hi);
+        return exit_unreachable;
+    }
+    const PowderBracket e = bracket_powder(aim.exact(), aim.target_m, b.hi);
+    found.push_back({"powder", aim.base.elevation_deg, *powder, std::nullopt,
+                     solve(aim.exact(), aim.target_m, b.lo, e.hi)});
+    return std::nullopt;
+}
+
+/// A solution's row: the shot, where the method lands it, the closed form's answer, and the shot's verdict.
+Summary solution_row(const Aim& aim, const Solution& s) {
+    CannonParams p = aim.base;
+    p.elevation_deg = s.elevation_deg;
+    p.powder_kg = s.powder_kg;
+    const Landing l = landing(aim.opt.method, p, aim.opt.dt_s, aim.opt.max_steps);
+    const Verdict v = judge_shot(aim.opt, p, fmt::format("the {} row's shot", s.arc));
+    Summary row;
+    row.add("arc", s.arc);
+    row.add("azimuth_deg", aim.base.azimuth_deg);
+    row.add("elevation_deg", s.elevation_deg);
+    row.add("powder_kg", s.powder_kg);
+    row.add("time_of_flight_s", l.time_s);
+    row.add("impact_x_m", l.x_m);
+    row.add("impact_z_m", l.z_m);
+    row.add("miss_m", std::hypot(l.x_m - aim.target[0], l.z_m - aim.target[1]));
+    row.add("exact_elevation_deg", s.exact_elevation_deg);
+    row.add("exact_powder_kg", s.exact_powder_kg);
+    row.add("error_of_scale_pct", v.error_pct);
+    row.add("warning", warning_code(v));
+    return row;
+}
+
+int run_aim(const AimOptions& opt) {
+    const Aim aim(opt);
+    std::vector<Solution> found;
+    if (const std::optional<int> failed =
+            opt.solve == "elevation" ? solve_elevation(aim, found) : solve_powder(aim, found)) {
+        return *failed;
+    }
     std::vector<Summary> rows;
     for (const Solution& s : found) {
-        CannonParams p = base;
-        p.elevation_deg = s.elevation_deg;
-        p.powder_kg = s.powder_kg;
-        const Landing l = landing(opt.method, p, opt.dt_s, opt.max_steps);
-        const Verdict v = judge_shot(opt, p, fmt::format("the {} row's shot", s.arc));
-        Summary row;
-        row.add("arc", s.arc);
-        row.add("azimuth_deg", base.azimuth_deg);
-        row.add("elevation_deg", s.elevation_deg);
-        row.add("powder_kg", s.powder_kg);
-        row.add("time_of_flight_s", l.time_s);
-        row.add("impact_x_m", l.x_m);
-        row.add("impact_z_m", l.z_m);
-        row.add("miss_m", std::hypot(l.x_m - target[0], l.z_m - target[1]));
-        row.add("exact_elevation_deg", s.exact_elevation_deg);
-        row.add("exact_powder_kg", s.exact_powder_kg);
-        row.add("error_of_scale_pct", v.error_pct);
-        row.add("warning", warning_code(v));
-        rows.push_back(std::move(row));
+        rows.push_back(solution_row(aim, s));
     }
     write_table(rows, opt.output_path);
     return exit_ok;

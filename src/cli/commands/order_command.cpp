@@ -3,8 +3,8 @@
 #include "analysis/convergence.hpp"
 #include "analysis/stability.hpp"
 #include "cli/base/command.hpp"
-#include "cli/scenes/measure.hpp"
 #include "cli/commands/study.hpp"
+#include "cli/scenes/measure.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,7 +52,8 @@ struct StepVerdicts {
             return {};
         }
         Verdict all{0.0, true, reasons};
-        std::string code = reasons == 0 ? "inaccurate" : warning_code(all) + (unexplained ? "+inaccurate" : "");
+        std::string code =
+            reasons == 0 ? "inaccurate" : warning_code(all) + (unexplained ? "+inaccurate" : "");
         return fmt::format("{} at {} of {} steps (dt >= {} s)", code, far, steps, smallest_far_dt_s);
     }
 };

@@ -4,9 +4,9 @@
 // METHOD`: the stable region measured, by running a spring at every z of a grid (analysis/stability_map).
 #include "analysis/stability_map.hpp"
 #include "cli/base/command.hpp"
+#include "cli/commands/study.hpp"
 #include "cli/flags/flags.hpp"
 #include "cli/scenes/stability_limits.hpp"
-#include "cli/commands/study.hpp"
 #include "io/ordered_rows.hpp"
 #include "io/output_file.hpp"
 
@@ -103,9 +103,10 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
     const double tau = characteristic_time_s(lin, setup.span_s() / 10);
     const StabilityCriterion criterion;
     if (opt.max_steps < criterion.horizon_steps) {
-        throw UsageError(fmt::format("--max-steps: {}; allowed: at least {}, the steps of each of the stability "
-                                     "study's measured runs",
-                                     opt.max_steps, criterion.horizon_steps));
+        throw UsageError(
+            fmt::format("--max-steps: {}; allowed: at least {}, the steps of each of the stability "
+                        "study's measured runs",
+                        opt.max_steps, criterion.horizon_steps));
     }
     const std::string criterion_text =
         fmt::format("max_n |p_n - p(t_n)| <= {} x max(max_n |p(t_n)|, 1 m) over {} steps",
@@ -123,9 +124,10 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
         // The step times the step count, to the 15 digits a product of two such numbers holds: 1600, not
         // 1600.0000000000002.
         row.add("horizon_s",
-                std::strtod(fmt::format("{:.15g}", measured.dt_max_s * static_cast<double>(criterion.horizon_steps))
-                                .c_str(),
-                            nullptr));
+                std::strtod(
+                    fmt::format("{:.15g}", measured.dt_max_s * static_cast<double>(criterion.horizon_steps))
+                        .c_str(),
+                    nullptr));
         std::string note;
         if (measured.capped) {
             note = "bounded at every step tried; measured_dt_max_s is the largest tried";
@@ -145,11 +147,12 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
         if (disagrees) {
             // past theory's limit, the growth per step at the measured limit, and over the measured runs
             const double r = step_stability(setup, method, measured.dt_max_s).amplification_per_step;
-            warning = fmt::format("measured {:.3g} x theory: weakly unstable there ({:.6g} per step, {:.3g}-fold over "
-                                  "{} steps), too slowly for the error to exceed {} x the motion",
-                                  measured.dt_max_s / theory.dt_max_s, r,
-                                  std::pow(r, static_cast<double>(criterion.horizon_steps)), criterion.horizon_steps,
-                                  criterion.error_factor);
+            warning = fmt::format(
+                "measured {:.3g} x theory: weakly unstable there ({:.6g} per step, {:.3g}-fold over "
+                "{} steps), too slowly for the error to exceed {} x the motion",
+                measured.dt_max_s / theory.dt_max_s, r,
+                std::pow(r, static_cast<double>(criterion.horizon_steps)), criterion.horizon_steps,
+                criterion.error_factor);
         }
         row.add("warning", warning);
         add_parameter_columns(row, setup); // what ran, as a sweep's rows say it

@@ -49,10 +49,11 @@ void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
 }
 
 void refuse_target(const char* study) {
-    throw UsageError(fmt::format("--target: the {} study reports errors, not a miss (a target given here or in "
-                                 "the scenario file); allowed: odesim cannon --target X,Z, or odesim sweep cannon "
-                                 "--target X,Z for miss and hit columns",
-                                 study));
+    throw UsageError(
+        fmt::format("--target: the {} study reports errors, not a miss (a target given here or in "
+                    "the scenario file); allowed: odesim cannon --target X,Z, or odesim sweep cannon "
+                    "--target X,Z for miss and hit columns",
+                    study));
 }
 
 void check_points(std::size_t n, const char* flag, const RunBounds& bounds) {

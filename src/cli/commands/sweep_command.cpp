@@ -3,9 +3,9 @@
 // data of a work-precision diagram, or of a parameter study. The points run on a pool of threads; the rows
 // are written in grid order as they finish, through a window of bounded size.
 #include "cli/base/command.hpp"
+#include "cli/commands/study.hpp"
 #include "cli/flags/flags.hpp"
 #include "cli/scenes/measure.hpp"
-#include "cli/commands/study.hpp"
 #include "io/ordered_rows.hpp"
 #include "io/output_file.hpp"
 #include "io/progress.hpp"
@@ -68,16 +68,17 @@ std::string announcement(const Rows& rows, std::size_t threads) {
     const auto n = static_cast<double>(rows.rows());
     const double total_s = seconds / static_cast<double>(sampled_rows) * n / static_cast<double>(threads);
     const double total_bytes = bytes / static_cast<double>(sampled_rows) * n;
-    const std::string readable = total_s >= 86400.0 ? fmt::format(" ({:.3g} days)", total_s / 86400.0)
+    const std::string readable = total_s >= 86400.0  ? fmt::format(" ({:.3g} days)", total_s / 86400.0)
                                  : total_s >= 3600.0 ? fmt::format(" ({:.3g} h)", total_s / 3600.0)
                                                      : "";
     const double gb = total_bytes / 1e9;
     const std::string size = gb >= 1000.0 ? fmt::format("{:.3g} TB", gb / 1000.0)
                              : gb >= 1.0  ? fmt::format("{:.3g} GB", gb)
                                           : fmt::format("{:.3g} MB", total_bytes / 1e6);
-    return fmt::format("odesim: sweep: {} rows, about {:.3g} s{} on {} thread{} and {} of CSV, estimated from {} of "
-                       "its rows (-q: no word of it)",
-                       rows.rows(), total_s, readable, threads, threads == 1 ? "" : "s", size, sampled_rows);
+    return fmt::format(
+        "odesim: sweep: {} rows, about {:.3g} s{} on {} thread{} and {} of CSV, estimated from {} of "
+        "its rows (-q: no word of it)",
+        rows.rows(), total_s, readable, threads, threads == 1 ? "" : "s", size, sampled_rows);
 }
 
 /// One grid point: a scene point, a method, a step.
@@ -234,7 +235,8 @@ int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& 
     }
     Progress progress(static_cast<double>(rows.rows()), opt.quiet ? nullptr : Progress::stderr_if_terminal(),
                       Progress::Counting::rows);
-    write_in_order(rows, threads, out, [&](std::size_t written) { progress.show(static_cast<double>(written)); });
+    write_in_order(rows, threads, out,
+                   [&](std::size_t written) { progress.show(static_cast<double>(written)); });
     progress.clear();
     out.commit();
     return exit_ok;
@@ -245,7 +247,13 @@ int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& 
 Runner setup_sweep(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
     auto flags = std::make_shared<SweepFlags>();
-    add_study(app, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ",")), .grid = true, .verdict = true, .timing = true, .quiet = true, .target = true},
+    add_study(app, *opt,
+              {.dt_default = fmt::format("{}", fmt::join(seed_steps, ",")),
+               .grid = true,
+               .verdict = true,
+               .timing = true,
+               .quiet = true,
+               .target = true},
               [flags](CLI::App& sub) {
                   add_jobs(sub, flags->jobs);
                   add_chunk(sub, flags->chunk);

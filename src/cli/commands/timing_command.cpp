@@ -2,9 +2,9 @@
 // method and step — with the spread over repeats.
 #include "analysis/timing.hpp"
 #include "cli/base/command.hpp"
+#include "cli/commands/study.hpp"
 #include "cli/flags/flags.hpp"
 #include "cli/scenes/measure.hpp"
-#include "cli/commands/study.hpp"
 #include "core/observers.hpp"
 
 #include <algorithm>
@@ -97,7 +97,8 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
             if (dt <= setup.span_s() && setup.span_s() / dt <= static_cast<double>(opt.max_steps)) {
                 Comparison<S> comparison(setup.scene);
                 RunOutput<S> none;
-                verdict = measure(setup, method, dt, opt.max_steps, comparison, none, 0.0, opt.warn_above_pct).verdict;
+                verdict = measure(setup, method, dt, opt.max_steps, comparison, none, 0.0, opt.warn_above_pct)
+                              .verdict;
             }
             row.add("error_of_scale_pct", verdict ? std::optional<double>(verdict->error_pct) : std::nullopt);
             row.add("warning", verdict ? warning_code(*verdict) : std::string());
@@ -114,13 +115,14 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
 Runner setup_timing(CLI::App& study) {
     auto opt = std::make_shared<StudyOptions>();
     auto timing = std::make_shared<TimingOptions>();
-    add_study(
-        study, *opt, {.dt_default = fmt::format("{}", fmt::join(seed_steps, ",")), .verdict = true, .timing = true},
-        [timing](CLI::App& app) {
-            add_whole(app, "--steps", timing->steps, "steps per timed run", 1, 100'000'000);
-            add_number(app, "--min-time-ms", timing->min_time_ms,
-                       "measure each (method, dt) for at least this long", between(0.0, 60'000.0, true));
-        });
+    add_study(study, *opt,
+              {.dt_default = fmt::format("{}", fmt::join(seed_steps, ",")), .verdict = true, .timing = true},
+              [timing](CLI::App& app) {
+                  add_whole(app, "--steps", timing->steps, "steps per timed run", 1, 100'000'000);
+                  add_number(app, "--min-time-ms", timing->min_time_ms,
+                             "measure each (method, dt) for at least this long",
+                             between(0.0, 60'000.0, true));
+              });
     return study_runner(opt, [opt, timing](const RunBounds& bounds) {
         timing->min_time_ms = std::min(timing->min_time_ms, bounds.max_min_time_ms);
         if (timing->steps > opt->max_steps) {

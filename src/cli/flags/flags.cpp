@@ -146,9 +146,10 @@ void add_values(CLI::App& app, std::string_view name, std::vector<double>& into,
 }
 
 void add_warn_above(CLI::App& app, double& into) {
-    add_number(app, "--warn-above", into,
-               "flag a run whose error exceeds this percentage of the motion's scale (warning column, stderr)",
-               between(0.0, 1e6, true));
+    add_number(
+        app, "--warn-above", into,
+        "flag a run whose error exceeds this percentage of the motion's scale (warning column, stderr)",
+        between(0.0, 1e6, true));
 }
 
 void add_jobs(CLI::App& app, std::int64_t& into) {
@@ -169,7 +170,8 @@ std::vector<std::string> given_in_order(const CLI::App& app) {
     std::vector<std::string> names;
     for (const CLI::Option* opt : app.parse_order()) {
         // the long name, with its dashes (get_name() is empty for a flag hidden from --help)
-        const std::string name = opt->get_lnames().empty() ? opt->get_name() : "--" + opt->get_lnames().front();
+        const std::string name =
+            opt->get_lnames().empty() ? opt->get_name() : "--" + opt->get_lnames().front();
         if (std::find(names.begin(), names.end(), name) == names.end()) {
             names.push_back(name);
         }

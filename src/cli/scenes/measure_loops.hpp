@@ -108,7 +108,8 @@ StepModes step_modes(const Setup& setup, const AnyMethod& method, double dt_s) {
     return std::visit(
         [&]<class M>(const M& m) {
             if constexpr (std::is_same_v<M, TableauRk>) {
-                return step_modes_of(eigenvalues(lin), dt_s, [&](std::complex<double> z) { return m.stability(z); });
+                return step_modes_of(eigenvalues(lin), dt_s,
+                                     [&](std::complex<double> z) { return m.stability(z); });
             } else {
                 return odesim::step_modes<M>(lin, dt_s);
             }

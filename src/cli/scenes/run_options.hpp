@@ -1,8 +1,8 @@
 // Flags every scene's run subcommand shares: method, step, output, summary.
 #pragma once
 
-#include "cli/base/errors.hpp"
 #include "analysis/verdict.hpp"
+#include "cli/base/errors.hpp"
 #include "cli/flags/flags.hpp"
 #include "methods/registry.hpp"
 
@@ -24,8 +24,8 @@ struct RunOptions {
     double warn_above_pct = default_warn_above_pct; ///< --warn-above: the verdict's threshold
 };
 
-/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --no-timing, --max-steps and --warn-above to a scene
-/// subcommand, with their validators.
+/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --no-timing, --max-steps and --warn-above
+/// to a scene subcommand, with their validators.
 void add_run_options(CLI::App& app, RunOptions& opt);
 
 } // namespace odesim::cli

@@ -2,8 +2,8 @@
 // subcommands, scenario sections and messages all come from it.
 #pragma once
 
-#include "cli/scenes/cannon_setup.hpp"
 #include "cli/flags/flags.hpp"
+#include "cli/scenes/cannon_setup.hpp"
 #include "cli/scenes/spring_setup.hpp"
 
 #include <array>

@@ -16,13 +16,16 @@ using Flags = SpringSetup::Flags;
 // the closed form) overflows.
 constexpr std::array flag_table{
     SceneFlag<Flags>{"--mass", &Flags::mass_kg, "kg", between(1e-6, 1e6), "the hanging mass", "mass_kg"},
-    SceneFlag<Flags>{"--k", &Flags::k_n_per_m, "kg/s^2 = N/m", between(1e-6, 1e9), "spring constant", "k_n_per_m"},
-    SceneFlag<Flags>{"--damping", &Flags::damping_kg_per_s, "kg/s", between(0.0, 1e9), "linear damping", "damping_kg_per_s"},
-    SceneFlag<Flags>{"--gravity", &Flags::gravity_mps2, "m/s^2", between(0.0, 1e3), "gravitational acceleration",
-     "gravity_mps2"},
+    SceneFlag<Flags>{"--k", &Flags::k_n_per_m, "kg/s^2 = N/m", between(1e-6, 1e9), "spring constant",
+                     "k_n_per_m"},
+    SceneFlag<Flags>{"--damping", &Flags::damping_kg_per_s, "kg/s", between(0.0, 1e9), "linear damping",
+                     "damping_kg_per_s"},
+    SceneFlag<Flags>{"--gravity", &Flags::gravity_mps2, "m/s^2", between(0.0, 1e3),
+                     "gravitational acceleration", "gravity_mps2"},
     SceneFlag<Flags>{"--y0", &Flags::y0_m, "m", between(-1e6, 1e6), "initial displacement", "y0_m"},
     SceneFlag<Flags>{"--v0", &Flags::v0_mps, "m/s", between(-1e6, 1e6), "initial velocity", "v0_mps"},
-    SceneFlag<Flags>{"--duration", &Flags::duration_s, "s", between(0.0, 1e9, true), "simulated time", "duration_s"},
+    SceneFlag<Flags>{"--duration", &Flags::duration_s, "s", between(0.0, 1e9, true), "simulated time",
+                     "duration_s"},
 };
 } // namespace
 

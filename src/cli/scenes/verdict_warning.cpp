@@ -22,15 +22,15 @@ std::string verdict_warning(const MethodInfo& method, double dt_s, const Measure
     if (!m.verdict.far) {
         return {};
     }
-    const std::string how_far =
-        std::isfinite(m.verdict.error_pct) && m.verdict.error_pct < 1e6
-            ? fmt::format("{:.3g} %", m.verdict.error_pct)
-            : fmt::format("more than 10^6 %");
-    return fmt::format("odesim: warning: {} at dt {} s is far from the exact solution: its error is {} of the "
-                       "motion's scale, {:.4g} m ({}; --warn-above {} %); {}",
-                       method.name, dt_s, how_far, scale_m, scale_text, warn_above_pct,
-                       explain_reasons(m.verdict, m.modes, m.outcome.steps, dt_s, method.has_stability_function,
-                                       stable_steps_text(st.theory)));
+    const std::string how_far = std::isfinite(m.verdict.error_pct) && m.verdict.error_pct < 1e6
+                                    ? fmt::format("{:.3g} %", m.verdict.error_pct)
+                                    : fmt::format("more than 10^6 %");
+    return fmt::format(
+        "odesim: warning: {} at dt {} s is far from the exact solution: its error is {} of the "
+        "motion's scale, {:.4g} m ({}; --warn-above {} %); {}",
+        method.name, dt_s, how_far, scale_m, scale_text, warn_above_pct,
+        explain_reasons(m.verdict, m.modes, m.outcome.steps, dt_s, method.has_stability_function,
+                        stable_steps_text(st.theory)));
 }
 
 } // namespace odesim::cli

@@ -60,7 +60,8 @@ TEST(TableauLibrary, TheCompiledInLibraryIsTheFiles) {
         const TableauRk from_file = load_tableau(files[i].string());
         const std::string& name = from_file.tableau().name;
         EXPECT_EQ(compiled[i].name(), name);
-        EXPECT_EQ(from_file.name(), name + " (" + files[i].string() + ")") << "a file's method names its path";
+        EXPECT_EQ(from_file.name(), name + " (" + files[i].string() + ")")
+            << "a file's method names its path";
         EXPECT_EQ(compiled[i].tableau().a, from_file.tableau().a) << name;
         EXPECT_EQ(compiled[i].tableau().b, from_file.tableau().b) << name;
         EXPECT_EQ(compiled[i].tableau().c, from_file.tableau().c) << name;

@@ -1,9 +1,9 @@
 // A scene's flag table: what it declares (name, default, interval, help with the unit) and the parameter
 // columns it gives a summary, in the table's order.
+#include "cli/flags/validators.hpp"
 #include "cli/scenes/cannon_setup.hpp"
 #include "cli/scenes/scene_flags.hpp"
 #include "cli/scenes/spring_setup.hpp"
-#include "cli/flags/validators.hpp"
 
 #include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
