@@ -140,15 +140,7 @@ private:
     /// Why a single run would refuse this step on this scene point (longer than the run, more steps than
     /// --max-steps), or "" when it would not.
     std::string refusal(const Setup& setup, double dt) const {
-        if (dt > setup.span_s()) {
-            return fmt::format("--dt: {} s is longer than {}", dt, setup.span_text());
-        }
-        try {
-            check_step_count(setup.span_s(), setup.span_text(), dt, opt_.max_steps);
-        } catch (const UsageError& e) {
-            return e.what();
-        }
-        return {};
+        return step_refusal(setup.span_s(), setup.span_text(), dt, opt_.max_steps);
     }
 
     /// With a target (the cannon's --target): the row's miss_m, hit and hit_radius_m, from the run's summary

@@ -74,20 +74,17 @@ void add_parameter_columns(Summary& s, const Setup& setup) {
     add_parameter_columns<typename Setup::Flags>(s, setup.flags_given, Setup::flags());
 }
 
-/// Throws UsageError when covering span_s (described as `what`) at step dt_s takes more than max_steps steps.
-void check_step_count(double span_s, const std::string& what, double dt_s, std::int64_t max_steps);
+/// Why a run over span_s (described as `what`) cannot take steps of dt_s, or "" when it can: the step is
+/// longer than the run, or the run needs more than max_steps of them.
+std::string step_refusal(double span_s, const std::string& what, double dt_s, std::int64_t max_steps);
 
-/// Refuses steps the scene cannot take: longer than the run (the flight, the duration), or more than
-/// --max-steps of them.
+/// Refuses steps the scene cannot take (step_refusal), naming the first.
 template <SceneSetup Setup>
 void check_steps(const Setup& setup, const std::vector<double>& steps, std::int64_t max_steps) {
     for (double dt : steps) {
-        if (dt > setup.span_s()) {
-            throw UsageError(
-                fmt::format("--dt: {} s is longer than {}; allowed: a step no longer than the run", dt,
-                            setup.span_text()));
+        if (const std::string why = step_refusal(setup.span_s(), setup.span_text(), dt, max_steps); !why.empty()) {
+            throw UsageError(why);
         }
-        check_step_count(setup.span_s(), setup.span_text(), dt, max_steps);
     }
 }
 
