@@ -198,7 +198,7 @@ Runner setup_stability(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
     auto region = std::make_shared<RegionOptions>();
     // the methods list, but no steps: the steps are what the study finds
-    add_study(app, *opt, {.methods = true, .dt = false}, {});
+    add_study(app, *opt, {.methods = true, .dt = false, .dt_default = {}}, {});
     add_method_with_stability_function(app, "--region", region->method,
                                        "print |R(z)| on a grid for this Runge-Kutta method");
     add_optional_method(
