@@ -43,8 +43,7 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
     TrajectoryCsv<S, Comparison<S>> csv(out, opt.every, opt.exact ? &comparison : nullptr);
     Progress progress(setup.span_s(), Progress::stderr_if_terminal());
     const bool wanted = !opt.quiet || !opt.summary_path.empty();
-    // Compared always: the verdict reads the comparison, and -q does not silence it.
-    RunOutput<S> output{&csv, &progress, true};
+    RunOutput<S> output{&csv, &progress}; // compared always: -q does not silence the verdict
     Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output,
                          wanted && !opt.no_timing ? summary_timing_s : 0.0, opt.warn_above_pct);
     // What the theory says of this step: in the summary, and in the verdict's reasons.

@@ -22,9 +22,6 @@ template <Scene S>
 struct RunOutput {
     TrajectoryCsv<S, Comparison<S>>* csv = nullptr;
     Progress* progress = nullptr;
-    /// Whether the comparison observes the run: false only when nothing reads it (no summary shown,
-    /// no exact columns), so that such a run does no more than its CSV needs.
-    bool compared = true;
 
     void operator()(std::int64_t n, double t_s, const typename S::StateType& s) {
         if (csv != nullptr) {

@@ -20,15 +20,11 @@ struct Observed {
     Comparison<S>& comparison; // first: the CSV's exact columns read it
     RunOutput<S>& output;
     [[gnu::noinline]] void operator()(std::int64_t n, double t_s, const typename S::StateType& s) {
-        if (output.compared) {
-            comparison(n, t_s, s);
-        }
+        comparison(n, t_s, s); // always: every run's verdict reads it
         output(n, t_s, s);
     }
     [[gnu::noinline]] void finish(std::int64_t n, double t_s, const typename S::StateType& s) {
-        if (output.compared) {
-            comparison.finish(n, t_s, s);
-        }
+        comparison.finish(n, t_s, s);
         output.finish(n, t_s, s);
     }
 };
