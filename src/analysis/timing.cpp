@@ -43,4 +43,28 @@ double median_ns_per_step(const std::function<std::int64_t()>& run_once, double 
     return *mid;
 }
 
+RepeatedTiming time_repeated(const std::function<Outcome()>& once, double min_time_s) {
+    for (int i = 0; i < 3; ++i) {
+        once(); // warm-up
+    }
+    using clock = std::chrono::steady_clock;
+    RepeatedTiming t;
+    std::vector<double> us; // one figure per timed run
+    double total_s = 0.0;
+    while (total_s < min_time_s || us.size() < 10) {
+        const auto start = clock::now();
+        t.last = once();
+        // whole nanoseconds to microseconds: 2155 ns prints as 2.155, not 2.1550000000000002
+        const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - start);
+        total_s += static_cast<double>(ns.count()) * 1e-9;
+        us.push_back(static_cast<double>(ns.count()) / 1e3);
+    }
+    std::sort(us.begin(), us.end());
+    t.repeats = static_cast<std::int64_t>(us.size());
+    t.min_us = us.front();
+    t.median_us = us[us.size() / 2];
+    t.max_us = us.back();
+    return t;
+}
+
 } // namespace odesim

@@ -8,7 +8,6 @@
 #include "core/observers.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 #include <optional>
 
@@ -32,26 +31,13 @@ Summary timing_row(std::string_view scene, const MethodInfo& method, double dt,
     std::optional<std::int64_t> repeats;
     std::optional<double> min_us, median_us, max_us, ns_per_step;
     if (timed) {
-        for (int i = 0; i < 3; ++i) {
-            once(); // warm-up
-        }
-        using clock = std::chrono::steady_clock;
-        std::vector<double> us; // one figure per timed run
-        double total_s = 0.0;
-        while (total_s < min_time_s || us.size() < 10) {
-            const auto start = clock::now();
-            out = once();
-            // whole nanoseconds to microseconds: 2155 ns prints as 2.155, not 2.1550000000000002
-            const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now() - start);
-            total_s += static_cast<double>(ns.count()) * 1e-9;
-            us.push_back(static_cast<double>(ns.count()) / 1e3);
-        }
-        std::sort(us.begin(), us.end());
-        repeats = static_cast<std::int64_t>(us.size());
-        min_us = us.front();
-        median_us = us[us.size() / 2];
-        max_us = us.back();
-        ns_per_step = out.steps > 0 ? *median_us * 1e3 / static_cast<double>(out.steps) : 0.0;
+        const RepeatedTiming t = time_repeated(once, min_time_s);
+        out = t.last;
+        repeats = t.repeats;
+        min_us = t.min_us;
+        median_us = t.median_us;
+        max_us = t.max_us;
+        ns_per_step = out.steps > 0 ? t.median_us * 1e3 / static_cast<double>(out.steps) : 0.0;
     } else {
         out = once();
     }
