@@ -223,30 +223,32 @@ Runner setup_stability(CLI::App& app) {
         if (region->method && region->map) {
             throw UsageError("--region excludes --map; allowed: one of them");
         }
-        if (region->map) {
+        // --region and --map: a grid of z (its points bounded), of a method and not of a scene
+        auto check_points_of_grid = [&] {
             check_points(region->re.size(), "--re", bounds);
             check_points(region->im.size(), "--im", bounds);
+        };
+        auto refuse_scene = [&](const char* flag, const char* what) {
+            if (!opt->scene.given().empty()) {
+                throw UsageError(
+                    fmt::format("{}: a {} is of a method, not a scene; allowed: odesim stability {} "
+                                "METHOD, or odesim stability {}",
+                                flag, what, flag, scene_names("|")));
+            }
+        };
+        if (region->map) {
+            check_points_of_grid();
             if (region->steps > bounds.max_steps) {
                 throw UsageError(
                     fmt::format("--steps: {} steps a point; allowed: at most {} in this bounded run",
                                 region->steps, bounds.max_steps));
             }
-            if (!opt->scene.given().empty()) {
-                throw UsageError(fmt::format("--map: a map is of a method, not a scene; allowed: odesim "
-                                             "stability --map METHOD, or odesim stability {}",
-                                             scene_names("|")));
-            }
+            refuse_scene("--map", "map");
             return run_map(*region);
         }
         if (region->method) {
-            check_points(region->re.size(), "--re", bounds);
-            check_points(region->im.size(), "--im", bounds);
-            if (!opt->scene.given().empty()) {
-                throw UsageError(
-                    fmt::format("--region: a region is of a method, not a scene; allowed: odesim "
-                                "stability --region METHOD, or odesim stability {}",
-                                scene_names("|")));
-            }
+            check_points_of_grid();
+            refuse_scene("--region", "region");
             return run_region(*region);
         }
         if (opt->scene.given().empty()) {
