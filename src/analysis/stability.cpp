@@ -23,20 +23,22 @@ double spectral_radius(const Eigen::Matrix2d& m) {
     return std::abs(half_trace) + std::sqrt(disc);
 }
 
-double partitioned_excess(const Eigen::Matrix2d& m, bool zero_mode, bool imaginary_modes) {
+std::array<std::complex<double>, 2> eigenvalues2(const Eigen::Matrix2d& m) {
     const double half_trace = 0.5 * (m(0, 0) + m(1, 1));
     const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
-    const double disc = half_trace * half_trace - det;
+    const std::complex<double> root = std::sqrt(std::complex<double>(half_trace * half_trace - det, 0.0));
+    return {half_trace + root, half_trace - root};
+}
+
+double partitioned_excess(const Eigen::Matrix2d& m, bool zero_mode, bool imaginary_modes) {
     const double tolerance = imaginary_modes ? radius_tolerance : 0.0;
-    if (disc < 0.0) {
-        return std::sqrt(det) - 1.0 - tolerance;
+    const std::array<std::complex<double>, 2> mu = eigenvalues2(m);
+    if (!zero_mode || mu[0].imag() != 0.0) {
+        return spectral_radius(m) - 1.0 - tolerance;
     }
-    double mu[2] = {half_trace + std::sqrt(disc), half_trace - std::sqrt(disc)};
-    if (zero_mode) {
-        // the zero mode's multiplier, 1 but for round-off: the eigenvalue nearer 1
-        (std::abs(mu[0] - 1.0) <= std::abs(mu[1] - 1.0) ? mu[0] : mu[1]) = 0.0;
-    }
-    return std::max(std::abs(mu[0]), std::abs(mu[1])) - 1.0 - tolerance;
+    // the zero mode's multiplier, 1 but for round-off, is the eigenvalue nearer 1: the other one counts
+    const bool first_is_zero_mode = std::abs(mu[0].real() - 1.0) <= std::abs(mu[1].real() - 1.0);
+    return std::abs((first_is_zero_mode ? mu[1] : mu[0]).real()) - 1.0 - tolerance;
 }
 
 StabilityTheory largest_stable_step(const std::function<double(double)>& excess, double tau_s) {

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <functional>
@@ -27,6 +28,9 @@ constexpr const char* to_string(StabilityKind k) {
 
 /// The eigenvalues of a square matrix (compiled once, in stability.cpp: Eigen's solver is heavy).
 std::vector<std::complex<double>> eigenvalues(const Eigen::MatrixXd& m);
+
+/// The eigenvalues of a 2×2 matrix, from its trace and determinant.
+std::array<std::complex<double>, 2> eigenvalues2(const Eigen::Matrix2d& m);
 
 /// The largest |eigenvalue| of a 2×2 matrix, from its trace and determinant: when the eigenvalues are a
 /// complex pair, √det, to round-off of the determinant (a symplectic method's is 1 to an ulp or two).

@@ -27,13 +27,6 @@ void set_time_scale(StepModes& modes, const std::vector<std::complex<double>>& l
     modes.steps_per_time_scale = modes.time_scale_s / h;
 }
 
-std::array<std::complex<double>, 2> eigenvalues2(const Eigen::Matrix2d& m) {
-    const double half_trace = 0.5 * (m(0, 0) + m(1, 1));
-    const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
-    const std::complex<double> root = std::sqrt(std::complex<double>(half_trace * half_trace - det, 0.0));
-    return {half_trace + root, half_trace - root};
-}
-
 Verdict judge(double error_m, double scale_m, double threshold_pct, std::int64_t steps,
               const StepModes& modes) {
     Verdict v;

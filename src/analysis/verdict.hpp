@@ -69,9 +69,6 @@ StepModes step_modes_of(const std::vector<std::complex<double>>& lambdas, double
     return m;
 }
 
-/// The eigenvalues of a 2×2 matrix.
-std::array<std::complex<double>, 2> eigenvalues2(const Eigen::Matrix2d& m);
-
 /// StepModes of method M at step h on the scene's linearisation.
 template <Method M, int D>
 StepModes step_modes(const Linearisation<D>& lin, double h) {
