@@ -80,7 +80,7 @@ add_library(odesim_core STATIC
   src/io/progress.cpp
   src/io/summary.cpp
   src/io/tableau_file.cpp
-  src/cli/flags/tableau_methods.cpp
+  src/io/tableau_methods.cpp
   src/cli/flags/validators.cpp
   src/cli/flags/flags.cpp
   src/cli/scenes/scene_setup.cpp

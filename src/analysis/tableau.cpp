@@ -176,4 +176,8 @@ TableauStability stability(const Tableau& t) {
     return out;
 }
 
+TableauAnalysis analyse(const Tableau& t) {
+    return {kind(t), order(t), stage_order(t), stability(t)};
+}
+
 } // namespace odesim

@@ -34,4 +34,14 @@ struct TableauStability {
 
 TableauStability stability(const Tableau& t);
 
+/// What the analysis of a tableau finds: its kind, orders and stability (`odesim methods`' columns).
+struct TableauAnalysis {
+    TableauKind kind;
+    int order;
+    int stage_order;
+    TableauStability stability;
+};
+
+TableauAnalysis analyse(const Tableau& t);
+
 } // namespace odesim

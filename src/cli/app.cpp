@@ -9,6 +9,7 @@
 #include "cli/flags/words.hpp"
 #include "cli/scenes/scenes.hpp"
 #include "io/output_file.hpp"
+#include "io/tableau_file.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -332,6 +333,8 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
         // After the scenario file, which may set the same flags.
         return runner->second.run(bounds);
     } catch (const UsageError& e) {
+        return fail(exit_usage, fmt::format("{} ({})", e.what(), hint));
+    } catch (const odesim::TableauFileError& e) { // methods --check FILE
         return fail(exit_usage, fmt::format("{} ({})", e.what(), hint));
     } catch (const odesim::IoError& e) {
         return fail(exit_io, e.what());

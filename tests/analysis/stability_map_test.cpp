@@ -4,7 +4,7 @@
 // Im z = 2 and unbounded beyond it (ω·dt < 2, the leapfrog limit).
 #include "analysis/stability_map.hpp"
 
-#include "cli/flags/tableau_methods.hpp"
+#include "io/tableau_methods.hpp"
 #include "support.hpp"
 
 #include <complex>
@@ -69,7 +69,7 @@ TYPED_TEST(StabilityMap, PartitionedMethodsHoldTheImaginaryAxisBelowTwo) {
 TEST(StabilityMap, LibraryTableausAgreeWithTheirStabilityFunction) {
     for (const char* name :
          {"ralston", "ssprk3", "rk38", "dopri5", "gauss-legendre-4", "radau-iia-3", "sdirk2"}) {
-        const TableauRk t = *cli::library_tableau(name);
+        const TableauRk t = *library_tableau(name);
         expect_map_agrees_with_theory(
             t, [&](std::complex<double> z) { return t.stability(z); }, name);
     }

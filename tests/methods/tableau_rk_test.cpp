@@ -4,7 +4,7 @@
 // last step; its R(z) is the tableau's.
 #include "methods/tableau_rk.hpp"
 
-#include "cli/flags/tableau_methods.hpp"
+#include "io/tableau_methods.hpp"
 #include "scenes/pendulum.hpp"
 #include "support.hpp"
 
@@ -83,7 +83,7 @@ TYPED_TEST(TableauOfBuiltin, ReproducedFromItsTableauFile) {
         const std::string path = std::string(ODESIM_TEST_TABLEAUS "/") + std::string(M::name) + ".toml";
         ASSERT_TRUE(std::filesystem::is_regular_file(path))
             << "no tableau file " << path << " for " << M::name;
-        const TableauRk file = cli::load_tableau(path);
+        const TableauRk file = load_tableau(path);
         EXPECT_EQ(file.tableau().name, M::name);
         EXPECT_EQ(file.name(), std::string(M::name) + " (" + path + ")");
         EXPECT_EQ(file.order(), M::order);

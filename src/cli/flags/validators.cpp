@@ -2,7 +2,7 @@
 #include "cli/flags/validators.hpp"
 
 #include "cli/base/errors.hpp"
-#include "cli/flags/tableau_methods.hpp"
+#include "io/tableau_methods.hpp"
 
 #include "io/summary.hpp"
 #include "methods/registry.hpp"
@@ -197,7 +197,7 @@ std::optional<AnyMethod> find_method(std::string_view text, std::string& file_pr
     if (text.size() > 5 && text.substr(text.size() - 5) == ".toml") {
         try {
             return AnyMethod(load_tableau(std::string(text)));
-        } catch (const UsageError& e) {
+        } catch (const TableauFileError& e) {
             file_problem = e.what();
             return std::nullopt;
         }

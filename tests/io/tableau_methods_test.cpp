@@ -1,10 +1,9 @@
 // Methods as tableaus: the library's files (src/methods/tableaus/) have their known orders, stability
 // functions and limits; the built-in Runge–Kutta methods' tableaus agree with what the methods declare;
 // a tableau file that declares a refuted order, or is not consistent, is refused.
-#include "cli/flags/tableau_methods.hpp"
+#include "io/tableau_methods.hpp"
 
 #include "analysis/comparison.hpp"
-#include "cli/base/errors.hpp"
 #include "core/ground_impact.hpp"
 #include "support.hpp"
 
@@ -19,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace odesim::cli {
+namespace odesim::test {
 namespace {
 
 const std::filesystem::path library = ODESIM_TABLEAU_LIBRARY;
@@ -204,7 +203,7 @@ std::string write_file(const std::string& name, const std::string& text) {
 std::string refusal(const std::string& path) {
     try {
         load_tableau(path);
-    } catch (const UsageError& e) {
+    } catch (const TableauFileError& e) {
         return e.what();
     }
     ADD_FAILURE() << path << " was accepted";
@@ -230,10 +229,10 @@ TEST(LoadTableau, RefusesAMethodThatIsNotConsistent) {
         << message;
 }
 
-TEST(LoadTableau, TheFilesOwnRefusalsBecomeUsageErrors) {
+TEST(LoadTableau, PassesOnTheFilesRefusalOfItsForm) {
     const std::string path = write_file("bad.toml", "[tableau]\nname = \"x\"\n");
     EXPECT_NE(refusal(path).find(path + ": tableau.a: missing"), std::string::npos);
 }
 
 } // namespace
-} // namespace odesim::cli
+} // namespace odesim::test

@@ -1,7 +1,5 @@
-#include "cli/flags/tableau_methods.hpp"
+#include "io/tableau_methods.hpp"
 
-#include "cli/base/errors.hpp"
-#include "io/tableau_file.hpp"
 #include "methods/registry.hpp"
 #include "methods/tableau_library.hpp"
 
@@ -11,11 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
-namespace odesim::cli {
-
-TableauAnalysis analyse(const Tableau& t) {
-    return {kind(t), order(t), stage_order(t), stability(t)};
-}
+namespace odesim {
 
 namespace {
 
@@ -24,12 +18,12 @@ namespace {
 TableauRk checked(TableauFile file, const std::string& path, const std::string& reported_file) {
     const int computed = order(file.tableau);
     if (computed == 0) {
-        throw UsageError(fmt::format("{}: tableau.b: the weights sum to {}, so the method is not consistent "
+        throw TableauFileError(fmt::format("{}: tableau.b: the weights sum to {}, so the method is not consistent "
                                      "(order 0); allowed: weights that sum to 1",
                                      path, file.tableau.b.sum()));
     }
     if (file.declared_order && *file.declared_order != computed) {
-        throw UsageError(fmt::format("{}: tableau.order: {} declared, but the order conditions give {}; "
+        throw TableauFileError(fmt::format("{}: tableau.order: {} declared, but the order conditions give {}; "
                                      "allowed: {} (or no order key)",
                                      path, *file.declared_order, computed, computed));
     }
@@ -43,7 +37,7 @@ TableauRk load_tableau(const std::string& path) {
     try {
         file = read_tableau_file(path);
     } catch (const TableauFileError& e) {
-        throw UsageError(e.what());
+        throw TableauFileError(e.what());
     }
     // A file may not pass for a method odesim has, unless it is that method (the library's own file, read
     // by its path): its rows would be taken for that method's.
@@ -67,7 +61,7 @@ TableauRk load_tableau(const std::string& path) {
     const bool same = taken && taken->stages() == t.stages() && taken->a == t.a && taken->b == t.b &&
                       taken->c == t.c; // the sizes first: Eigen compares equal sizes only
     if (clash != nullptr && !same) {
-        throw UsageError(fmt::format("{}: tableau.name: '{}' is the name of the {} {}, whose coefficients "
+        throw TableauFileError(fmt::format("{}: tableau.name: '{}' is the name of the {} {}, whose coefficients "
                                      "differ; allowed: a name of its own (odesim methods lists those taken)",
                                      path, name, clash, name));
     }
@@ -105,4 +99,4 @@ std::string library_names() {
     return names;
 }
 
-} // namespace odesim::cli
+} // namespace odesim

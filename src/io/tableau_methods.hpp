@@ -1,9 +1,10 @@
-// Methods given as Butcher tableaus: a tableau file read and checked against its order conditions, and
-// the analysis `odesim methods` prints for every method that has a tableau.
+// Methods given as Butcher tableaus: a tableau file, or the library's, read and checked against its order
+// conditions, as a method to run.
 #pragma once
 
 #include "analysis/tableau.hpp"
 #include "core/tableau.hpp"
+#include "io/tableau_file.hpp"
 #include "methods/tableau_rk.hpp"
 
 #include <optional>
@@ -11,20 +12,10 @@
 #include <string_view>
 #include <vector>
 
-namespace odesim::cli {
+namespace odesim {
 
-/// What the analysis of a tableau finds.
-struct TableauAnalysis {
-    TableauKind kind;
-    int order;
-    int stage_order;
-    TableauStability stability;
-};
-
-TableauAnalysis analyse(const Tableau& t);
-
-/// The tableau file at `path`, read (io/tableau_file) and checked: refused with a UsageError naming the
-/// file when its form is wrong, when the method is not consistent (Σb ≠ 1: order 0), or when it declares
+/// The tableau file at `path`, read (io/tableau_file) and checked: refused with a TableauFileError naming
+/// the file when its form is wrong, when its name is a built-in's or the library's with other coefficients, when the method is not consistent (Σb ≠ 1: order 0), or when it declares
 /// an order the conditions refute (both numbers in the message).
 TableauRk load_tableau(const std::string& path);
 
@@ -38,4 +29,4 @@ std::vector<TableauRk> library_tableaus();
 /// "butcher6, dopri5, ...": the library's names, for messages.
 std::string library_names();
 
-} // namespace odesim::cli
+} // namespace odesim
