@@ -14,6 +14,7 @@
 
 #include <array>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -71,11 +72,30 @@ template <Scene S, class Event, class Observer>
 Outcome integrate(const AnyMethod& m, const S& scene, double dt_s, const Horizon& horizon, const Event& event,
                   Observer& observer) {
     return std::visit(
-        [&]<class M>(const M& method) {
+        [&]<class M>(const M& method) -> Outcome {
             if constexpr (std::is_same_v<M, TableauRk>) {
                 return integrate(method, scene, dt_s, horizon, event, observer);
-            } else {
+            } else if constexpr (MethodFor<M, S>) {
                 return integrate<M>(scene, dt_s, horizon, event, observer);
+            } else {
+                // The command line refuses these first (a method that needs an affine scene).
+                throw std::invalid_argument(std::string(M::name) + " needs a scene that is affine");
+            }
+        },
+        m);
+}
+
+/// Whether `m` can step a scene of type S: every method an AffineScene; any other, the methods that need
+/// only its acceleration (not the implicit ones, which solve with the linearisation, nor Verlet, whose
+/// velocity update is solved exactly with it).
+template <Scene S>
+bool runs_on(const AnyMethod& m) {
+    return std::visit(
+        []<class M>(const M& method) {
+            if constexpr (std::is_same_v<M, TableauRk>) {
+                return AffineScene<S> || !method.implicit();
+            } else {
+                return MethodFor<M, S>;
             }
         },
         m);

@@ -33,6 +33,7 @@ struct RunCommandOptions {
 template <SceneSetup Setup>
 int run_scene(const Setup& setup, const RunOptions& opt) {
     using S = typename Setup::SceneType;
+    check_method<Setup>(opt.method);
     check_steps(setup, {opt.dt_s}, opt.max_steps);
     if (opt.summary_path == "-" && opt.output_path == "-") {
         throw UsageError("--summary: '-' is stdout, where the trajectory goes too; allowed: - with -o FILE "
@@ -46,14 +47,23 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
     RunOutput<S> output{&csv, &progress}; // compared always: -q does not silence the verdict
     Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output,
                          wanted && !opt.no_timing ? summary_timing_s : 0.0, opt.warn_above_pct);
-    // What the theory says of this step: in the summary, and in the verdict's reasons.
-    const StepStability st = step_stability(setup, opt.method, opt.dt_s);
-    m.summary.add("amplification_per_step", st.amplification_per_step);
-    m.summary.add("stable_dt_max_s",
-                  only_if(st.theory.kind != StabilityKind::unconditional,
-                          st.theory.kind == StabilityKind::finite ? st.theory.dt_max_s : 0.0));
-    const std::string warning = verdict_warning(info(opt.method), opt.dt_s, m, st, setup.motion_scale_m(),
-                                                Setup::motion_scale_text, opt.warn_above_pct);
+    // What the theory says of this step: in the summary, and in the verdict's reasons (a scene that is
+    // not affine has none: its keys are empty).
+    std::string stable_steps = "its stability is not known (the scene is not affine)";
+    if constexpr (AffineScene<S>) {
+        const StepStability st = step_stability(setup, opt.method, opt.dt_s);
+        m.summary.add("amplification_per_step", st.amplification_per_step);
+        m.summary.add("stable_dt_max_s",
+                      only_if(st.theory.kind != StabilityKind::unconditional,
+                              st.theory.kind == StabilityKind::finite ? st.theory.dt_max_s : 0.0));
+        stable_steps = stable_steps_text(st.theory);
+    } else {
+        m.summary.add("amplification_per_step", std::optional<double>{});
+        m.summary.add("stable_dt_max_s", std::optional<double>{});
+    }
+    const std::string warning =
+        verdict_warning(info(opt.method), opt.dt_s, m, stable_steps, setup.motion_scale_m(),
+                        Setup::motion_scale_text, opt.warn_above_pct);
     add_parameter_columns(m.summary, setup); // what ran, as a sweep's rows say it
 
     std::optional<OutputFile> summary_file;

@@ -7,6 +7,7 @@
 #include "cli/scenes/scene_flags.hpp"
 #include "core/integrate.hpp"
 #include "io/summary.hpp"
+#include "methods/registry.hpp"
 
 #include <fmt/format.h>
 
@@ -30,7 +31,9 @@ struct ExtraNorm {
 /// A scene as the commands see it, built once from its flags, outside every loop. Its setup file gives:
 ///   name, description    the scene's subcommand and the [section] of its scenario files;
 ///   Flags, flags()       the values of its flags and its flag table (cli/scene_flags.hpp);
-///   SceneType, EventType the scene (an AffineScene: every study uses its linearisation) and what ends a run;
+///   SceneType, EventType the scene and what ends a run; a scene whose acceleration is not affine (not an
+///                        AffineScene) runs the methods that need only the acceleration (runs_on), has no
+///                        linear theory (no step modes, no stability limits), and no study but a run;
 ///   span_s, span_text    the time a run must cover, for step checks, and how messages name it;
 ///   horizon, event       what the time loop is given;
 ///   mean_rel_error_pct   the scene's relative error;
@@ -46,7 +49,7 @@ concept SceneSetup = requires(const T& setup, const typename T::Flags& flags, Su
     { T::description } -> std::convertible_to<std::string_view>;
     { T::sweep_key } -> std::convertible_to<std::string_view>;
     { T::flags() } -> std::convertible_to<std::span<const SceneFlag<typename T::Flags>>>;
-    requires AffineScene<typename T::SceneType>;
+    requires Scene<typename T::SceneType>;
     T(flags);
     { setup.scene } -> std::convertible_to<const typename T::SceneType&>;
     { setup.flags_given } -> std::convertible_to<const typename T::Flags&>;
@@ -78,11 +81,30 @@ void add_parameter_columns(Summary& s, const Setup& setup) {
 /// longer than the run, or the run needs more than max_steps of them.
 std::string step_refusal(double span_s, const std::string& what, double dt_s, std::int64_t max_steps);
 
+/// Refuses a method the scene cannot run (runs_on): one that solves with the linearisation, on a scene
+/// that is not affine.
+template <SceneSetup Setup>
+void check_method(const AnyMethod& method) {
+    using S = typename Setup::SceneType;
+    if (!runs_on<S>(method)) {
+        std::string allowed;
+        for (const AnyMethod& m : all_methods()) {
+            if (runs_on<S>(m)) {
+                allowed += fmt::format("{}{}", allowed.empty() ? "" : ", ", info(m).name);
+            }
+        }
+        throw UsageError(fmt::format("--method: '{}' solves with the scene's linearisation, and the {}'s "
+                                     "acceleration is not affine; allowed: {}, or an explicit tableau",
+                                     info(method).name, Setup::name, allowed));
+    }
+}
+
 /// Refuses steps the scene cannot take (step_refusal), naming the first.
 template <SceneSetup Setup>
 void check_steps(const Setup& setup, const std::vector<double>& steps, std::int64_t max_steps) {
     for (double dt : steps) {
-        if (const std::string why = step_refusal(setup.span_s(), setup.span_text(), dt, max_steps); !why.empty()) {
+        if (const std::string why = step_refusal(setup.span_s(), setup.span_text(), dt, max_steps);
+            !why.empty()) {
             throw UsageError(why);
         }
     }

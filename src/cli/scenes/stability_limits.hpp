@@ -39,8 +39,10 @@ StepStability step_stability(const Setup& setup, const AnyMethod& method, double
 std::string stable_steps_text(const StabilityTheory& theory);
 
 /// The one-line warning a run far from the exact solution gets on stderr, or "" when it is not far: how far
-/// (its error against the motion's scale, scale_m, described by scale_text) and why (the verdict's reasons).
-std::string verdict_warning(const MethodInfo& method, double dt_s, const Measured& m, const StepStability& st,
-                            double scale_m, std::string_view scale_text, double warn_above_pct);
+/// (its error against the motion's scale, scale_m, described by scale_text) and why (the verdict's reasons,
+/// with `stable_steps`, what the theory says of the method's stable steps: stable_steps_text).
+std::string verdict_warning(const MethodInfo& method, double dt_s, const Measured& m,
+                            std::string_view stable_steps, double scale_m, std::string_view scale_text,
+                            double warn_above_pct);
 
 } // namespace odesim::cli

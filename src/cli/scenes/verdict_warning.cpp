@@ -17,8 +17,9 @@ std::string stable_steps_text(const StabilityTheory& theory) {
     return "stable at every step";
 }
 
-std::string verdict_warning(const MethodInfo& method, double dt_s, const Measured& m, const StepStability& st,
-                            double scale_m, std::string_view scale_text, double warn_above_pct) {
+std::string verdict_warning(const MethodInfo& method, double dt_s, const Measured& m,
+                            std::string_view stable_steps, double scale_m, std::string_view scale_text,
+                            double warn_above_pct) {
     if (!m.verdict.far) {
         return {};
     }
@@ -30,7 +31,7 @@ std::string verdict_warning(const MethodInfo& method, double dt_s, const Measure
         "motion's scale, {:.4g} m ({}; --warn-above {} %); {}",
         method.name, dt_s, how_far, scale_m, scale_text, warn_above_pct,
         explain_reasons(m.verdict, m.modes, m.outcome.steps, dt_s, method.has_stability_function,
-                        stable_steps_text(st.theory)));
+                        std::string(stable_steps)));
 }
 
 } // namespace odesim::cli
