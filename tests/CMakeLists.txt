@@ -14,6 +14,7 @@ add_executable(odesim_tests
   cli/commands_test.cpp
   cli/flags/flags_test.cpp
   cli/scenes/measure_test.cpp
+  cli/scenes/pendulum_setup_test.cpp
   cli/scenes/scene_flags_test.cpp
   cli/scenes/stability_limits_test.cpp
   cli/commands/study_test.cpp
@@ -66,6 +67,14 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND NOT ODESIM_SANITIZE AND NOT ODESIM
   target_link_options(odesim_tsan PRIVATE -fsanitize=thread)
   target_link_libraries(odesim_tsan PRIVATE odesim_core odesim_warnings)
   target_precompile_headers(odesim_tsan PRIVATE ${ODESIM_HEAVY_HEADERS})
+endif()
+# pendulum_cli: the command line with one test scene that is not affine (tests/cli/scenes/pendulum_cli.cpp);
+# tests/cli/wiring_test.sh runs it, in the Release pass only (as every CLI case but the threaded ones).
+if(NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE)
+  add_executable(pendulum_cli cli/scenes/pendulum_cli.cpp)
+  target_include_directories(pendulum_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(pendulum_cli PRIVATE odesim_core odesim_warnings)
+  target_precompile_headers(pendulum_cli PRIVATE ${ODESIM_HEAVY_HEADERS})
 endif()
 target_compile_definitions(odesim_tests PRIVATE ODESIM_TABLEAU_LIBRARY="${PROJECT_SOURCE_DIR}/src/methods/tableaus"
                            ODESIM_TEST_TABLEAUS="${CMAKE_CURRENT_SOURCE_DIR}/methods/tableaus")

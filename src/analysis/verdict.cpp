@@ -102,7 +102,8 @@ std::string explain_reasons(const Verdict& v, const StepModes& modes, std::int64
                                     steps == 1 ? "" : "s", dt_s));
     }
     if (parts.empty()) {
-        return "the linear theory names no cause: the step is stable and resolves the motion";
+        return modes.known ? "the linear theory names no cause: the step is stable and resolves the motion"
+                           : "the scene is not affine, and has no linear theory to name a cause";
     }
     return fmt::format("{}", fmt::join(parts, "; "));
 }

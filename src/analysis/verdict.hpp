@@ -40,6 +40,8 @@ struct StepModes {
     bool time_scale_is_period = false;
     /// time_scale_s / h.
     double steps_per_time_scale = std::numeric_limits<double>::infinity();
+    /// False on a scene that is not affine: it has no linear theory, and these say nothing.
+    bool known = true;
 };
 
 /// The shortest time scale of the modes λ, as StepModes defines it.

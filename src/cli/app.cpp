@@ -7,7 +7,6 @@
 #include "cli/config_file.hpp"
 #include "cli/flags/flags.hpp"
 #include "cli/flags/words.hpp"
-#include "cli/scenes/scenes.hpp"
 #include "io/output_file.hpp"
 #include "io/tableau_file.hpp"
 
@@ -19,8 +18,11 @@
 #include <cstdio>
 #include <exception>
 #include <map>
+#include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -31,15 +33,25 @@ namespace odesim::cli {
 
 namespace {
 
+/// The scenes' names (the scene commands of `spec`), each written as `each` says, joined by " or ".
+std::string scene_sections(const AppSpec& spec, std::string_view each) {
+    std::string out;
+    for (const Command& c : spec.commands) {
+        if (c.scene) {
+            out += fmt::format("{}{}", out.empty() ? "" : " or ", fmt::format(fmt::runtime(each), c.name));
+        }
+    }
+    return out;
+}
+
 /// --config, and the exit codes, under every level's help.
-std::string footer_help() {
-    const std::string sections = scene_names(" or ", "[{}]");
+std::string footer_help(const AppSpec& spec) {
     return fmt::format("--config FILE (anywhere on the line) reads a scenario: a TOML file with a\n"
                        "{} section of flag = value lines, or an installed one by name\n"
                        "(--config cannon-drag-free). Flags on the command line override it.\n"
                        "Exit codes: 0 success, 1 I/O failure, 2 usage or invalid input, 3 diverged,\n"
                        "4 unreachable target.",
-                       sections);
+                       scene_sections(spec, "[{}]"));
 }
 
 /// One line on stderr: "odesim: error: <what>", control characters (from a file or an argument) shown as '?'.
@@ -230,9 +242,9 @@ private:
     }
 };
 
-bool is_subcommand(std::string_view name) {
-    const std::span<const Command> all = commands();
-    return std::any_of(all.begin(), all.end(), [&](const Command& c) { return name == c.name; });
+bool is_subcommand(const AppSpec& spec, std::string_view name) {
+    return std::any_of(spec.commands.begin(), spec.commands.end(),
+                       [&](const Command& c) { return name == c.name; });
 }
 
 /// The subcommand the arguments name, as CLI11 will find it: the first argument that is neither an
@@ -249,61 +261,56 @@ std::string_view named_subcommand(int argc, const char* const* argv) {
     return {};
 }
 
-} // namespace
-
-int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Declare declare) {
-    CLI::App app("odesim: fixed-step ODE integrators compared on a cannon and a spring", "odesim");
+/// Declares the top level's flags and every subcommand of `spec` on `app`: the flags of the one the
+/// arguments name, or of all. Returns the runners of those declared, by name.
+std::map<std::string_view, Runner> declare(CLI::App& app, const AppSpec& spec, std::string& config_path,
+                                           int argc, const char* const* argv, Declare which) {
     add_version_flag(app);
     app.require_subcommand(1);
-    std::string config_path;
     app.add_option("--config", config_path,
                    "read flags from a scenario: a TOML file, or an installed one's name")
         ->type_name("FILE|NAME");
-
     // Declaring every subcommand's flags was two thirds of a default run's instructions. When the named
     // subcommand is unknown (check_words reports it), everything is declared, as the tests' Declare::all
     // does.
     const std::string_view named = named_subcommand(argc, argv);
-    const bool declare_all = declare == Declare::all || (!named.empty() && !is_subcommand(named));
+    const bool all = which == Declare::all || (!named.empty() && !is_subcommand(spec, named));
     std::map<std::string_view, Runner> runners;
-    for (const Command& c : commands()) {
+    for (const Command& c : spec.commands) {
         CLI::App& sub = add_subcommand(app, c.name, c.description);
-        if (declare_all || named == c.name) {
+        if (all || named == c.name) {
             runners.emplace(c.name, c.setup(sub));
         }
     }
-    // Every level: the footer, and --config passed up to the top from wherever it is written.
-    const std::string footer = footer_help();
-    std::vector<CLI::App*> all{&app};
+    // Every level: the formatter, the footer, and --config passed up to the top from wherever it is written.
+    const std::string footer = footer_help(spec);
+    std::vector<CLI::App*> levels{&app};
     const auto formatter = std::make_shared<HelpFormatter>();
-    for (std::size_t i = 0; i < all.size(); ++i) {
-        all[i]->formatter(formatter);
-        all[i]->footer(footer);
-        all[i]->fallthrough();
-        for (CLI::App* sub : all[i]->get_subcommands({})) {
-            all.push_back(sub);
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+        levels[i]->formatter(formatter);
+        levels[i]->footer(footer);
+        levels[i]->fallthrough();
+        for (CLI::App* sub : levels[i]->get_subcommands({})) {
+            levels.push_back(sub);
         }
     }
+    return runners;
+}
 
-    // The words first: a mistake of form gets odesim's own message, naming the command's help.
-    const std::vector<std::string_view> words(argv + std::min(argc, 1), argv + argc);
-    const CLI::App* command = &app;
-    try {
-        command = &check_words(app, words);
-    } catch (const UsageError& e) {
-        return fail(exit_usage, e.what());
+/// Bare odesim: what there is to run, a line each.
+int no_subcommand(const AppSpec& spec) {
+    std::string list;
+    for (const Command& c : spec.commands) {
+        list += fmt::format("  {:<22}  {}\n", c.name, c.description);
     }
-    if (argc <= 1) {
-        // Bare odesim: what there is to run, a line each.
-        std::string list;
-        for (const Command& c : commands()) {
-            list += fmt::format("  {:<22}  {}\n", c.name, c.description);
-        }
-        fmt::print(stderr, "odesim: error: a subcommand is required; allowed:\n{}(see odesim --help)\n",
-                   list);
-        return exit_usage;
-    }
-    const std::string hint = help_hint(*command);
+    fmt::print(stderr, "{}: error: a subcommand is required; allowed:\n{}(see {} --help)\n", spec.name, list,
+               spec.name);
+    return exit_usage;
+}
+
+/// Parses the command line: nothing when the command is to run, else the exit code of what parsing ended
+/// with (help, the version, a mistake).
+std::optional<int> parse(CLI::App& app, int argc, const char* const* argv, const std::string& hint) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -315,7 +322,13 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
     } catch (const CLI::ParseError& e) {
         return fail(exit_usage, fmt::format("{} ({})", e.what(), hint));
     }
+    return std::nullopt;
+}
 
+/// Applies the scenario file, if one was given, then runs the parsed command; every error becomes its exit
+/// code, with the command's help hint for a usage error.
+int run_parsed(CLI::App& app, const AppSpec& spec, const std::map<std::string_view, Runner>& runners,
+               const std::string& config_path, const RunBounds& bounds, const std::string& hint) {
     try {
         const auto runner = runners.find(app.get_subcommands().front()->get_name());
         if (runner == runners.end()) {
@@ -326,7 +339,7 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
             if (section.empty()) {
                 throw UsageError(fmt::format("--config: '{}' is a scene's scenario; allowed: with a {} "
                                              "command only",
-                                             config_path, scene_names(" or ")));
+                                             config_path, scene_sections(spec, "{}")));
             }
             apply_config(*leaf(&app), section, config_path);
         }
@@ -341,6 +354,36 @@ int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Decla
     } catch (const std::exception& e) {
         return fail(exit_io, std::string("internal error: ") + e.what());
     }
+}
+
+} // namespace
+
+int run_app(const AppSpec& spec, int argc, const char* const* argv, const RunBounds& bounds, Declare which) {
+    CLI::App app(std::string(spec.title), std::string(spec.name));
+    std::string config_path;
+    const std::map<std::string_view, Runner> runners = declare(app, spec, config_path, argc, argv, which);
+    // The words first: a mistake of form gets odesim's own message, naming the command's help.
+    const std::vector<std::string_view> words(argv + std::min(argc, 1), argv + argc);
+    const CLI::App* command = &app;
+    try {
+        command = &check_words(app, words);
+    } catch (const UsageError& e) {
+        return fail(exit_usage, e.what());
+    }
+    if (argc <= 1) {
+        return no_subcommand(spec);
+    }
+    const std::string hint = help_hint(*command);
+    if (const std::optional<int> ended = parse(app, argc, argv, hint)) {
+        return *ended;
+    }
+    return run_parsed(app, spec, runners, config_path, bounds, hint);
+}
+
+int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Declare which) {
+    return run_app(
+        {"odesim", "odesim: fixed-step ODE integrators compared on a cannon and a spring", commands()}, argc,
+        argv, bounds, which);
 }
 
 } // namespace odesim::cli

@@ -19,7 +19,7 @@ Runner setup_methods(CLI::App& app);
 namespace {
 template <SceneSetup... S>
 constexpr std::array<Command, sizeof...(S)> run_commands(SceneList<S...>) {
-    return {Command{S::name, S::description, &setup_run<S>}...};
+    return {Command{S::name, S::description, &setup_run<S>, true}...};
 }
 
 constexpr std::array other_commands{

@@ -24,7 +24,8 @@ set(cli_topic_files
     studies_test.sh
     aim_test.sh
     tableau_test.sh
-    grid_test.sh)
+    grid_test.sh
+    wiring_test.sh)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness.sh)
 # A topic file left out of the list above would silently not run.
 file(GLOB cli_found_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh)
@@ -53,6 +54,9 @@ foreach(cli_file IN LISTS cli_topic_files)
     message(FATAL_ERROR "tests/cli: '${cli_driver} --list' failed (${cli_list_result})")
   endif()
   string(REPLACE "\n" ";" cli_cases "${cli_cases}")
+  if(cli_file STREQUAL "wiring_test.sh" AND (ODESIM_SANITIZE OR ODESIM_COVERAGE))
+    continue() # pendulum_cli is built for the Release pass only (tests/CMakeLists.txt)
+  endif()
   foreach(cli_case IN LISTS cli_cases)
     if(cli_case IN_LIST cli_all_cases)
       message(FATAL_ERROR "tests/cli: case '${cli_case}' of ${cli_file} is defined in another file too")
@@ -65,8 +69,14 @@ foreach(cli_file IN LISTS cli_topic_files)
     else()
       set(cli_labels cli)
     endif()
+    # The wiring cases run the command line with the tests' own scene (pendulum_cli), the others odesim.
+    if(cli_file STREQUAL "wiring_test.sh")
+      set(cli_binary $<TARGET_FILE:pendulum_cli>)
+    else()
+      set(cli_binary $<TARGET_FILE:odesim>)
+    endif()
     add_test(NAME cli.${cli_case}
-             COMMAND ${ODESIM_BASH} ${cli_driver} $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR}/scenarios ${cli_case})
+             COMMAND ${ODESIM_BASH} ${cli_driver} ${cli_binary} ${PROJECT_SOURCE_DIR}/scenarios ${cli_case})
     set_tests_properties(cli.${cli_case} PROPERTIES
                          LABELS "${cli_labels}"
                          TIMEOUT ${cli_timeout_s}

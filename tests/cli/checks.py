@@ -274,6 +274,8 @@ def summary_json_spring(path):
     check(0 <= s["energy_error_rel"] < 1e-6, f"energy_error_rel {s['energy_error_rel']}")
 
 
+# Each scene's parameter columns, written here as the tests' own statement of them; a scene with none
+# written here fails the check that uses them (a KeyError), rather than passing unchecked.
 CANNON_PARAMETERS = ["mass_kg", "powder_kg", "force_per_kg_n", "contact_time_s", "azimuth_deg", "elevation_deg",
                      "drag_kg_per_s", "gravity_mps2"]
 SPRING_PARAMETERS = ["mass_kg", "k_n_per_m", "damping_kg_per_s", "gravity_mps2", "y0_m", "v0_mps", "duration_s"]
@@ -283,7 +285,7 @@ SPRING_PARAMETERS = ["mass_kg", "k_n_per_m", "damping_kg_per_s", "gravity_mps2",
 def summary_parameters(json_path, csv_path, text_path, scene, *pairs):
     """A single run's summary says what ran: the scene's parameters, last, in all three forms, with the
     values given (pairs KEY=VALUE); the text block shows 6 significant digits, the files every digit."""
-    names = CANNON_PARAMETERS if scene == "cannon" else SPRING_PARAMETERS
+    names = {"cannon": CANNON_PARAMETERS, "spring": SPRING_PARAMETERS}[scene]
     s = load_json(json_path)
     check(list(s.keys())[-len(names):] == names, f"JSON keys end {list(s.keys())[-len(names):]}, expected {names}")
     header, rows = read_csv(csv_path)
@@ -485,6 +487,34 @@ def sweep_hits(csv_path, expected):
     check(got == expected.split(","), f"rows {got}, expected {expected.split(',')}")
     for r in rows:
         check((float(r[col["miss_m"]]) <= float(r[col["hit_radius_m"]])) == (r[col["hit"]] == "true"), f"row {r}")
+
+
+@cli_check
+def wiring_pendulum_run(csv_path, json_path):
+    """The test scene that is not affine, run by rk4 (wiring_test.sh): its own trajectory columns, its
+    closed form compared (an error of rk4's size at dt 0.01), no linear theory (its keys empty), and its
+    table's parameters last."""
+    header, rows = read_csv(csv_path)
+    check(header == ["t_s", "theta_rad", "omega_radps"], f"header {header}")
+    check(len(rows) == 1001 and float(rows[-1][0]) == 10.0, f"{len(rows)} rows, last t {rows[-1][0]}")
+    s = load_json(json_path)
+    check(s["scene"] == "pendulum" and s["method"] == "rk4" and s["status"] == "completed", "scene/method/status")
+    check(0 < s["max_abs_error_m"] < 1e-8, f"max_abs_error_m {s['max_abs_error_m']}")
+    check(s["amplification_per_step"] is None and s["stable_dt_max_s"] is None, "linear-theory keys not empty")
+    names = ["omega0_per_s", "theta0_rad", "duration_s"]
+    check(list(s.keys())[-3:] == names, f"keys end {list(s.keys())[-3:]}")
+
+
+@cli_check
+def help_lists_flags(help_path, *flags):
+    """Each flag in the --help text, as odesim's formatter writes a scene's number: its unit as the value's
+    name, then its meaning, its default and its interval (wiring_test.sh)."""
+    entries = {long: (name, text) for _, long, name, text in help_entries(open(help_path).read())}
+    for flag in flags:
+        check(flag in entries, f"{flag} is not in the help")
+        name, text = entries[flag]
+        check(name != "" and name.upper() == name, f"{flag}: value name {name!r}")
+        check("[default: " in text and "; in " in text, f"{flag}: no default and interval in {text!r}")
 
 
 # ---------------------------------------------------------------------------------------------------------
@@ -719,7 +749,7 @@ def bad_numbers_walk(odesim, run, path):
     import tempfile
     words = path.split()
     h = subprocess.run([odesim] + words + ["--help"], stdout=subprocess.PIPE, text=True, check=True).stdout
-    base = [a for a in WALK_BASE[path]]
+    base = [a for a in WALK_BASE.get(path, [])]  # a scene's run needs none
     tried = 0
     for short, long, value_name, text in help_entries(h):
         for kind, value in bad_values(value_name, text):
@@ -760,6 +790,14 @@ def cannon_default_scale():
     return max(rng, apex)
 
 
+def scene_names(odesim):
+    """The scenes of odesim, as its sweep lists them (its subcommands)."""
+    import subprocess
+    h = subprocess.run([odesim, "sweep", "--help"], stdout=subprocess.PIPE, text=True, check=True).stdout
+    section = h.split("\nSubcommands:\n", 1)[1].split("\n\n", 1)[0]
+    return [line.split()[0] for line in section.splitlines() if line.startswith("  ") and line.strip()]
+
+
 VERDICT_STEPS = [1e-4, 1e-3, 0.003, 0.01, 0.03, 0.06, 0.1, 0.3, 1.0, 1.7, 3.0]
 
 
@@ -770,8 +808,10 @@ def verdict_property(odesim, run, methods_csv):
     methods = [r[0] for r in rows]
     check(len(methods) >= 20, f"only {len(methods)} methods")
     scales = {"cannon": cannon_default_scale(), "spring": 5 * 9.81 / 15}
+    scenes = scene_names(odesim)
+    check(sorted(scenes) == sorted(scales), f"odesim's scenes {scenes}, this check's {sorted(scales)}")
     counted = {"far": 0, "close": 0}
-    for scene in ("cannon", "spring"):
+    for scene in scenes:
         for dt in VERDICT_STEPS:
             if scene == "cannon" and dt > 1.0:
                 continue  # longer than the 1.48 s flight: refused

@@ -20,8 +20,11 @@ TEST(Commands, ARunSubcommandPerSceneThenTheRestEachOnce) {
     (Scenes{});
     const std::span<const Command> all = commands();
     ASSERT_GT(all.size(), scenes.size());
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
-        EXPECT_EQ(all[i].name, scenes[i]);
+    for (std::size_t i = 0; i < all.size(); ++i) { // the scenes' runs first, marked as scenes
+        EXPECT_EQ(all[i].scene, i < scenes.size()) << all[i].name;
+        if (i < scenes.size()) {
+            EXPECT_EQ(all[i].name, scenes[i]);
+        }
     }
     std::set<std::string_view> names;
     for (const Command& c : all) {
@@ -35,9 +38,17 @@ TEST(Commands, ARunSubcommandPerSceneThenTheRestEachOnce) {
 }
 
 TEST(Scenes, NamesJoinInListOrder) {
-    EXPECT_EQ(scene_names("|"), "cannon|spring");
-    EXPECT_EQ(scene_names(" or "), "cannon or spring");
-    EXPECT_EQ(scene_names(" or ", "[{}]"), "[cannon] or [spring]");
+    // From the scene list, whatever it holds: its names in order, each written as asked.
+    std::string bars;
+    std::string sections;
+    [&]<SceneSetup... S>(SceneList<S...>) {
+        ((bars += (bars.empty() ? "" : "|") + std::string(S::name)), ...);
+        ((sections += (sections.empty() ? "" : " or ") + ("[" + std::string(S::name) + "]")), ...);
+    }
+    (Scenes{});
+    EXPECT_EQ(scene_names("|"), bars);
+    EXPECT_EQ(scene_names(" or ", "[{}]"), sections);
+    EXPECT_NE(bars.find('|'), std::string::npos); // at least two scenes: the separator is tested
 }
 
 } // namespace

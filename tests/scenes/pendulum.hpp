@@ -7,13 +7,17 @@
 #include <boost/math/special_functions/ellint_1.hpp>
 #include <boost/math/special_functions/jacobi_elliptic.hpp>
 
+#include <array>
 #include <cmath>
+#include <string_view>
 
 namespace odesim::test {
 
 struct Pendulum {
     static constexpr int dim = 1;
     using StateType = State<1>;
+    static constexpr std::array<std::string_view, 1> position_names{"theta_rad"};
+    static constexpr std::array<std::string_view, 1> velocity_names{"omega_radps"};
 
     double omega0_per_s = 1.0; ///< √(g/L)
     double theta0_rad = 1.0;   ///< released from rest here, |θ0| < π

@@ -37,6 +37,7 @@ struct Command {
     std::string_view name;
     std::string_view description;
     Runner (*setup)(CLI::App& sub); ///< declares the flags on `sub`
+    bool scene = false;             ///< a scene's run: its name is a scenario file's [section]
 };
 
 /// Every subcommand, in --help's order: a run subcommand per scene, then the studies and the rest.

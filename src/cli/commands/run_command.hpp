@@ -49,7 +49,7 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
                          wanted && !opt.no_timing ? summary_timing_s : 0.0, opt.warn_above_pct);
     // What the theory says of this step: in the summary, and in the verdict's reasons (a scene that is
     // not affine has none: its keys are empty).
-    std::string stable_steps = "its stability is not known (the scene is not affine)";
+    std::string stable_steps;
     if constexpr (AffineScene<S>) {
         const StepStability st = step_stability(setup, opt.method, opt.dt_s);
         m.summary.add("amplification_per_step", st.amplification_per_step);

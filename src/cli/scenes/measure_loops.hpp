@@ -87,8 +87,10 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
     s.add("rms_error_m", only_if(compared, comparison.rms_error_m()));
     s.add("final_error_m", only_if(compared, comparison.error_m()));
     // The verdict: a run with no state compared (none after the first) is judged on none.
-    if constexpr (AffineScene<S>) { // a scene that is not affine has no linear theory: no modes
+    if constexpr (AffineScene<S>) {
         m.modes = step_modes(setup, method, dt_s);
+    } else {
+        m.modes.known = false; // a scene that is not affine has no linear theory
     }
     m.verdict = judge(compared ? setup.verdict_error_m(out, comparison) : 0.0, setup.motion_scale_m(),
                       warn_above_pct, out.steps, m.modes);

@@ -31,7 +31,8 @@ struct ExtraNorm {
 /// A scene as the commands see it, built once from its flags, outside every loop. Its setup file gives:
 ///   name, description    the scene's subcommand and the [section] of its scenario files;
 ///   Flags, flags()       the values of its flags and its flag table (cli/scene_flags.hpp);
-///   SceneType, EventType the scene and what ends a run; a scene whose acceleration is not affine (not an
+///   SceneType, EventType the scene (with its trajectory columns' names) and what ends a run; a scene whose
+///   acceleration is not affine (not an
 ///                        AffineScene) runs the methods that need only the acceleration (runs_on), has no
 ///                        linear theory (no step modes, no stability limits), and no study but a run;
 ///   span_s, span_text    the time a run must cover, for step checks, and how messages name it;
@@ -50,6 +51,9 @@ concept SceneSetup = requires(const T& setup, const typename T::Flags& flags, Su
     { T::sweep_key } -> std::convertible_to<std::string_view>;
     { T::flags() } -> std::convertible_to<std::span<const SceneFlag<typename T::Flags>>>;
     requires Scene<typename T::SceneType>;
+    // The trajectory's columns: the names of the position's and the velocity's components.
+    requires T::SceneType::position_names.size() == T::SceneType::dim;
+    requires T::SceneType::velocity_names.size() == T::SceneType::dim;
     T(flags);
     { setup.scene } -> std::convertible_to<const typename T::SceneType&>;
     { setup.flags_given } -> std::convertible_to<const typename T::Flags&>;

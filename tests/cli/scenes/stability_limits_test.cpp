@@ -1,10 +1,10 @@
 // A method's stability limits as `odesim stability` computes them (the loops compiled in the setups): the
 // measured limit lands within 2 % above theory, and never more than the bisection's 0.1 % below, wherever
 // theory is finite, on the cannon with drag 50 and 2 kg/s and on both springs, damped too.
-#include "io/tableau_methods.hpp"
 #include "cli/scenes/cannon_setup.hpp"
 #include "cli/scenes/spring_setup.hpp"
 #include "cli/scenes/stability_limits.hpp"
+#include "io/tableau_methods.hpp"
 
 #include "support.hpp"
 
