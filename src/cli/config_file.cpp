@@ -74,69 +74,65 @@ std::vector<std::filesystem::path> scenario_folders() {
     return folders;
 }
 
-void apply_config(CLI::App& command, std::string_view scene, const std::string& value) {
-    const std::string path = scenario_path(value);
+namespace {
+
+/// The TOML items of the scenario at `path`, or refused when it cannot be read.
+std::vector<CLI::ConfigItem> read_items(const std::string& path) {
     std::error_code ec;
+    const std::string unreadable =
+        fmt::format("--config: '{}' cannot be read; allowed: the path of a scenario file", path);
     if (!std::filesystem::is_regular_file(path, ec)) {
-        throw UsageError(
-            fmt::format("--config: '{}' cannot be read; allowed: the path of a scenario file", path));
+        throw UsageError(unreadable);
     }
-    std::vector<CLI::ConfigItem> items;
     try {
-        items = CLI::ConfigTOML().from_file(path);
+        return CLI::ConfigTOML().from_file(path);
     } catch (const CLI::Error&) {
-        throw UsageError(
-            fmt::format("--config: '{}' cannot be read; allowed: the path of a scenario file", path));
+        throw UsageError(unreadable);
     }
+}
+
+/// One `flag = value` line of the scene's section, applied to `command` unless the command line gave it.
+/// Refused when it is outside that section or not a long flag of the command.
+void apply_item(CLI::App& command, std::string_view scene, const std::string& path,
+                const CLI::ConfigItem& item) {
     const std::string not_scenario = fmt::format(
         "--config: '{}' is not a scenario file; allowed: TOML with one {} section of flag = value lines",
         path, scene_names(" or ", "[{}]"));
-    bool has_section = false; // an empty file, or one of comments only, is not a scenario
-    for (const CLI::ConfigItem& item : items) {
-        has_section = has_section || (item.parents.size() == 1 && item.parents.front() == scene);
-        if (item.name == "++" || item.name == "--") {
-            continue; // CLI11's markers where a section opens and closes
-        }
-        if (!printable(item.name) || std::any_of(item.parents.begin(), item.parents.end(),
-                                                 [](const std::string& p) { return !printable(p); })) {
-            throw UsageError(not_scenario);
-        }
-        const std::string key = item.fullname();
-        if (item.parents.empty()) {
-            throw UsageError(
-                fmt::format("--config: key '{}' in '{}' is outside a section; allowed: flags under a "
-                            "[{}] section",
-                            key, path, scene));
-        }
-        if (item.parents.size() != 1 || item.parents.front() != scene) {
-            throw UsageError(
-                fmt::format("--config: '{}' sets [{}] keys ('{}'); allowed: a [{}] section for this "
-                            "command",
-                            path, item.parents.front(), key, scene));
-        }
-        CLI::Option* opt = command.get_option_no_throw("--" + item.name);
-        if (opt == nullptr || item.name == "help" || item.name == "version") {
-            throw UsageError(fmt::format("--config: unknown key '{}' in '{}'; allowed: the long flags of "
-                                         "odesim {}, without the dashes",
-                                         key, path, command.get_name()));
-        }
-        if (opt->count() > 0) {
-            continue; // given on the command line, which wins
-        }
-        try {
-            opt->add_result(item.inputs);
-            opt->run_callback();
-        } catch (const CLI::Error& e) {
-            throw UsageError(fmt::format("--config: '{}': {}", path, e.what()));
-        }
+    if (!printable(item.name) || std::any_of(item.parents.begin(), item.parents.end(),
+                                             [](const std::string& p) { return !printable(p); })) {
+        throw UsageError(not_scenario);
     }
-    if (!has_section) {
-        throw UsageError(fmt::format("--config: '{}' has no [{}] section; allowed: a scenario file with a "
-                                     "[{}] section of flag = value lines",
-                                     path, scene, scene));
+    const std::string key = item.fullname();
+    if (item.parents.empty()) {
+        throw UsageError(fmt::format(
+            "--config: key '{}' in '{}' is outside a section; allowed: flags under a [{}] section", key, path,
+            scene));
     }
-    // A flag that means nothing without another (--hit-radius without --target), set by the file: CLI11
-    // checked the command line only.
+    if (item.parents.size() != 1 || item.parents.front() != scene) {
+        throw UsageError(
+            fmt::format("--config: '{}' sets [{}] keys ('{}'); allowed: a [{}] section for this command",
+                        path, item.parents.front(), key, scene));
+    }
+    CLI::Option* opt = command.get_option_no_throw("--" + item.name);
+    if (opt == nullptr || item.name == "help" || item.name == "version") {
+        throw UsageError(fmt::format("--config: unknown key '{}' in '{}'; allowed: the long flags of "
+                                     "odesim {}, without the dashes",
+                                     key, path, command.get_name()));
+    }
+    if (opt->count() > 0) {
+        return; // given on the command line, which wins
+    }
+    try {
+        opt->add_result(item.inputs);
+        opt->run_callback();
+    } catch (const CLI::Error& e) {
+        throw UsageError(fmt::format("--config: '{}': {}", path, e.what()));
+    }
+}
+
+/// A flag that means nothing without another (--hit-radius without --target), set by the file, is refused:
+/// CLI11 checked the command line only.
+void check_needs(const CLI::App& command, const std::string& path) {
     for (const CLI::Option* opt : command.get_options()) {
         for (const CLI::Option* needed : opt->get_needs()) {
             if (opt->count() > 0 && needed->count() == 0) {
@@ -147,6 +143,25 @@ void apply_config(CLI::App& command, std::string_view scene, const std::string& 
             }
         }
     }
+}
+
+} // namespace
+
+void apply_config(CLI::App& command, std::string_view scene, const std::string& value) {
+    const std::string path = scenario_path(value);
+    bool has_section = false; // an empty file, or one of comments only, is not a scenario
+    for (const CLI::ConfigItem& item : read_items(path)) {
+        has_section = has_section || (item.parents.size() == 1 && item.parents.front() == scene);
+        if (item.name != "++" && item.name != "--") { // CLI11's markers where a section opens and closes
+            apply_item(command, scene, path, item);
+        }
+    }
+    if (!has_section) {
+        throw UsageError(fmt::format("--config: '{}' has no [{}] section; allowed: a scenario file with a "
+                                     "[{}] section of flag = value lines",
+                                     path, scene, scene));
+    }
+    check_needs(command, path);
 }
 
 } // namespace odesim::cli

@@ -238,7 +238,11 @@ Coefficient evaluate_coefficient(const std::string& expression) {
     }
 }
 
-TableauFile parse_tableau_file(std::string_view text, const std::string& source) {
+namespace {
+
+/// The file's [tableau] table, parsed: refused unless it is TOML with that one table, of known keys,
+/// giving name, a and b.
+toml::table tableau_table(std::string_view text, const std::string& source) {
     toml::table root;
     try {
         root = toml::parse(text, source);
@@ -271,29 +275,29 @@ TableauFile parse_tableau_file(std::string_view text, const std::string& source)
                    "missing; allowed: a file giving name, a and b");
         }
     }
+    return *table;
+}
 
-    TableauFile file;
-    Tableau& t = file.tableau;
-    t.name = name_of(*table->get("name"), source);
-    if (const toml::node* summary = table->get("summary")) {
-        t.summary = summary_of(*summary, source);
-    }
-
-    const toml::array& b = array_of(*table->get("b"), source, "tableau.b", "an array of s coefficients");
+/// b, the weights: 1 to max_tableau_stages coefficients.
+Eigen::VectorXd weights_of(const toml::node& node, const std::string& source) {
+    const toml::array& b = array_of(node, source, "tableau.b", "an array of s coefficients");
     const int s = static_cast<int>(b.size());
     if (s < 1 || s > max_tableau_stages) {
         refuse(source, "tableau.b",
                fmt::format("{} stages; allowed: 1 to {} (s, the length of b)", s, max_tableau_stages));
     }
-    t.b = vector_of(*table->get("b"), source, "tableau.b", s);
+    return vector_of(node, source, "tableau.b", s);
+}
 
-    const toml::array& rows = array_of(*table->get("a"), source, "tableau.a",
-                                       fmt::format("an array of {} rows of {} coefficients", s, s));
+/// a, s rows of s coefficients.
+Eigen::MatrixXd matrix_of(const toml::node& node, const std::string& source, int s) {
+    const toml::array& rows =
+        array_of(node, source, "tableau.a", fmt::format("an array of {} rows of {} coefficients", s, s));
     if (static_cast<int>(rows.size()) != s) {
         refuse(source, "tableau.a",
                fmt::format("{} rows; allowed: {} (a is s × s, s = {} the length of b)", rows.size(), s, s));
     }
-    t.a.resize(s, s);
+    Eigen::MatrixXd a(s, s);
     for (int i = 0; i < s; ++i) {
         const std::string row_key = fmt::format("tableau.a[{}]", i + 1);
         const toml::array& row = array_of(*rows.get(static_cast<std::size_t>(i)), source, row_key,
@@ -304,39 +308,61 @@ TableauFile parse_tableau_file(std::string_view text, const std::string& source)
                                row.size(), s, s));
         }
         for (int j = 0; j < s; ++j) {
-            t.a(i, j) = coefficient(*row.get(static_cast<std::size_t>(j)), source,
-                                    fmt::format("{}[{}]", row_key, j + 1));
+            a(i, j) = coefficient(*row.get(static_cast<std::size_t>(j)), source,
+                                  fmt::format("{}[{}]", row_key, j + 1));
         }
     }
-    t.c = t.a.rowwise().sum();
-    if (const toml::node* c = table->get("c")) {
-        // The scenes are autonomous: a stage's time is never read, and the method a run takes is the one
-        // whose c is A's row sums. A c that says otherwise would have the analysis (the order conditions)
-        // judge another method than the one run, so it is refused, to a few ulps of each row's size.
-        const Eigen::VectorXd given = vector_of(*c, source, "tableau.c", s);
-        for (int i = 0; i < s; ++i) {
-            const double size = t.a.row(i).cwiseAbs().sum();
-            if (std::abs(given(i) - t.c(i)) >
-                16.0 * std::numeric_limits<double>::epsilon() * std::max(size, 1.0)) {
-                refuse(
-                    source, fmt::format("tableau.c[{}]", i + 1),
-                    fmt::format("{} is not the sum of row {} of a, {}; allowed: c = the row sums of a (the "
-                                "scenes are autonomous: a stage's time is that sum), or no c key",
-                                given(i), i + 1, t.c(i)));
-            }
-        }
-        t.c = given;
-    }
+    return a;
+}
 
-    if (const toml::node* order = table->get("order")) {
-        const auto* integer = order->as_integer();
-        if (integer == nullptr || integer->get() < 1 || integer->get() > 100) {
-            refuse(source, "tableau.order",
-                   fmt::format("{}; allowed: a whole number >= 1 (the order the conditions must confirm)",
-                               integer != nullptr ? fmt::to_string(integer->get())
-                                                  : fmt::format("a TOML {}", type_name(*order))));
+/// c as the file gives it, which must be a's row sums.
+Eigen::VectorXd nodes_of(const toml::node& node, const std::string& source, const Eigen::MatrixXd& a) {
+    // The scenes are autonomous: a stage's time is never read, and the method a run takes is the one whose
+    // c is A's row sums. A c that says otherwise would have the analysis (the order conditions) judge
+    // another method than the one run, so it is refused, to a few ulps of each row's size.
+    const Eigen::VectorXd sums = a.rowwise().sum();
+    const Eigen::VectorXd given = vector_of(node, source, "tableau.c", static_cast<int>(a.rows()));
+    for (int i = 0; i < given.size(); ++i) {
+        const double size = a.row(i).cwiseAbs().sum();
+        if (std::abs(given(i) - sums(i)) >
+            16.0 * std::numeric_limits<double>::epsilon() * std::max(size, 1.0)) {
+            refuse(source, fmt::format("tableau.c[{}]", i + 1),
+                   fmt::format("{} is not the sum of row {} of a, {}; allowed: c = the row sums of a (the "
+                               "scenes are autonomous: a stage's time is that sum), or no c key",
+                               given(i), i + 1, sums(i)));
         }
-        file.declared_order = static_cast<int>(integer->get());
+    }
+    return given;
+}
+
+/// The order the file declares, which the conditions must confirm.
+int order_of(const toml::node& node, const std::string& source) {
+    const auto* integer = node.as_integer();
+    if (integer == nullptr || integer->get() < 1 || integer->get() > 100) {
+        refuse(source, "tableau.order",
+               fmt::format("{}; allowed: a whole number >= 1 (the order the conditions must confirm)",
+                           integer != nullptr ? fmt::to_string(integer->get())
+                                              : fmt::format("a TOML {}", type_name(node))));
+    }
+    return static_cast<int>(integer->get());
+}
+
+} // namespace
+
+TableauFile parse_tableau_file(std::string_view text, const std::string& source) {
+    const toml::table table = tableau_table(text, source);
+    TableauFile file;
+    Tableau& t = file.tableau;
+    t.name = name_of(*table.get("name"), source);
+    if (const toml::node* summary = table.get("summary")) {
+        t.summary = summary_of(*summary, source);
+    }
+    t.b = weights_of(*table.get("b"), source);
+    t.a = matrix_of(*table.get("a"), source, static_cast<int>(t.b.size()));
+    const toml::node* c = table.get("c");
+    t.c = c != nullptr ? nodes_of(*c, source, t.a) : Eigen::VectorXd(t.a.rowwise().sum());
+    if (const toml::node* order = table.get("order")) {
+        file.declared_order = order_of(*order, source);
     }
     return file;
 }

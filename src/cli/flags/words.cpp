@@ -169,91 +169,121 @@ std::string help_hint(const CLI::App& app) {
     return fmt::format("see {} --help", command_path(app));
 }
 
-const CLI::App& check_words(const CLI::App& top, std::span<const std::string_view> args) {
-    const CLI::App* app = &top;
-    std::map<const CLI::Option*, std::string> given; // each flag as first given, e.g. "--dt 0.01"
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        std::string_view word = args[i];
-        if (word == "--") {
-            if (i + 1 < args.size()) {
-                refuse(*app,
-                       fmt::format("'{}': {} takes no argument after --", args[i + 1], command_path(*app)));
-            }
-            break;
-        }
-        if (!names_flag(word)) {
-            if (const CLI::App* sub = find_subcommand(*app, word)) {
-                app = sub;
-                continue;
-            }
-            const std::vector<std::string> subs = subcommand_names(*app);
-            if (!subs.empty()) {
-                refuse(*app,
-                       fmt::format("'{}': not a subcommand of {}; allowed: {}{}", word, command_path(*app),
-                                   fmt::join(subs, ", "), did_you_mean(word, subs)));
-            }
-            refuse(*app, fmt::format("'{}': not an argument {} takes; allowed: flags only", word,
-                                     command_path(*app)));
-        }
-        // One flag ("--dt 0.1", "--dt=0.1", "-o out.csv", "-oout.csv") or a run of short ones ("-qo out.csv":
-        // each letter a flag until one that takes a value, which takes the rest of the word or the next).
-        // Returns false at a help or version flag, which CLI11 answers.
-        auto take = [&](std::string_view name, std::optional<std::string_view> attached) {
-            const CLI::Option* opt = find_option(*app, name);
-            if (opt == nullptr) {
-                const std::vector<std::string> flags = flag_spellings(*app);
-                refuse(*app, fmt::format("{}: not a flag of {}{}", name, command_path(*app),
-                                         did_you_mean(name, flags)));
-            }
-            if (opt->check_lname("help") || opt->check_lname("version")) {
-                return false;
-            }
-            std::string as_given(name);
-            if (takes_value(*opt)) {
-                if (attached) {
-                    as_given += fmt::format("{}{}", name.starts_with("--") ? "=" : "", *attached);
-                } else if (i + 1 < args.size() && !is_flag_here(*app, args[i + 1])) {
-                    as_given += fmt::format(" {}", args[++i]);
-                } else {
-                    refuse(*app, fmt::format("{}: no value; allowed: {}", name, allowed_value(*opt)));
+namespace {
+
+/// check_words' walk over the arguments: the command reached so far, and each flag as first given.
+class WordWalk {
+public:
+    WordWalk(const CLI::App& top, std::span<const std::string_view> args) : app_(&top), args_(args) {}
+
+    /// The command the words name; stops at a help or version flag, which CLI11 answers.
+    const CLI::App& walk() {
+        for (i_ = 0; i_ < args_.size(); ++i_) {
+            const std::string_view word = args_[i_];
+            if (word == "--") {
+                if (i_ + 1 < args_.size()) {
+                    refuse(*app_, fmt::format("'{}': {} takes no argument after --", args_[i_ + 1],
+                                              command_path(*app_)));
                 }
+                break;
             }
-            if (const auto [it, first] = given.emplace(opt, as_given); !first) {
-                refuse(*app, fmt::format("{}: given twice ({}, then {}); allowed: once", name, it->second,
-                                         as_given));
+            if (!names_flag(word)) {
+                enter(word);
+            } else if (!(word.starts_with("--") ? long_flag(word) : short_flags(word))) {
+                break;
             }
-            return true;
-        };
-        if (word.starts_with("--")) {
-            const std::size_t eq = word.find('=');
-            const std::optional<std::string_view> attached =
-                eq == std::string_view::npos ? std::nullopt : std::optional(word.substr(eq + 1));
-            if (!take(word.substr(0, eq), attached)) {
-                return *app;
-            }
-            continue;
         }
-        if (word.size() > 2 && find_option(*app, word.substr(0, 2)) == nullptr) {
+        return *app_;
+    }
+
+private:
+    /// A word that is not a flag: a subcommand of the command reached, or refused.
+    void enter(std::string_view word) {
+        if (const CLI::App* sub = find_subcommand(*app_, word)) {
+            app_ = sub;
+            return;
+        }
+        const std::vector<std::string> subs = subcommand_names(*app_);
+        if (!subs.empty()) {
+            refuse(*app_, fmt::format("'{}': not a subcommand of {}; allowed: {}{}", word,
+                                      command_path(*app_), fmt::join(subs, ", "), did_you_mean(word, subs)));
+        }
+        refuse(*app_,
+               fmt::format("'{}': not an argument {} takes; allowed: flags only", word, command_path(*app_)));
+    }
+
+    /// "--dt 0.1" or "--dt=0.1".
+    bool long_flag(std::string_view word) {
+        const std::size_t eq = word.find('=');
+        const std::optional<std::string_view> attached =
+            eq == std::string_view::npos ? std::nullopt : std::optional(word.substr(eq + 1));
+        return take(word.substr(0, eq), attached);
+    }
+
+    /// "-o out.csv", "-oout.csv", or a run of short flags ("-qo out.csv": each letter a flag until one that
+    /// takes a value, which takes the rest of the word or the next).
+    bool short_flags(std::string_view word) {
+        if (word.size() > 2 && find_option(*app_, word.substr(0, 2)) == nullptr) {
             // "-mass": not a run of short flags, but a long one with a dash missing
-            const std::vector<std::string> flags = flag_spellings(*app);
-            refuse(*app, fmt::format("{}: not a flag of {}{}", word, command_path(*app),
-                                     did_you_mean(fmt::format("-{}", word), flags)));
+            const std::vector<std::string> flags = flag_spellings(*app_);
+            refuse(*app_, fmt::format("{}: not a flag of {}{}", word, command_path(*app_),
+                                      did_you_mean(fmt::format("-{}", word), flags)));
         }
         for (std::size_t k = 1; k < word.size(); ++k) {
             const std::string name{'-', word[k]};
-            const CLI::Option* opt = find_option(*app, name);
+            const CLI::Option* opt = find_option(*app_, name);
             const bool value_follows = opt != nullptr && takes_value(*opt);
             const std::optional<std::string_view> attached =
                 value_follows && k + 1 < word.size() ? std::optional(word.substr(k + 1)) : std::nullopt;
             if (!take(name, attached)) {
-                return *app;
+                return false;
             }
             if (value_follows) {
                 break;
             }
         }
+        return true;
     }
-    return *app;
+
+    /// One flag, with its value attached or next: refused when unknown, without its value, or given twice.
+    /// False at a help or version flag.
+    bool take(std::string_view name, std::optional<std::string_view> attached) {
+        const CLI::Option* opt = find_option(*app_, name);
+        if (opt == nullptr) {
+            const std::vector<std::string> flags = flag_spellings(*app_);
+            refuse(*app_, fmt::format("{}: not a flag of {}{}", name, command_path(*app_),
+                                      did_you_mean(name, flags)));
+        }
+        if (opt->check_lname("help") || opt->check_lname("version")) {
+            return false;
+        }
+        std::string as_given(name);
+        if (takes_value(*opt)) {
+            if (attached) {
+                as_given += fmt::format("{}{}", name.starts_with("--") ? "=" : "", *attached);
+            } else if (i_ + 1 < args_.size() && !is_flag_here(*app_, args_[i_ + 1])) {
+                as_given += fmt::format(" {}", args_[++i_]);
+            } else {
+                refuse(*app_, fmt::format("{}: no value; allowed: {}", name, allowed_value(*opt)));
+            }
+        }
+        if (const auto [it, first] = given_.emplace(opt, as_given); !first) {
+            refuse(*app_,
+                   fmt::format("{}: given twice ({}, then {}); allowed: once", name, it->second, as_given));
+        }
+        return true;
+    }
+
+    const CLI::App* app_;
+    std::span<const std::string_view> args_;
+    std::size_t i_ = 0;
+    std::map<const CLI::Option*, std::string> given_; // each flag as first given, e.g. "--dt 0.01"
+};
+
+} // namespace
+
+const CLI::App& check_words(const CLI::App& top, std::span<const std::string_view> args) {
+    return WordWalk(top, args).walk();
 }
 
 } // namespace odesim::cli
