@@ -28,6 +28,26 @@ struct RunCommandOptions {
     RunOptions run;
 };
 
+/// What the theory says of the run's step, added to its summary (a scene that is not affine has none:
+/// its keys are empty); returns the verdict's warning, with the theory's reasons, or "".
+template <SceneSetup Setup>
+std::string add_theory(const Setup& setup, const RunOptions& opt, Measured& m) {
+    std::string stable_steps;
+    if constexpr (AffineScene<typename Setup::SceneType>) {
+        const StepStability st = step_stability(setup, opt.method, opt.dt_s);
+        m.summary.add("amplification_per_step", st.amplification_per_step);
+        m.summary.add("stable_dt_max_s",
+                      only_if(st.theory.kind != StabilityKind::unconditional,
+                              st.theory.kind == StabilityKind::finite ? st.theory.dt_max_s : 0.0));
+        stable_steps = stable_steps_text(st.theory);
+    } else {
+        m.summary.add("amplification_per_step", std::optional<double>{});
+        m.summary.add("stable_dt_max_s", std::optional<double>{});
+    }
+    return verdict_warning(info(opt.method), opt.dt_s, m, stable_steps, setup.motion_scale_m(),
+                           Setup::motion_scale_text, opt.warn_above_pct);
+}
+
 /// Integrates the setup's scene as `opt` says and writes the trajectory; then, unless the summary would
 /// be shown nowhere, times the integration alone and writes the summary. Returns the exit code.
 template <SceneSetup Setup>
@@ -47,23 +67,7 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
     RunOutput<S> output{&csv, &progress}; // compared always: -q does not silence the verdict
     Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output,
                          wanted && !opt.no_timing ? summary_timing_s : 0.0, opt.warn_above_pct);
-    // What the theory says of this step: in the summary, and in the verdict's reasons (a scene that is
-    // not affine has none: its keys are empty).
-    std::string stable_steps;
-    if constexpr (AffineScene<S>) {
-        const StepStability st = step_stability(setup, opt.method, opt.dt_s);
-        m.summary.add("amplification_per_step", st.amplification_per_step);
-        m.summary.add("stable_dt_max_s",
-                      only_if(st.theory.kind != StabilityKind::unconditional,
-                              st.theory.kind == StabilityKind::finite ? st.theory.dt_max_s : 0.0));
-        stable_steps = stable_steps_text(st.theory);
-    } else {
-        m.summary.add("amplification_per_step", std::optional<double>{});
-        m.summary.add("stable_dt_max_s", std::optional<double>{});
-    }
-    const std::string warning =
-        verdict_warning(info(opt.method), opt.dt_s, m, stable_steps, setup.motion_scale_m(),
-                        Setup::motion_scale_text, opt.warn_above_pct);
+    const std::string warning = add_theory(setup, opt, m);
     add_parameter_columns(m.summary, setup); // what ran, as a sweep's rows say it
 
     std::optional<OutputFile> summary_file;
@@ -84,17 +88,7 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
     if (!warning.empty()) {
         fmt::print(stderr, "{}\n", warning); // --quiet silences the summary, not the verdict
     }
-    if (m.outcome.status == Status::diverged) {
-        if (m.outcome.out_of_steps) {
-            fmt::print(stderr, "odesim: diverged: no ground impact within --max-steps {} steps (t = {} s)\n",
-                       opt.max_steps, m.outcome.t_end_s);
-        } else {
-            fmt::print(stderr, "odesim: diverged at step {} (t = {} s): the state left every bound\n",
-                       m.outcome.steps, m.outcome.t_end_s);
-        }
-        return exit_diverged;
-    }
-    return exit_ok;
+    return report_divergence(m.outcome, opt.max_steps);
 }
 
 /// The scene's flags, then the run's.

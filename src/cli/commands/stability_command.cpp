@@ -96,6 +96,68 @@ int run_map(const RegionOptions& opt) {
 /// above theory's by 1 to 2 % on these scenes (tests/cli/stability_limits_test.cpp).
 constexpr double measured_agreement = 0.05;
 
+/// What a measured limit that theory does not predict says, or "" when they agree: the linear theory is
+/// exact on these scenes, so a disagreement beyond the criterion's reach is a fault of the method's step or
+/// its declared stability function.
+template <SceneSetup Setup>
+std::string disagreement(const Setup& setup, const AnyMethod& method, const StabilityLimits& limits,
+                         const StabilityCriterion& criterion) {
+    const auto& [theory, measured] = limits;
+    if (theory.kind != StabilityKind::finite || measured.capped ||
+        std::abs(measured.dt_max_s / theory.dt_max_s - 1.0) <= measured_agreement) {
+        return {};
+    }
+    // past theory's limit, the growth per step at the measured limit, and over the measured runs
+    const double r = step_stability(setup, method, measured.dt_max_s).amplification_per_step;
+    return fmt::format("measured {:.3g} x theory: weakly unstable there ({:.6g} per step, {:.3g}-fold over "
+                       "{} steps), too slowly for the error to exceed {} x the motion",
+                       measured.dt_max_s / theory.dt_max_s, r,
+                       std::pow(r, static_cast<double>(criterion.horizon_steps)), criterion.horizon_steps,
+                       criterion.error_factor);
+}
+
+/// How to read a measured limit that is not theory's finite one.
+std::string limit_note(const StabilityLimits& limits) {
+    if (limits.measured.capped) {
+        return "bounded at every step tried; measured_dt_max_s is the largest tried";
+    }
+    if (limits.theory.kind == StabilityKind::none) {
+        return "grows at every step: the measured figure is where the growth over the horizon exceeds the "
+               "criterion, and shrinks as the horizon grows";
+    }
+    if (limits.theory.kind == StabilityKind::unconditional) {
+        return "A-stable here: the measured figure is where accuracy, not stability, fails the criterion";
+    }
+    return {};
+}
+
+/// The study's row of one method: theory's limit, the measured one, and the study's own verdict.
+template <SceneSetup Setup>
+Summary stability_row(const Setup& setup, const AnyMethod& method, double tau_s,
+                      const StabilityCriterion& criterion) {
+    const StabilityLimits limits = stability_limits(setup, method, tau_s, criterion);
+    const auto& [theory, measured] = limits;
+    Summary row;
+    row.add("scene", std::string(Setup::name));
+    row.add("method", std::string(info(method).name));
+    row.add("theory", to_string(theory.kind));
+    row.add("theory_dt_max_s", only_if(theory.kind == StabilityKind::finite, theory.dt_max_s));
+    row.add("measured_dt_max_s", measured.dt_max_s);
+    row.add("criterion", fmt::format("max_n |p_n - p(t_n)| <= {} x max(max_n |p(t_n)|, 1 m) over {} steps",
+                                     criterion.error_factor, criterion.horizon_steps));
+    // The step times the step count, to the 15 digits a product of two such numbers holds: 1600, not
+    // 1600.0000000000002.
+    row.add(
+        "horizon_s",
+        std::strtod(
+            fmt::format("{:.15g}", measured.dt_max_s * static_cast<double>(criterion.horizon_steps)).c_str(),
+            nullptr));
+    row.add("note", limit_note(limits));
+    row.add("warning", disagreement(setup, method, limits, criterion));
+    add_parameter_columns(row, setup); // what ran, as a sweep's rows say it
+    return row;
+}
+
 template <SceneSetup Setup>
 int run_stability(const Setup& setup, const StudyOptions& opt) {
     using S = typename Setup::SceneType;
@@ -108,55 +170,9 @@ int run_stability(const Setup& setup, const StudyOptions& opt) {
                         "study's measured runs",
                         opt.max_steps, criterion.horizon_steps));
     }
-    const std::string criterion_text =
-        fmt::format("max_n |p_n - p(t_n)| <= {} x max(max_n |p(t_n)|, 1 m) over {} steps",
-                    criterion.error_factor, criterion.horizon_steps);
     std::vector<Summary> rows;
     for (const AnyMethod& method : opt.methods) {
-        const auto [theory, measured] = stability_limits(setup, method, tau, criterion);
-        Summary row;
-        row.add("scene", std::string(Setup::name));
-        row.add("method", std::string(info(method).name));
-        row.add("theory", to_string(theory.kind));
-        row.add("theory_dt_max_s", only_if(theory.kind == StabilityKind::finite, theory.dt_max_s));
-        row.add("measured_dt_max_s", measured.dt_max_s);
-        row.add("criterion", criterion_text);
-        // The step times the step count, to the 15 digits a product of two such numbers holds: 1600, not
-        // 1600.0000000000002.
-        row.add("horizon_s",
-                std::strtod(
-                    fmt::format("{:.15g}", measured.dt_max_s * static_cast<double>(criterion.horizon_steps))
-                        .c_str(),
-                    nullptr));
-        std::string note;
-        if (measured.capped) {
-            note = "bounded at every step tried; measured_dt_max_s is the largest tried";
-        } else if (theory.kind == StabilityKind::none) {
-            note = "grows at every step: the measured figure is where the growth over the horizon exceeds "
-                   "the criterion, and shrinks as the horizon grows";
-        } else if (theory.kind == StabilityKind::unconditional) {
-            note = "A-stable here: the measured figure is where accuracy, not stability, fails the criterion";
-        }
-        row.add("note", note);
-        // The study's own verdict: a measured limit that theory does not predict (the linear theory is exact
-        // on these scenes, so a disagreement beyond the criterion's reach is a fault of the method's step or
-        // its declared stability function).
-        const bool disagrees = theory.kind == StabilityKind::finite && !measured.capped &&
-                               std::abs(measured.dt_max_s / theory.dt_max_s - 1.0) > measured_agreement;
-        std::string warning;
-        if (disagrees) {
-            // past theory's limit, the growth per step at the measured limit, and over the measured runs
-            const double r = step_stability(setup, method, measured.dt_max_s).amplification_per_step;
-            warning = fmt::format(
-                "measured {:.3g} x theory: weakly unstable there ({:.6g} per step, {:.3g}-fold over "
-                "{} steps), too slowly for the error to exceed {} x the motion",
-                measured.dt_max_s / theory.dt_max_s, r,
-                std::pow(r, static_cast<double>(criterion.horizon_steps)), criterion.horizon_steps,
-                criterion.error_factor);
-        }
-        row.add("warning", warning);
-        add_parameter_columns(row, setup); // what ran, as a sweep's rows say it
-        rows.push_back(std::move(row));
+        rows.push_back(stability_row(setup, method, tau, criterion));
     }
     write_table(rows, opt.output_path);
     return exit_ok;
@@ -192,6 +208,42 @@ int run_region(RegionOptions region) {
     return exit_ok;
 }
 
+/// `odesim stability`: --region's |R(z)|, --map's measured region (both of a method, on a grid of z), or
+/// the study of a scene.
+int run_stability_command(const StudyOptions& opt, const RegionOptions& region,
+                          const std::vector<std::string>& given, const RunBounds& bounds) {
+    for (const char* flag : {"--re", "--im", "--steps"}) {
+        if (std::find(given.begin(), given.end(), flag) != given.end() && !region.method && !region.map) {
+            throw UsageError(fmt::format("{} requires --region or --map", flag));
+        }
+    }
+    if (region.method && region.map) {
+        throw UsageError("--region excludes --map; allowed: one of them");
+    }
+    if (region.map || region.method) {
+        // a grid of z (its points bounded), of a method and not of a scene
+        const char* flag = region.map ? "--map" : "--region";
+        check_points(region.re.size(), "--re", bounds);
+        check_points(region.im.size(), "--im", bounds);
+        if (region.map && region.steps > bounds.max_steps) {
+            throw UsageError(fmt::format("--steps: {} steps a point; allowed: at most {} in this bounded run",
+                                         region.steps, bounds.max_steps));
+        }
+        if (!opt.scene.given().empty()) {
+            throw UsageError(fmt::format("{}: a {} is of a method, not a scene; allowed: odesim stability {} "
+                                         "METHOD, or odesim stability {}",
+                                         flag, region.map ? "map" : "region", flag, scene_names("|")));
+        }
+        return region.map ? run_map(region) : run_region(region);
+    }
+    if (opt.scene.given().empty()) {
+        throw UsageError(fmt::format("stability: a scene or --region is required; allowed: odesim stability "
+                                     "{}, or odesim stability --region METHOD",
+                                     scene_names("|")));
+    }
+    return with_scene(opt, "stability", [&](const auto& setup) { return run_stability(setup, opt); });
+}
+
 } // namespace
 
 Runner setup_stability(CLI::App& app) {
@@ -211,53 +263,7 @@ Runner setup_stability(CLI::App& app) {
     add_whole(app, "--steps", region->steps, "--map: steps of each point's run", 10, 1'000'000'000);
     add_path(app, "-o,--output", region->output_path, "CSV path for --region or --map; - is stdout");
     return study_runner(opt, [opt, region, &app](const RunBounds& bounds) {
-        const std::vector<std::string> given = given_in_order(app);
-        auto was_given = [&](std::string_view name) {
-            return std::find(given.begin(), given.end(), name) != given.end();
-        };
-        for (const char* flag : {"--re", "--im", "--steps"}) {
-            if (was_given(flag) && !region->method && !region->map) {
-                throw UsageError(fmt::format("{} requires --region or --map", flag));
-            }
-        }
-        if (region->method && region->map) {
-            throw UsageError("--region excludes --map; allowed: one of them");
-        }
-        // --region and --map: a grid of z (its points bounded), of a method and not of a scene
-        auto check_points_of_grid = [&] {
-            check_points(region->re.size(), "--re", bounds);
-            check_points(region->im.size(), "--im", bounds);
-        };
-        auto refuse_scene = [&](const char* flag, const char* what) {
-            if (!opt->scene.given().empty()) {
-                throw UsageError(
-                    fmt::format("{}: a {} is of a method, not a scene; allowed: odesim stability {} "
-                                "METHOD, or odesim stability {}",
-                                flag, what, flag, scene_names("|")));
-            }
-        };
-        if (region->map) {
-            check_points_of_grid();
-            if (region->steps > bounds.max_steps) {
-                throw UsageError(
-                    fmt::format("--steps: {} steps a point; allowed: at most {} in this bounded run",
-                                region->steps, bounds.max_steps));
-            }
-            refuse_scene("--map", "map");
-            return run_map(*region);
-        }
-        if (region->method) {
-            check_points_of_grid();
-            refuse_scene("--region", "region");
-            return run_region(*region);
-        }
-        if (opt->scene.given().empty()) {
-            throw UsageError(
-                fmt::format("stability: a scene or --region is required; allowed: odesim stability "
-                            "{}, or odesim stability --region METHOD",
-                            scene_names("|")));
-        }
-        return with_scene(*opt, "stability", [&](const auto& setup) { return run_stability(setup, *opt); });
+        return run_stability_command(*opt, *region, given_in_order(app), bounds);
     });
 }
 

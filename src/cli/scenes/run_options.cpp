@@ -1,5 +1,9 @@
-// Flags every scene's run subcommand shares.
+// Flags every scene's run subcommand shares, and the end of a diverged run.
 #include "cli/scenes/run_options.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
 
 namespace odesim::cli {
 
@@ -17,6 +21,20 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
                "measure no ns_per_step (left empty): identical runs give identical summaries");
     add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
     add_warn_above(app, opt.warn_above_pct);
+}
+
+int report_divergence(const Outcome& outcome, std::int64_t max_steps) {
+    if (outcome.status != Status::diverged) {
+        return exit_ok;
+    }
+    if (outcome.out_of_steps) {
+        fmt::print(stderr, "odesim: diverged: no ground impact within --max-steps {} steps (t = {} s)\n",
+                   max_steps, outcome.t_end_s);
+    } else {
+        fmt::print(stderr, "odesim: diverged at step {} (t = {} s): the state left every bound\n",
+                   outcome.steps, outcome.t_end_s);
+    }
+    return exit_diverged;
 }
 
 } // namespace odesim::cli

@@ -1,9 +1,11 @@
-// Flags every scene's run subcommand shares: method, step, output, summary.
+// Flags every scene's run subcommand shares (method, step, output, summary), and how a run that diverged
+// ends.
 #pragma once
 
 #include "analysis/verdict.hpp"
 #include "cli/base/errors.hpp"
 #include "cli/flags/flags.hpp"
+#include "core/integrate.hpp"
 #include "methods/registry.hpp"
 
 #include <cstdint>
@@ -27,5 +29,8 @@ struct RunOptions {
 /// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --no-timing, --max-steps and --warn-above
 /// to a scene subcommand, with their validators.
 void add_run_options(CLI::App& app, RunOptions& opt);
+
+/// A diverged run's line on stderr and exit_diverged; exit_ok for any other run.
+int report_divergence(const Outcome& outcome, std::int64_t max_steps);
 
 } // namespace odesim::cli
