@@ -90,16 +90,24 @@ struct NoEvent {
 ///
 /// The loop itself, integrate_with, takes the method as `make_stepper(h)` (the stepper for steps of h) and
 /// its evaluations per step: a method type's stepper<M>, or a tableau method's prepare().
+///
+/// The state and the one before it are never passed by reference to anything that is not inlined:
+/// whatever the loop hands on (the observer, the event's location) gets a copy, `shown`. So neither has
+/// its address taken, and the compiler keeps both in registers from step to step instead of in memory,
+/// stored and reloaded around every out-of-line call. The step count and the divergence limit are locals
+/// for the same reason.
+///
+/// Two passes over one copy of the step: the full steps with `full`, then the shortened last step, if
+/// there is one, with `last`. Within a pass the stepper and its step are fixed, so the loop chooses
+/// neither at each step (and the step is inlined once, not once for each stepper). The loop is unrolled
+/// twice: the state's registers then alternate between the two copies of the step instead of being moved
+/// back at the end of each, and the loop's count and branch are shared by two steps (the same arithmetic
+/// in the same order).
 template <Scene S, class MakeStepper, class Event, class Observer>
 [[gnu::noinline]] Outcome integrate_with(const S& scene, const MakeStepper& make_stepper, int stages,
                                          double dt_s, const Horizon& horizon, const Event& event,
                                          Observer& observer) {
     using St = typename S::StateType;
-    // The state and the one before it are never passed by reference to anything that is not inlined:
-    // whatever the loop hands on (the observer, the event's location) gets a copy, `shown`. So neither
-    // has its address taken, and the compiler keeps both in registers from step to step instead of in
-    // memory, stored and reloaded around every out-of-line call. The step count and the divergence limit
-    // are locals for the same reason.
     St s = scene.initial_state();
     St shown = s;
     observer(std::int64_t{0}, 0.0, shown);
@@ -109,12 +117,11 @@ template <Scene S, class MakeStepper, class Event, class Observer>
     const bool closed = std::isfinite(horizon.t_end_s);
     const double limit = horizon.divergence_limit;
     const std::int64_t total = plan.full_steps + (plan.last_step_s > 0.0 ? 1 : 0);
-    // Prepared once: a stepper for the full steps, and one for the shortened last step.
     const auto full = make_stepper(dt_s);
     const auto last = plan.last_step_s > 0.0 ? make_stepper(plan.last_step_s) : full;
     // t_n, the double nearest the decimal n·dt; the time at the end of step n (0-based) is t_{n+1}, or t_end
-    // itself for a closed horizon's last step (shortened to t_end - n·dt when dt does not divide it).
-    // Computed only where it is used: an observer that ignores it (a timing run's) costs no division.
+    // itself for a closed horizon's last step. Computed only where it is used: an observer that ignores it
+    // (a timing run's) costs no division.
     const StepTimes times(dt_s);
     auto end_of_step = [&](std::int64_t n) {
         return closed && n + 1 == total ? horizon.t_end_s : times(n + 1);
@@ -122,17 +129,10 @@ template <Scene S, class MakeStepper, class Event, class Observer>
     bool ended = false; // by divergence or the event
     double t_event = 0.0;
     std::int64_t steps = 0;
-    // Two passes over one copy of the step: the full steps with `full`, then the shortened last step, if
-    // there is one, with `last`. Within a pass the stepper and its step are fixed, so the loop chooses
-    // neither at each step (and the step is inlined once, not once for each stepper).
     for (int pass = 0; pass < 2 && !ended; ++pass) {
         const auto& stepper = pass == 0 ? full : last;
         const double h = pass == 0 ? dt_s : plan.last_step_s;
         const std::int64_t pass_end = pass == 0 ? plan.full_steps : total;
-        // Unrolled twice: the state's registers then alternate between the two copies of the step
-        // instead of being moved back at the end of each (for explicit Euler on the cannon, 7 register
-        // moves in a step of 58 instructions), and the loop's count and branch are shared by two steps.
-        // The same arithmetic in the same order.
 #if defined(__clang__)
 #pragma clang loop unroll_count(2)
 #elif defined(__GNUC__)
@@ -148,7 +148,7 @@ template <Scene S, class MakeStepper, class Event, class Observer>
                 ended = true;
                 break;
             }
-            if (event.crossed(before, s)) [[unlikely]] {
+            if (event.crossed(before, s)) [[unlikely]] { // the event's state, inside the step
                 const St start = before;
                 shown = s;
                 s = event.locate(scene, start, shown, times(n), h, t_event);
@@ -163,9 +163,9 @@ template <Scene S, class MakeStepper, class Event, class Observer>
             observer(steps, end_of_step(n), shown);
         }
     }
+    // The end: the time of the last state (the event's, or the end of the last step taken) and of the last
+    // state the observer saw (for a diverged run, the one before); a run out of steps is diverged.
     out.steps = steps;
-    // The time of the last state (the event's, or the end of the last step taken) and of the last state
-    // the observer saw (for a diverged run, the one before).
     out.t_end_s = out.status == Status::landed ? t_event : out.steps > 0 ? end_of_step(out.steps - 1) : 0.0;
     const bool unbounded = out.status == Status::diverged; // (a run out of steps is marked below)
     const double t_observed = !unbounded ? out.t_end_s : out.steps > 1 ? end_of_step(out.steps - 2) : 0.0;
