@@ -232,59 +232,51 @@ std::string methods_allowed(const std::string& names) {
     return names + "; from the library: " + library_names() + "; or a tableau file PATH.toml";
 }
 
+/// What a one-method argument accepts, and how its help describes it.
+struct OneMethod {
+    bool refuse_lists = false;             ///< "rk4,euler" refused as a list (--method beside --methods)
+    bool needs_stability_function = false; ///< only the methods with an R(z) (not the partitioned ones)
+    bool list_in_help = true;              ///< the help lists the methods ("one of: ..."), else "METHOD"
+};
+
+/// The check of every one-method argument: a method by name or file, as `rule` allows, handed to `store`.
+Check one_method(std::function<void(const AnyMethod&)> store, OneMethod rule) {
+    const std::string allowed = methods_allowed(method_names(
+        [rule](const MethodInfo& m) { return !rule.needs_stability_function || m.has_stability_function; }));
+    return method_checked(
+        [store = std::move(store), rule](std::string_view text, std::string& file_problem) -> std::string {
+            const std::optional<AnyMethod> m = find_method(text, file_problem);
+            if (!m) {
+                return rule.refuse_lists && text.find(',') != std::string_view::npos
+                           ? "is a list (--methods takes a list)"
+                           : "is not a method";
+            }
+            if (rule.needs_stability_function && !info(*m).has_stability_function) {
+                return "has no stability function R(z) (a partitioned method: its stability is a 2x2 matrix)";
+            }
+            store(*m);
+            return {};
+        },
+        allowed, rule.list_in_help ? "one of: " + allowed : "METHOD");
+}
+
 } // namespace
 
 Check method_name(AnyMethod& into) {
-    return method_checked(
-        [&into](std::string_view text, std::string& file_problem) -> std::string {
-            const std::optional<AnyMethod> m = find_method(text, file_problem);
-            if (!m) {
-                return "is not a method";
-            }
-            into = *m;
-            return {};
-        },
-        methods_allowed(method_names()), "one of: " + methods_allowed(method_names()));
+    return one_method([&into](const AnyMethod& m) { into = m; }, {});
 }
 
 Check optional_method_name(std::optional<AnyMethod>& into) {
-    return method_checked(
-        [&into](std::string_view text, std::string& file_problem) -> std::string {
-            into = find_method(text, file_problem);
-            return into ? "" : "is not a method";
-        },
-        methods_allowed(method_names()), "METHOD");
+    return one_method([&into](const AnyMethod& m) { into = m; }, {.list_in_help = false});
 }
 
 Check method_as_list(std::vector<AnyMethod>& into) {
-    return method_checked(
-        [&into](std::string_view text, std::string& file_problem) -> std::string {
-            const std::optional<AnyMethod> m = find_method(text, file_problem);
-            if (!m) {
-                return text.find(',') != std::string_view::npos ? "is a list (--methods takes a list)"
-                                                                : "is not a method";
-            }
-            into = {*m};
-            return {};
-        },
-        methods_allowed(method_names()), "one of: " + methods_allowed(method_names()));
+    return one_method([&into](const AnyMethod& m) { into = {m}; }, {.refuse_lists = true});
 }
 
 Check method_with_stability_function(std::optional<AnyMethod>& into) {
-    return method_checked(
-        [&into](std::string_view text, std::string& file_problem) -> std::string {
-            const std::optional<AnyMethod> m = find_method(text, file_problem);
-            if (!m) {
-                return "is not a method";
-            }
-            if (!info(*m).has_stability_function) {
-                return "has no stability function R(z) (a partitioned method: its stability is a 2x2 matrix)";
-            }
-            into = *m;
-            return {};
-        },
-        methods_allowed(method_names([](const MethodInfo& m) { return m.has_stability_function; })),
-        "METHOD");
+    return one_method([&into](const AnyMethod& m) { into = m; },
+                      {.needs_stability_function = true, .list_in_help = false});
 }
 
 std::optional<PointXz> parse_point_xz(std::string_view text) {
