@@ -176,8 +176,20 @@ TableauStability stability(const Tableau& t) {
     return out;
 }
 
+Tableau embedded_tableau(const Tableau& t) {
+    Tableau e = t;
+    e.b = t.b_hat;
+    e.b_hat.resize(0);
+    return e;
+}
+
 TableauAnalysis analyse(const Tableau& t) {
-    return {kind(t), order(t), stage_order(t), stability(t)};
+    std::optional<EmbeddedAnalysis> embedded;
+    if (t.is_pair()) {
+        const Tableau e = embedded_tableau(t);
+        embedded = EmbeddedAnalysis{order(e), stability(e).real_axis_limit};
+    }
+    return {kind(t), order(t), stage_order(t), stability(t), embedded};
 }
 
 } // namespace odesim

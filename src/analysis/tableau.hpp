@@ -34,13 +34,25 @@ struct TableauStability {
 
 TableauStability stability(const Tableau& t);
 
-/// What the analysis of a tableau finds: its kind, orders and stability (`odesim methods`' columns).
+/// The embedded method of a pair (the tableau with b̂ for b): its order, and its stable interval on the
+/// negative real axis.
+struct EmbeddedAnalysis {
+    int order;
+    std::optional<double> real_axis_limit;
+};
+
+/// What the analysis of a tableau finds: its kind, orders and stability, and its embedded method's
+/// (`odesim methods`' columns).
 struct TableauAnalysis {
     TableauKind kind;
     int order;
     int stage_order;
     TableauStability stability;
+    std::optional<EmbeddedAnalysis> embedded; ///< nothing for a method that is not a pair
 };
+
+/// The tableau of a pair's embedded method: b̂ as its weights.
+Tableau embedded_tableau(const Tableau& t);
 
 TableauAnalysis analyse(const Tableau& t);
 

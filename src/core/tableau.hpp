@@ -20,8 +20,12 @@ struct Tableau {
     Eigen::MatrixXd a;
     Eigen::VectorXd b;
     Eigen::VectorXd c;
+    /// The embedded weights of a pair, b̂: the step's second solution y + h·Σ_i b̂_i·k_i, whose difference
+    /// from the first estimates its error. Empty for a method that is not a pair.
+    Eigen::VectorXd b_hat;
 
     int stages() const { return static_cast<int>(b.size()); }
+    bool is_pair() const { return b_hat.size() > 0; }
 };
 
 /// A tableau from its rows (c the row sums of a, as in a file without c): how the built-in Runge–Kutta

@@ -263,10 +263,10 @@ toml::table tableau_table(std::string_view text, const std::string& source) {
                                         : "missing; allowed: a table [tableau] with name, a and b");
     }
     for (const auto& [key, node] : *table) {
-        static constexpr std::string_view known[] = {"name", "summary", "a", "b", "c", "order"};
+        static constexpr std::string_view known[] = {"name", "summary", "a", "b", "b_hat", "c", "order"};
         if (std::find(std::begin(known), std::end(known), key.str()) == std::end(known)) {
             refuse(source, fmt::format("tableau.{}", key.str()),
-                   "unknown key; allowed: name, summary, a, b, c, order");
+                   "unknown key; allowed: name, summary, a, b, b_hat, c, order");
         }
     }
     for (const char* required : {"name", "a", "b"}) {
@@ -335,6 +335,18 @@ Eigen::VectorXd nodes_of(const toml::node& node, const std::string& source, cons
     return given;
 }
 
+/// b̂, a pair's embedded weights: s coefficients that are not b's.
+Eigen::VectorXd embedded_weights_of(const toml::node& node, const std::string& source,
+                                    const Eigen::VectorXd& b) {
+    Eigen::VectorXd b_hat = vector_of(node, source, "tableau.b_hat", static_cast<int>(b.size()));
+    if (b_hat == b) {
+        refuse(source, "tableau.b_hat",
+               "the same weights as b, which would estimate every error as 0; allowed: the embedded "
+               "method's weights, which differ from b");
+    }
+    return b_hat;
+}
+
 /// The order the file declares, which the conditions must confirm.
 int order_of(const toml::node& node, const std::string& source) {
     const auto* integer = node.as_integer();
@@ -361,6 +373,9 @@ TableauFile parse_tableau_file(std::string_view text, const std::string& source)
     t.a = matrix_of(*table.get("a"), source, static_cast<int>(t.b.size()));
     const toml::node* c = table.get("c");
     t.c = c != nullptr ? nodes_of(*c, source, t.a) : Eigen::VectorXd(t.a.rowwise().sum());
+    if (const toml::node* b_hat = table.get("b_hat")) {
+        t.b_hat = embedded_weights_of(*b_hat, source, t.b);
+    }
     if (const toml::node* order = table.get("order")) {
         file.declared_order = order_of(*order, source);
     }

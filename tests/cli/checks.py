@@ -88,7 +88,8 @@ def methods_csv(path, method_error):
     """`odesim methods` (path) against the methods `--method` allows (the stderr of a bad --method)."""
     header, rows = read_csv(path)
     check(header == ["name", "order", "stages", "implicit", "symplectic", "kind", "stage_order", "real_axis_limit",
-                     "imag_axis_limit", "a_stable", "l_stable", "source", "description"], f"header {header}")
+                     "imag_axis_limit", "a_stable", "l_stable", "embedded_order", "embedded_real_axis_limit", "source",
+                     "description"], f"header {header}")
     names = [r[0] for r in rows]
     with open(path, newline="") as f:
         lines = f.read().split("\n")
@@ -137,8 +138,8 @@ def check_row(path, expected):
     """`odesim methods --check FILE` (path): its header, then exactly the row `expected`."""
     with open(path, newline="") as f:
         lines = f.read().split("\n")
-    check(lines[0] == "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable",
-          f"header {lines[0]!r}")
+    check(lines[0] == "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,"
+                      "embedded_order,embedded_real_axis_limit", f"header {lines[0]!r}")
     check(lines[1:] == [expected, ""], f"rows {lines[1:]!r}, expected [{expected!r}]")
 
 

@@ -158,10 +158,16 @@ load_methods() {
     cp "$OUT/stdout" "$METHODS_CSV"
     METHODS=()
     PARTITIONED=()
-    local name symplectic
+    # The columns by name, from the header (name first; the quoted description, last, may hold commas).
+    local header row cols i name symplectic source
     {
-        IFS= read -r _ # the header: name,order,stages,implicit,symplectic,...,source,description
-        while IFS=, read -r name _ _ _ symplectic _ _ _ _ _ _ source _; do
+        IFS=, read -r -a header
+        declare -A col=()
+        for i in "${!header[@]}"; do col[${header[i]}]=$i; done
+        [[ -n "${col[symplectic]:-}" && -n "${col[source]:-}" ]] || fail "odesim methods: no symplectic or source column"
+        while IFS= read -r row; do
+            IFS=, read -r -a cols <<<"$row"
+            name=${cols[0]} symplectic=${cols[${col[symplectic]}]} source=${cols[${col[source]}]}
             [[ "$source" == built-in ]] || continue # the library's tableaus: not in --methods all
             METHODS+=("$name")
             [[ "$symplectic" != true ]] || PARTITIONED+=("$name")

@@ -161,7 +161,10 @@ case_stability_warning_where_measured_and_theory_differ() {
     py column_values_where "$OUT/stdout" warning ""
     run stability spring --methods "$all"
     assert_rc 0
-    py column_values_where "$OUT/stdout" warning "dopri5=measured 1.19 x theory: weakly unstable there"
+    # Just past their imaginary-axis limits, dopri5's and Tsitouras's |R(iy)| exceed 1 by 2.6e-4 a step:
+    # too little for 20,000 steps to show, which the study says.
+    py column_values_where "$OUT/stdout" warning \
+        "dopri5=measured 1.19 x theory: weakly unstable there,tsitouras5=measured 2.28 x theory: weakly unstable there"
 }
 
 harness_main "$@"

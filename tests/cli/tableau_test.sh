@@ -12,8 +12,24 @@ case_tableau_check_library_file() {
     run methods --check "$LIBRARY/gauss-legendre-6.toml"
     assert_rc 0
     assert_empty "$OUT/stderr"
-    py check_row "$OUT/stdout" "gauss-legendre-6,3,implicit,6,3,,,true,false"
+    py check_row "$OUT/stdout" "gauss-legendre-6,3,implicit,6,3,,,true,false,,"
     assert_run_dir_empty
+}
+
+# A pair: Bogacki–Shampine 3(2), its embedded order from the same order conditions, and its embedded
+# method's real-axis limit (R̂(z) = 1 + z + z²/2 + 3z³/16 + z⁴/48, stable to 3.152).
+case_tableau_check_pair_file() {
+    run methods --check "$LIBRARY/bogacki-shampine.toml"
+    assert_rc 0
+    py check_row "$OUT/stdout" "bogacki-shampine,4,explicit,3,1,2.512745327,1.732050808,false,false,2,3.152346612"
+}
+
+# Embedded weights of the wrong length, or the same as b: refused with the file and the key.
+case_tableau_bad_b_hat() {
+    printf '[tableau]\nname = "p"\na = [[0, 0], [1, 0]]\nb = [0.5, 0.5]\nb_hat = [1]\n' >"$IN/p.toml"
+    expect_usage_error "$IN/p.toml: tableau.b_hat: 1 coefficients; allowed: 2" -- methods --check "$IN/p.toml"
+    printf '[tableau]\nname = "p"\na = [[0, 0], [1, 0]]\nb = [0.5, 0.5]\nb_hat = [0.5, 0.5]\n' >"$IN/p.toml"
+    expect_usage_error "$IN/p.toml: tableau.b_hat: the same weights as b" -- methods --check "$IN/p.toml"
 }
 
 # The example, written by a user: strings of arithmetic, c given, order declared.
@@ -29,7 +45,7 @@ order = 2
 TOML
     run methods --check "$IN/mine.toml"
     assert_rc 0
-    py check_row "$OUT/stdout" "ralston,2,explicit,2,1,2,0,false,false"
+    py check_row "$OUT/stdout" "ralston,2,explicit,2,1,2,0,false,false,,"
 }
 
 # A declared order the conditions refute: both numbers, the file and the key.

@@ -7,6 +7,7 @@
 #include "core/ground_impact.hpp"
 #include "support.hpp"
 
+#include <Eigen/QR>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,12 +29,27 @@ Tableau library_file(const std::string& name) {
 }
 
 TEST(TableauLibrary, EveryFileHasItsKnownOrderAndItsName) {
-    const std::map<std::string, int> known = {
-        {"ralston", 2},          {"kutta3", 3},      {"heun3", 3},
-        {"ssprk3", 3},           {"rk38", 4},        {"ralston4", 4},
-        {"dopri5", 5},           {"butcher6", 6},    {"gauss-legendre-4", 4},
-        {"gauss-legendre-6", 6}, {"radau-iia-3", 3}, {"radau-iia-5", 5},
-        {"lobatto-iiic-2", 2},   {"sdirk2", 2},      {"sdirk3", 3}};
+    const std::map<std::string, int> known = {{"ralston", 2},
+                                              {"kutta3", 3},
+                                              {"heun3", 3},
+                                              {"ssprk3", 3},
+                                              {"rk38", 4},
+                                              {"ralston4", 4},
+                                              {"dopri5", 5},
+                                              {"butcher6", 6},
+                                              {"gauss-legendre-4", 4},
+                                              {"gauss-legendre-6", 6},
+                                              {"radau-iia-3", 3},
+                                              {"radau-iia-5", 5},
+                                              {"lobatto-iiic-2", 2},
+                                              {"sdirk2", 2},
+                                              {"sdirk3", 3},
+                                              {"heun-euler", 2},
+                                              {"bogacki-shampine", 3},
+                                              {"fehlberg45", 4},
+                                              {"cash-karp", 5},
+                                              {"tsitouras5", 5},
+                                              {"tr-bdf2", 2}};
     int files = 0;
     for (const auto& entry : std::filesystem::directory_iterator(library)) {
         ++files;
@@ -45,6 +61,42 @@ TEST(TableauLibrary, EveryFileHasItsKnownOrderAndItsName) {
         EXPECT_FALSE(t.summary.empty()) << stem;
     }
     EXPECT_EQ(files, static_cast<int>(known.size()));
+}
+
+// The embedded orders the pairs' papers publish: p(p̂) as their names give them.
+TEST(TableauLibrary, EveryPairHasItsPublishedEmbeddedOrder) {
+    const std::map<std::string, std::pair<int, int>> pairs = {
+        {"heun-euler", {2, 1}}, {"bogacki-shampine", {3, 2}}, {"fehlberg45", {4, 5}}, {"cash-karp", {5, 4}},
+        {"dopri5", {5, 4}},     {"tsitouras5", {5, 4}},       {"tr-bdf2", {2, 3}}};
+    int found = 0;
+    for (const TableauRk& m : library_tableaus()) {
+        const Tableau& t = m.tableau();
+        const TableauAnalysis a = analyse(t);
+        ASSERT_EQ(t.is_pair(), pairs.contains(t.name))
+            << t.name << ": a pair not in this test's list, or no b_hat";
+        if (!t.is_pair()) {
+            EXPECT_FALSE(a.embedded.has_value()) << t.name;
+            continue;
+        }
+        ++found;
+        ASSERT_TRUE(a.embedded.has_value()) << t.name;
+        EXPECT_EQ(a.order, pairs.at(t.name).first) << t.name;
+        EXPECT_EQ(a.embedded->order, pairs.at(t.name).second) << t.name;
+        // The embedded method's real-axis limit is its own R's: that of the tableau with b̂ as b.
+        EXPECT_EQ(a.embedded->real_axis_limit, stability(embedded_tableau(t)).real_axis_limit) << t.name;
+    }
+    EXPECT_EQ(found, static_cast<int>(pairs.size()));
+    // At least six explicit pairs and one diagonally implicit.
+    EXPECT_EQ(kind(library_tableau("tr-bdf2")->tableau()), TableauKind::diagonally_implicit);
+}
+
+// A known stable interval: Heun–Euler's embedded method is explicit Euler, whose R(z) = 1 + z is stable on
+// [−2, 0], as Heun's own R = 1 + z + z²/2 is.
+TEST(TableauLibrary, HeunEulersEmbeddedMethodIsEuler) {
+    const TableauAnalysis a = analyse(library_tableau("heun-euler")->tableau());
+    ASSERT_TRUE(a.embedded && a.embedded->real_axis_limit);
+    EXPECT_NEAR(*a.embedded->real_axis_limit, 2.0, 1e-9);
+    EXPECT_NEAR(*a.stability.real_axis_limit, 2.0, 1e-9);
 }
 
 TEST(TableauLibrary, TheCompiledInLibraryIsTheFiles) {
@@ -131,27 +183,58 @@ double max_error(const TableauRk& m, const S& scene, double dt_s, const Horizon&
     return cmp.max_error_m();
 }
 
-/// The log-log slope of the error over three steps halving: the three smallest, of eight halving from
-/// dt_hi, whose error is above 10⁻¹³ m (a thousand times the round-off of positions near 1 m), where the
-/// error is nearest its asymptotic form and round-off leaves it room, even at sixth order.
-template <class S>
-double measured_order(const TableauRk& m, const S& scene, double dt_hi, const Horizon& horizon) {
+/// Errors of steps halving: the four smallest, of eight halving from dt_hi, whose error is above 10⁻¹³ m
+/// (a thousand times the round-off of positions near 1 m), where the error is nearest its asymptotic form
+/// and round-off leaves it room, even at sixth order.
+struct Convergence {
     std::vector<double> dts;
     std::vector<double> errs;
-    for (double dt = dt_hi; dts.size() < 8; dt /= 2) {
-        dts.push_back(dt);
-        errs.push_back(max_error(m, scene, dt, horizon));
+};
+
+template <class S>
+Convergence convergence(const TableauRk& m, const S& scene, double dt_hi, const Horizon& horizon) {
+    Convergence all;
+    for (double dt = dt_hi; all.dts.size() < 8; dt /= 2) {
+        all.dts.push_back(dt);
+        all.errs.push_back(max_error(m, scene, dt, horizon));
     }
     std::size_t end = 0;
-    while (end < errs.size() && errs[end] > 1e-13) {
+    while (end < all.errs.size() && all.errs[end] > 1e-13) {
         ++end;
     }
-    EXPECT_GE(end, 3U) << m.name() << ": fewer than three steps above round-off";
-    end = std::max<std::size_t>(end, 3);
-    return test::loglog_slope(
-        {dts.begin() + static_cast<std::ptrdiff_t>(end) - 3, dts.begin() + static_cast<std::ptrdiff_t>(end)},
-        {errs.begin() + static_cast<std::ptrdiff_t>(end) - 3,
-         errs.begin() + static_cast<std::ptrdiff_t>(end)});
+    EXPECT_GE(end, 4U) << m.name() << ": fewer than four steps above round-off";
+    end = std::max<std::size_t>(end, 4);
+    const auto first = static_cast<std::ptrdiff_t>(end) - 4;
+    const auto last = static_cast<std::ptrdiff_t>(end);
+    return {{all.dts.begin() + first, all.dts.begin() + last},
+            {all.errs.begin() + first, all.errs.begin() + last}};
+}
+
+/// The order p shows in the errors: the log-log slope over the three smallest steps is p to 0.15; or, for
+/// a method whose next term is still large down to round-off (the slope above p: Tsitouras's pair, whose
+/// h^p coefficient is made small), the errors are C_p·h^p + C_{p+1}·h^{p+1} to 3 % over the four steps
+/// (a least-squares fit of e/h^p, linear in h), with the h^p term at least a third of the smallest step's.
+void expect_order(const Convergence& c, int p, const std::string& what) {
+    const double slope =
+        test::loglog_slope({c.dts.begin() + 1, c.dts.end()}, {c.errs.begin() + 1, c.errs.end()});
+    if (slope <= p + 0.15) {
+        EXPECT_NEAR(slope, p, 0.15) << what;
+        return;
+    }
+    Eigen::MatrixXd x(4, 2);
+    Eigen::VectorXd y(4);
+    for (int i = 0; i < 4; ++i) {
+        const double h = c.dts[static_cast<std::size_t>(i)];
+        x(i, 0) = 1.0;
+        x(i, 1) = h;
+        y(i) = c.errs[static_cast<std::size_t>(i)] / std::pow(h, p);
+    }
+    const Eigen::Vector2d coef = x.colPivHouseholderQr().solve(y);
+    const Eigen::VectorXd fit = x * coef;
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_NEAR(fit(i) / y(i), 1.0, 0.03) << what << ": slope " << slope << ", e/h^p " << y.transpose();
+    }
+    EXPECT_GE(coef(0), y(3) / 3.0) << what << ": the h^" << p << " term is not there (slope " << slope << ")";
 }
 
 TEST(TableauLibrary, MeasuredOrdersOnBothScenesAreTheComputedOnes) {
@@ -159,13 +242,14 @@ TEST(TableauLibrary, MeasuredOrdersOnBothScenesAreTheComputedOnes) {
         const TableauRk m = load_tableau(entry.path().string());
         CannonParams cp;
         cp.drag_kg_per_s = 50.0;
-        EXPECT_NEAR(measured_order(m, Cannon(cp), 0.064, Horizon{}), m.order(), 0.15)
-            << m.name() << " on the cannon";
+        expect_order(convergence(m, Cannon(cp), 0.064, Horizon{}), m.order(),
+                     std::string(m.name()) + " on the cannon");
         SpringParams sp;
         sp.damping_kg_per_s = 3.0;
         Horizon h;
         h.t_end_s = 10.0;
-        EXPECT_NEAR(measured_order(m, Spring(sp), 0.64, h), m.order(), 0.15) << m.name() << " on the spring";
+        expect_order(convergence(m, Spring(sp), 0.64, h), m.order(),
+                     std::string(m.name()) + " on the spring");
     }
 }
 

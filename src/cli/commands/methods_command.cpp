@@ -18,7 +18,8 @@ namespace odesim::cli {
 namespace {
 
 /// The analysis columns of `odesim methods`.
-constexpr const char* analysis_header = "kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable";
+constexpr const char* analysis_header = "kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,"
+                                        "embedded_order,embedded_real_axis_limit";
 
 /// A stable interval's end, to 10 significant digits (the analysis finds it to 10⁻¹² relative); empty when
 /// the interval is unbounded or there is no R(z).
@@ -26,11 +27,13 @@ std::string limit_text(const std::optional<double>& limit) {
     return limit ? fmt::format("{:.10g}", *limit) : std::string();
 }
 
-/// kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable of a tableau.
+/// The analysis columns of a tableau; the embedded ones empty for a method that is not a pair.
 std::string analysis_columns(const TableauAnalysis& a) {
-    return fmt::format("{},{},{},{},{},{}", to_string(a.kind), a.stage_order,
+    return fmt::format("{},{},{},{},{},{},{},{}", to_string(a.kind), a.stage_order,
                        limit_text(a.stability.real_axis_limit), limit_text(a.stability.imag_axis_limit),
-                       a.stability.a_stable, a.stability.l_stable);
+                       a.stability.a_stable, a.stability.l_stable,
+                       a.embedded ? fmt::to_string(a.embedded->order) : std::string(),
+                       a.embedded ? limit_text(a.embedded->real_axis_limit) : std::string());
 }
 
 /// The same columns of a built-in method: from its tableau; a partitioned method has none, so only its
@@ -40,7 +43,7 @@ std::string analysis_columns() {
     if constexpr (HasTableau<M>) {
         return analysis_columns(analyse(M::tableau()));
     } else {
-        return fmt::format("{},,,,,", M::implicit ? "implicit" : "explicit");
+        return fmt::format("{},,,,,,,", M::implicit ? "implicit" : "explicit");
     }
 }
 
@@ -78,8 +81,8 @@ Runner setup_methods(CLI::App& app) {
                 // name,stages,kind,order, then the analysis columns after kind
                 const std::string columns = analysis_columns(a);
                 fmt::print(
-                    "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable\n"
-                    "{},{},{},{},{}\n",
+                    "name,stages,kind,order,{}\n{},{},{},{},{}\n",
+                    std::string_view(analysis_header).substr(std::string_view(analysis_header).find(',') + 1),
                     t.name, t.stages(), to_string(a.kind), a.order, columns.substr(columns.find(',') + 1));
                 return int{exit_ok};
             }};

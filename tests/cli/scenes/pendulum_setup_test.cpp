@@ -45,7 +45,7 @@ TEST(PendulumScene, ExplicitMethodsConvergeAtTheirOrder) {
         const MethodInfo m = info(method);
         EXPECT_FALSE(m.implicit) << m.name;
         // Steps where truncation, not round-off, sets the error: larger for a higher order.
-        const double dt = m.order >= 5 ? 0.1 : m.order >= 3 ? 0.02 : m.order == 2 ? 0.005 : 0.001;
+        const double dt = m.order >= 5 ? 0.05 : m.order >= 3 ? 0.02 : m.order == 2 ? 0.005 : 0.001;
         const double coarse = max_error(method, dt);
         const double fine = max_error(method, dt / 2.0);
         const double order = std::log2(coarse / fine);

@@ -65,7 +65,9 @@ TEST(MeasuredLimitOfTableaus, LiesWithinTwoPercentAboveTheoryOnBothScenes) {
         // and butcher6's |R(iy)| exceed 1 so slightly that 20,000 steps do not show the growth: measured
         // 0.84 and 0.64 s against theory's 0.72 and 0.10 on the 10 kg spring.
     }
-    EXPECT_EQ(explicit_tableaus, 8);
+    const std::vector<TableauRk> library = library_tableaus(); // the compiled-in library: the same files
+    EXPECT_EQ(explicit_tableaus, std::count_if(library.begin(), library.end(),
+                                               [](const TableauRk& t) { return !t.implicit(); }));
 }
 
 } // namespace
