@@ -21,6 +21,7 @@ add_executable(odesim_tests
   io/tableau_methods_test.cpp
   cli/flags/validators_test.cpp
   cli/flags/words_test.cpp
+  core/adaptive_test.cpp
   core/ground_impact_test.cpp
   core/integrate_test.cpp
   core/step_times_test.cpp

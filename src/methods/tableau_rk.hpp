@@ -120,6 +120,68 @@ public:
         }
     };
 
+    /// An explicit pair's step of any size h (core/adaptive.hpp's loop): the stages as ExplicitStepper's,
+    /// y advanced by the b weights, and err = h·Σ_i (b_i − b̂_i)·k_i, the difference of the two solutions.
+    template <Scene S>
+    struct PairStepper {
+        int n = 0;
+        std::array<double, max_stages * max_stages> a{}; ///< a_ij, row-major
+        std::array<double, max_stages> b{};
+        std::array<double, max_stages> e{}; ///< b_i − b̂_i
+
+        ODESIM_PREPARED_STEP void step(const S& scene, double h, typename S::StateType& s,
+                                       typename S::StateType& err) const {
+            constexpr int d = S::dim;
+            std::array<Vec<d>, max_stages> kx;
+            std::array<Vec<d>, max_stages> kv;
+            Vec<d> dx = Vec<d>::Zero();
+            Vec<d> dv = Vec<d>::Zero();
+            Vec<d> ex = Vec<d>::Zero();
+            Vec<d> ev = Vec<d>::Zero();
+            for (int i = 0; i < n; ++i) {
+                Vec<d> xi = s.x;
+                Vec<d> vi = s.v;
+                for (int j = 0; j < i; ++j) {
+                    const double c = a[static_cast<std::size_t>(i * max_stages + j)];
+                    if (c != 0.0) {
+                        xi += (h * c) * kx[static_cast<std::size_t>(j)];
+                        vi += (h * c) * kv[static_cast<std::size_t>(j)];
+                    }
+                }
+                kx[static_cast<std::size_t>(i)] = vi;
+                kv[static_cast<std::size_t>(i)] = scene.acceleration(xi, vi);
+                const auto k = static_cast<std::size_t>(i);
+                dx += (h * b[k]) * kx[k];
+                dv += (h * b[k]) * kv[k];
+                ex += (h * e[k]) * kx[k];
+                ev += (h * e[k]) * kv[k];
+            }
+            s.x += dx;
+            s.v += dv;
+            err.x = ex;
+            err.v = ev;
+        }
+    };
+
+    /// The stepper of an explicit pair (a tableau with b̂ that is explicit).
+    template <Scene S>
+    PairStepper<S> pair_stepper() const {
+        const Tableau& t = data_->tableau;
+        if (!t.is_pair() || implicit()) {
+            throw std::logic_error("adaptive steps need an explicit pair");
+        }
+        PairStepper<S> st;
+        st.n = t.stages();
+        for (int i = 0; i < t.stages(); ++i) {
+            for (int j = 0; j < i; ++j) {
+                st.a[static_cast<std::size_t>(i * max_stages + j)] = t.a(i, j);
+            }
+            st.b[static_cast<std::size_t>(i)] = t.b(i);
+            st.e[static_cast<std::size_t>(i)] = t.b(i) - t.b_hat(i);
+        }
+        return st;
+    }
+
     /// One stepper for either kind: the loop is compiled once per scene, for every tableau.
     template <Scene S>
     struct Stepper {

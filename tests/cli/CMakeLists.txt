@@ -25,7 +25,8 @@ set(cli_topic_files
     aim_test.sh
     tableau_test.sh
     grid_test.sh
-    wiring_test.sh)
+    wiring_test.sh
+    adaptive_test.sh)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness.sh)
 # A topic file left out of the list above would silently not run.
 file(GLOB cli_found_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh)

@@ -106,22 +106,25 @@ def methods_csv(path, method_error):
     check(builtin != "" and library != "", f"no 'allowed: BUILT-INS; from the library: ...' in {err!r}")
     allowed = builtin.split(", ") + library.split(", ")
     check(names == allowed, f"method rows {names}, --method allows {allowed}")
-    check([r[11] for r in rows] == ["built-in"] * len(builtin.split(", ")) + ["library"] * len(library.split(", ")),
+    check([r[header.index("source")] for r in rows] == ["built-in"] * len(builtin.split(", ")) + ["library"] * len(library.split(", ")),
           "the built-ins first, then the library")
     for r in rows:
-        check(len(r) == 13, f"row {r} has {len(r)} cells")
-        check(r[11] in ("built-in", "library"), f"source of {r}")
+        check(len(r) == len(header), f"row {r} has {len(r)} cells")
+        check(r[13] in ("built-in", "library"), f"source of {r}")
         check(int(r[1]) >= 1 and int(r[2]) >= 1, f"order/stages of {r}")
         check(r[3] in ("true", "false") and r[4] in ("true", "false"), f"implicit/symplectic of {r}")
         check(r[5] in ("explicit", "diagonally-implicit", "implicit"), f"kind of {r}")
         check((r[5] == "explicit") == (r[3] == "false"), f"kind and implicit of {r} disagree")
         if r[4] == "true":  # partitioned: no tableau, no R(z)
-            check(r[6:11] == [""] * 5, f"a partitioned method with tableau columns: {r}")
+            check(r[6:13] == [""] * 7, f"a partitioned method with tableau columns: {r}")
         else:
             check(1 <= int(r[6]) <= int(r[1]), f"stage order of {r}")
             check(r[9] in ("true", "false") and r[10] in ("true", "false"), f"A/L-stable of {r}")
             check((r[7] == "") == (r[9] == "true"), f"{r}: a bounded real-axis interval exactly when not A-stable")
-        check(r[12] != "", f"no description in {r}")
+            # a pair's embedded order differs from its order by one; a method that is not a pair has none
+            check(r[11] == "" or abs(int(r[11]) - int(r[1])) == 1, f"embedded order of {r}")
+            check((r[11] == "") == (r[12] == "") or r[5] != "explicit", f"embedded columns of {r}")
+        check(r[14] != "", f"no description in {r}")
     by = {r[0]: r for r in rows}
     # Known properties of particular methods.
     check(by["rk4"][1] == "4" and by["euler"][1] == "1", "orders of rk4 / euler")
@@ -516,6 +519,33 @@ def help_lists_flags(help_path, *flags):
         name, text = entries[flag]
         check(name != "" and name.upper() == name, f"{flag}: value name {name!r}")
         check("[default: " in text and "; in " in text, f"{flag}: no default and interval in {text!r}")
+
+
+@cli_check
+def adaptive_summary(csv_path, json_path, stages, rtol):
+    """An adaptive run's summary (adaptive_test.sh): dt_s empty, its own keys, a row per accepted step, the
+    evaluations of its steps tried (and the starting step's two), its steps' range, an error of the
+    tolerance's size."""
+    s = load_json(json_path)
+    check(s["dt_s"] is None and s["rtol"] == float(rtol), f"dt_s {s['dt_s']}, rtol {s['rtol']}")
+    acc, rej = s["accepted_steps"], s["rejected_steps"]
+    check(s["steps"] == acc > 10, f"steps {s['steps']}, accepted {acc}")
+    check(s["rhs_evals"] == 2 + (acc + rej) * int(stages) + (2 if s["status"] == "landed" else 0),
+          f"rhs_evals {s['rhs_evals']} for {acc} accepted and {rej} rejected steps of {stages} stages")
+    check(0 < s["dt_min_s"] <= s["dt_mean_s"] <= s["dt_max_s"], f"steps {s['dt_min_s']} {s['dt_mean_s']} {s['dt_max_s']}")
+    header, rows = read_csv(csv_path)
+    check(len(rows) == acc + 1, f"{len(rows)} rows for {acc} accepted steps")
+    check(close(float(rows[-1][0]), s["t_end_s"], 1e-12), f"last row at {rows[-1][0]}, t_end {s['t_end_s']}")
+    check(s["status"] in ("completed", "landed") and s["warning"] == "", f"status {s['status']}, {s['warning']}")
+    check(s["max_abs_error_m"] < 1e3 * float(rtol) * s["motion_scale_m"], f"max_abs_error_m {s['max_abs_error_m']}")
+
+
+@cli_check
+def adaptive_tighter(loose_path, tight_path):
+    """A tighter rtol: more accepted steps, a smaller mean step, a smaller error."""
+    a, b = load_json(loose_path), load_json(tight_path)
+    check(b["accepted_steps"] > a["accepted_steps"] and b["dt_mean_s"] < a["dt_mean_s"], "steps")
+    check(b["max_abs_error_m"] < a["max_abs_error_m"], f"errors {a['max_abs_error_m']} {b['max_abs_error_m']}")
 
 
 # ---------------------------------------------------------------------------------------------------------

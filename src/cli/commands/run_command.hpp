@@ -28,13 +28,14 @@ struct RunCommandOptions {
     RunOptions run;
 };
 
-/// What the theory says of the run's step, added to its summary (a scene that is not affine has none:
-/// its keys are empty); returns the verdict's warning, with the theory's reasons, or "".
+/// What the theory says of the run's step, dt_s (an adaptive run's mean step), added to its summary (a scene
+/// that is not affine has none: its keys are empty); returns the verdict's warning, with the theory's
+/// reasons, or "".
 template <SceneSetup Setup>
-std::string add_theory(const Setup& setup, const RunOptions& opt, Measured& m) {
+std::string add_theory(const Setup& setup, const RunOptions& opt, double dt_s, Measured& m) {
     std::string stable_steps;
     if constexpr (AffineScene<typename Setup::SceneType>) {
-        const StepStability st = step_stability(setup, opt.method, opt.dt_s);
+        const StepStability st = step_stability(setup, opt.method, dt_s);
         m.summary.add("amplification_per_step", st.amplification_per_step);
         m.summary.add("stable_dt_max_s",
                       only_if(st.theory.kind != StabilityKind::unconditional,
@@ -44,7 +45,7 @@ std::string add_theory(const Setup& setup, const RunOptions& opt, Measured& m) {
         m.summary.add("amplification_per_step", std::optional<double>{});
         m.summary.add("stable_dt_max_s", std::optional<double>{});
     }
-    return verdict_warning(info(opt.method), opt.dt_s, m, stable_steps, setup.motion_scale_m(),
+    return verdict_warning(info(opt.method), dt_s, m, stable_steps, setup.motion_scale_m(),
                            Setup::motion_scale_text, opt.warn_above_pct);
 }
 
@@ -54,7 +55,9 @@ template <SceneSetup Setup>
 int run_scene(const Setup& setup, const RunOptions& opt) {
     using S = typename Setup::SceneType;
     check_method<Setup>(opt.method);
-    check_steps(setup, {opt.dt_s}, opt.max_steps);
+    if (!opt.rtol || opt.dt_given) {
+        check_steps(setup, {opt.dt_s}, opt.max_steps);
+    }
     if (opt.summary_path == "-" && opt.output_path == "-") {
         throw UsageError("--summary: '-' is stdout, where the trajectory goes too; allowed: - with -o FILE "
                          "(or a PATH.json|PATH.csv)");
@@ -65,14 +68,23 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
     Progress progress(setup.span_s(), Progress::stderr_if_terminal());
     const bool wanted = !opt.quiet || !opt.summary_path.empty();
     RunOutput<S> output{&csv, &progress}; // compared always: -q does not silence the verdict
-    Measured m = measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output,
-                         wanted && !opt.no_timing ? summary_timing_s : 0.0, opt.warn_above_pct);
-    const std::string warning = add_theory(setup, opt, m);
+    const double timing_s = wanted && !opt.no_timing ? summary_timing_s : 0.0;
+    AdaptiveStats stats;
+    Measured m = opt.rtol
+                     ? measure_adaptive(setup, adaptive_pair(opt.method), adaptive_plan(opt), opt.max_steps,
+                                        comparison, output, timing_s, opt.warn_above_pct, stats)
+                     : measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output, timing_s,
+                               opt.warn_above_pct);
+    if (opt.rtol) {
+        add_adaptive_fields(m.summary, opt, stats);
+    }
+    const std::string warning = add_theory(setup, opt, opt.rtol ? stats.dt_mean_s() : opt.dt_s, m);
     add_parameter_columns(m.summary, setup); // what ran, as a sweep's rows say it
 
     std::optional<OutputFile> summary_file;
     if (!opt.quiet) {
-        fmt::print(stderr, "{} · {} · dt {} s\n{}", Setup::name, info(opt.method).name, opt.dt_s,
+        fmt::print(stderr, "{} · {} · {}\n{}", Setup::name, info(opt.method).name,
+                   opt.rtol ? fmt::format("rtol {}", *opt.rtol) : fmt::format("dt {} s", opt.dt_s),
                    to_text(m.summary));
     }
     if (!opt.summary_path.empty()) {
@@ -88,7 +100,7 @@ int run_scene(const Setup& setup, const RunOptions& opt) {
     if (!warning.empty()) {
         fmt::print(stderr, "{}\n", warning); // --quiet silences the summary, not the verdict
     }
-    return report_divergence(m.outcome, opt.max_steps);
+    return report_divergence(m.outcome, opt.max_steps, stats, opt.dt_min_s);
 }
 
 /// The scene's flags, then the run's.
@@ -98,8 +110,10 @@ Runner setup_run(CLI::App& app) {
     add_scene_flags<Setup>(app, opt->scene);
     add_run_options(app, opt->run);
     return {[] { return Setup::name; },
-            [opt](const RunBounds& bounds) {
+            [opt, &app](const RunBounds& bounds) {
                 opt->run.max_steps = std::min(opt->run.max_steps, bounds.max_steps);
+                const std::vector<std::string> given = given_in_order(app);
+                opt->run.dt_given = std::find(given.begin(), given.end(), "--dt") != given.end();
                 return run_scene(Setup(opt->scene), opt->run);
             }};
 }

@@ -47,6 +47,11 @@ void add_number(CLI::App& app, std::string_view name, double& into, const std::s
         ->capture_default_str();
 }
 
+void add_optional_number(CLI::App& app, std::string_view name, std::optional<double>& into,
+                         const std::string& help, Interval allowed) {
+    app.add_option(std::string(name), into, help)->type_name("FLOAT")->check(validator(number_in(allowed)));
+}
+
 void add_whole(CLI::App& app, std::string_view name, std::int64_t& into, const std::string& help,
                long long min, long long max) {
     app.add_option(std::string(name), into, help)

@@ -56,6 +56,9 @@ void add_version_flag(CLI::App& app);
 /// A finite number in `allowed`; its initial value is the default.
 void add_number(CLI::App& app, std::string_view name, double& into, const std::string& help,
                 Interval allowed);
+/// A finite number in `allowed`, or nothing when the flag is not given (no default).
+void add_optional_number(CLI::App& app, std::string_view name, std::optional<double>& into,
+                         const std::string& help, Interval allowed);
 /// A whole number in [min, max]; its initial value is the default.
 void add_whole(CLI::App& app, std::string_view name, std::int64_t& into, const std::string& help,
                long long min, long long max = std::numeric_limits<long long>::max());

@@ -103,6 +103,8 @@ std::optional<ExtraNorm> CannonSetup::extra_norm() const {
                      "no impact norm: the exact shot lands at the gun"};
 }
 
+template Measured measure_adaptive(const CannonSetup&, const TableauRk&, const AdaptivePlan&, std::int64_t,
+                                   Comparison<Cannon>&, RunOutput<Cannon>&, double, double, AdaptiveStats&);
 template Measured measure(const CannonSetup&, const AnyMethod&, double, std::int64_t, Comparison<Cannon>&,
                           RunOutput<Cannon>&, double, double);
 template StepModes step_modes(const CannonSetup&, const AnyMethod&, double);

@@ -5,6 +5,7 @@
 
 #include "analysis/comparison.hpp"
 #include "analysis/verdict.hpp"
+#include "core/adaptive.hpp"
 #include "core/integrate.hpp"
 #include "core/observers.hpp"
 #include "io/progress.hpp"
@@ -57,6 +58,14 @@ template <class Setup>
 Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
                  Comparison<typename Setup::SceneType>& comparison,
                  RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct);
+
+/// The adaptive run of an explicit pair (core/adaptive.hpp), measured and judged as measure()'s (dt_s
+/// empty; its modes those of its mean step), `stats` how it stepped; ns_per_step per accepted step.
+template <class Setup>
+Measured measure_adaptive(const Setup& setup, const TableauRk& pair, const AdaptivePlan& plan,
+                          std::int64_t max_steps, Comparison<typename Setup::SceneType>& comparison,
+                          RunOutput<typename Setup::SceneType>& output, double timing_s,
+                          double warn_above_pct, AdaptiveStats& stats);
 
 /// StepModes of `method` at dt_s on the setup's scene.
 template <class Setup>

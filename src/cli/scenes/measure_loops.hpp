@@ -6,6 +6,7 @@
 #include "analysis/timing.hpp"
 #include "cli/scenes/measure.hpp"
 #include "cli/scenes/stability_limits.hpp"
+#include "core/adaptive.hpp"
 
 #include <cmath>
 #include <string>
@@ -73,6 +74,22 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
             },
             timing_s);
     }
+    if constexpr (AffineScene<S>) {
+        m.modes = step_modes(setup, method, dt_s);
+    } else {
+        m.modes.known = false; // a scene that is not affine has no linear theory
+    }
+    summarize(setup, method, dt_s, comparison, ns_per_step, warn_above_pct, m);
+    return m;
+}
+
+/// The summary of a measured run (m.outcome, with m.modes the theory of its step): the common keys in
+/// their documented order, the verdict's, then the setup's scene fields; dt_s empty for an adaptive run.
+template <class Setup>
+void summarize(const Setup& setup, const AnyMethod& method, std::optional<double> dt_s,
+               const Comparison<typename Setup::SceneType>& comparison, std::optional<double> ns_per_step,
+               double warn_above_pct, Measured& m) {
+    const Outcome& out = m.outcome;
     Summary& s = m.summary;
     s.add("scene", std::string(Setup::name));
     s.add("method", std::string(info(method).name));
@@ -87,11 +104,6 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
     s.add("rms_error_m", only_if(compared, comparison.rms_error_m()));
     s.add("final_error_m", only_if(compared, comparison.error_m()));
     // The verdict: a run with no state compared (none after the first) is judged on none.
-    if constexpr (AffineScene<S>) {
-        m.modes = step_modes(setup, method, dt_s);
-    } else {
-        m.modes.known = false; // a scene that is not affine has no linear theory
-    }
     m.verdict = judge(compared ? setup.verdict_error_m(out, comparison) : 0.0, setup.motion_scale_m(),
                       warn_above_pct, out.steps, m.modes);
     s.add("motion_scale_m", setup.motion_scale_m());
@@ -99,6 +111,43 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
     s.add("warning", warning_code(m.verdict));
     s.add("ns_per_step", ns_per_step);
     setup.add_fields(s, out, comparison);
+}
+
+/// An explicit pair's adaptive run (core/adaptive.hpp) on the setup's scene, observed as measure()'s, its
+/// ns_per_step the time per accepted step; judged with the theory of its mean step. The summary is
+/// measure()'s with dt_s empty, and `stats` says how it stepped.
+template <class Setup>
+Measured measure_adaptive(const Setup& setup, const TableauRk& pair, const AdaptivePlan& plan,
+                          std::int64_t max_steps, Comparison<typename Setup::SceneType>& comparison,
+                          RunOutput<typename Setup::SceneType>& output, double timing_s,
+                          double warn_above_pct, AdaptiveStats& stats) {
+    using S = typename Setup::SceneType;
+    const Horizon horizon = setup.horizon(max_steps);
+    const auto stepper = pair.pair_stepper<S>();
+    Observed<S> observers{comparison, output};
+    Measured m;
+    m.outcome = integrate_adaptive(setup.scene, stepper, pair.stages(), plan, horizon, setup.event(),
+                                   observers, stats);
+    std::optional<double> ns_per_step;
+    if (timing_s > 0.0 && m.outcome.status != Status::diverged) {
+        ns_per_step = median_ns_per_step(
+            [&] {
+                FinalState<typename S::StateType> last;
+                AdaptiveStats again;
+                const std::int64_t steps = integrate_adaptive(setup.scene, stepper, pair.stages(), plan,
+                                                              horizon, setup.event(), last, again)
+                                               .steps;
+                timing_sink = last.state.x(0);
+                return steps;
+            },
+            timing_s);
+    }
+    if constexpr (AffineScene<S>) {
+        m.modes = step_modes(setup, AnyMethod(pair), stats.dt_mean_s());
+    } else {
+        m.modes.known = false;
+    }
+    summarize(setup, AnyMethod(pair), std::nullopt, comparison, ns_per_step, warn_above_pct, m);
     return m;
 }
 

@@ -1,8 +1,12 @@
 // Flags every scene's run subcommand shares, and the end of a diverged run.
 #include "cli/scenes/run_options.hpp"
 
+#include "analysis/tableau.hpp"
+#include "io/tableau_methods.hpp"
+
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace odesim::cli {
@@ -21,13 +25,31 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
                "measure no ns_per_step (left empty): identical runs give identical summaries");
     add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
     add_warn_above(app, opt.warn_above_pct);
+    add_optional_number(app, "--rtol", opt.rtol,
+                        "relative tolerance: step-size control by an embedded pair (odesim methods: those "
+                        "with an embedded_order), --dt its first step",
+                        between(1e-14, 1.0));
+    add_number(app, "--atol", opt.atol, "absolute tolerance of each component (m, m/s)", between(0.0, 1e6));
+    add_choice(app, "--controller", opt.controller, "step-size controller: i, or pi (Gustafsson's)",
+               {"i", "pi"});
+    add_number(app, "--dt-min", opt.dt_min_s, "smallest step: a run that needs a smaller one fails (s)",
+               between(0.0, max_step_s));
+    add_optional_number(app, "--dt-max", opt.dt_max_s, "largest step (s)", step_s);
+    for (const char* flag : {"--atol", "--controller", "--dt-min", "--dt-max"}) {
+        needs(app, flag, "--rtol");
+    }
 }
 
-int report_divergence(const Outcome& outcome, std::int64_t max_steps) {
+int report_divergence(const Outcome& outcome, std::int64_t max_steps, const AdaptiveStats& stats,
+                      double dt_min_s) {
     if (outcome.status != Status::diverged) {
         return exit_ok;
     }
-    if (outcome.out_of_steps) {
+    if (stats.step_too_small) {
+        fmt::print(stderr,
+                   "odesim: diverged: the step fell below --dt-min {} s at t = {} s, after {} steps\n",
+                   dt_min_s, outcome.t_end_s, outcome.steps);
+    } else if (outcome.out_of_steps) {
         fmt::print(stderr, "odesim: diverged: no ground impact within --max-steps {} steps (t = {} s)\n",
                    max_steps, outcome.t_end_s);
     } else {
@@ -35,6 +57,61 @@ int report_divergence(const Outcome& outcome, std::int64_t max_steps) {
                    outcome.steps, outcome.t_end_s);
     }
     return exit_diverged;
+}
+
+namespace {
+/// "heun-euler, bogacki-shampine, ...": the explicit pairs of the library.
+std::string explicit_pairs() {
+    std::string names;
+    for (const TableauRk& t : library_tableaus()) {
+        if (t.tableau().is_pair() && !t.implicit()) {
+            names += fmt::format("{}{}", names.empty() ? "" : ", ", t.name());
+        }
+    }
+    return names;
+}
+} // namespace
+
+const TableauRk& adaptive_pair(const AnyMethod& method) {
+    const auto* tableau = std::get_if<TableauRk>(&method);
+    if (tableau == nullptr || !tableau->tableau().is_pair() || tableau->implicit()) {
+        throw UsageError(
+            fmt::format("--rtol: '{}' {}; allowed: an explicit embedded pair ({}, or a tableau file "
+                        "with b_hat)",
+                        info(method).name,
+                        tableau != nullptr && tableau->tableau().is_pair()
+                            ? "is an implicit pair, which steps at a fixed dt only"
+                            : "has no embedded weights to control its step with",
+                        explicit_pairs()));
+    }
+    return *tableau;
+}
+
+AdaptivePlan adaptive_plan(const RunOptions& opt) {
+    const TableauRk& pair = adaptive_pair(opt.method);
+    const TableauAnalysis a = analyse(pair.tableau());
+    AdaptivePlan plan;
+    plan.tol = {*opt.rtol, opt.atol};
+    plan.controller.kind = opt.controller == "i" ? ControllerKind::i : ControllerKind::pi;
+    plan.controller.q = std::min(a.order, a.embedded->order);
+    plan.order = a.order;
+    plan.dt0_s = opt.dt_given ? opt.dt_s : 0.0;
+    plan.dt_min_s = opt.dt_min_s;
+    if (opt.dt_max_s) {
+        plan.dt_max_s = *opt.dt_max_s;
+    }
+    return plan;
+}
+
+void add_adaptive_fields(Summary& s, const RunOptions& opt, const AdaptiveStats& stats) {
+    s.add("rtol", *opt.rtol);
+    s.add("atol", opt.atol);
+    s.add("controller", opt.controller);
+    s.add("accepted_steps", stats.accepted);
+    s.add("rejected_steps", stats.rejected);
+    s.add("dt_min_s", only_if(stats.accepted > 0, stats.dt_min_s));
+    s.add("dt_mean_s", only_if(stats.accepted > 0, stats.dt_mean_s()));
+    s.add("dt_max_s", only_if(stats.accepted > 0, stats.dt_max_s));
 }
 
 } // namespace odesim::cli

@@ -5,10 +5,13 @@
 #include "analysis/verdict.hpp"
 #include "cli/base/errors.hpp"
 #include "cli/flags/flags.hpp"
+#include "core/adaptive.hpp"
 #include "core/integrate.hpp"
+#include "io/summary.hpp"
 #include "methods/registry.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace odesim::cli {
@@ -24,13 +27,32 @@ struct RunOptions {
     bool no_timing = false; ///< --no-timing: ns_per_step left empty, nothing timed
     std::int64_t max_steps = 1'000'000'000;
     double warn_above_pct = default_warn_above_pct; ///< --warn-above: the verdict's threshold
+    // Step-size control (an embedded pair): on when --rtol is given.
+    std::optional<double> rtol;
+    double atol = 1e-9;
+    std::string controller = "pi";
+    double dt_min_s = 0.0;
+    std::optional<double> dt_max_s;
+    bool dt_given = false; ///< --dt given: with --rtol, the first step (else the starting-step algorithm's)
 };
 
-/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --no-timing, --max-steps and --warn-above
-/// to a scene subcommand, with their validators.
+/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --no-timing, --max-steps, --warn-above
+/// and the step-size control's --rtol, --atol, --controller, --dt-min, --dt-max to a scene subcommand, with
+/// their validators.
 void add_run_options(CLI::App& app, RunOptions& opt);
 
-/// A diverged run's line on stderr and exit_diverged; exit_ok for any other run.
-int report_divergence(const Outcome& outcome, std::int64_t max_steps);
+/// A diverged run's line on stderr and exit_diverged; exit_ok for any other run (`stats` of an adaptive
+/// run: whether its step fell below --dt-min).
+int report_divergence(const Outcome& outcome, std::int64_t max_steps, const AdaptiveStats& stats = {},
+                      double dt_min_s = 0.0);
+
+/// The method --rtol steps with: an explicit pair, or refused naming the pairs there are.
+const TableauRk& adaptive_pair(const AnyMethod& method);
+
+/// How --rtol, --atol, --controller, --dt (the first step, when given), --dt-min and --dt-max step.
+AdaptivePlan adaptive_plan(const RunOptions& opt);
+
+/// rtol, atol, controller, accepted_steps, rejected_steps, dt_min_s, dt_mean_s, dt_max_s.
+void add_adaptive_fields(Summary& s, const RunOptions& opt, const AdaptiveStats& stats);
 
 } // namespace odesim::cli

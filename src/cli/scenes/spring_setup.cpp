@@ -51,6 +51,8 @@ void SpringSetup::add_fields(Summary& s, const Outcome& /*outcome*/, const Compa
     s.add("period_s", scene.period_s());
 }
 
+template Measured measure_adaptive(const SpringSetup&, const TableauRk&, const AdaptivePlan&, std::int64_t,
+                                   Comparison<Spring>&, RunOutput<Spring>&, double, double, AdaptiveStats&);
 template Measured measure(const SpringSetup&, const AnyMethod&, double, std::int64_t, Comparison<Spring>&,
                           RunOutput<Spring>&, double, double);
 template StepModes step_modes(const SpringSetup&, const AnyMethod&, double);

@@ -1,0 +1,207 @@
+// Step-size control for embedded pairs: the error norm, the I and PI controllers, the starting step, and
+// the adaptive time loop, which serves an explicit pair's stepper (methods/tableau_rk.hpp's PairStepper)
+// on any scene, with the same event and observers as the fixed-step loop.
+#pragma once
+
+#include "core/integrate.hpp"
+#include "core/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace odesim {
+
+/// What a step's error is measured against: component i of the state is allowed atol + rtol·|y_i|.
+struct Tolerance {
+    double rtol = 1e-6;
+    double atol = 1e-9;
+};
+
+/// The error norm of a step from y0 to y1 with error estimate err: the RMS over the 2·dim components of
+/// err_i / (atol + rtol·max(|y0_i|, |y1_i|)). A step is accepted when it is at most 1.
+template <int D>
+double error_norm(const State<D>& err, const State<D>& y0, const State<D>& y1, const Tolerance& tol) {
+    const Vec<D> sx = tol.atol + tol.rtol * y0.x.cwiseAbs().cwiseMax(y1.x.cwiseAbs()).array();
+    const Vec<D> sv = tol.atol + tol.rtol * y0.v.cwiseAbs().cwiseMax(y1.v.cwiseAbs()).array();
+    const double sum = err.x.cwiseQuotient(sx).squaredNorm() + err.v.cwiseQuotient(sv).squaredNorm();
+    return std::sqrt(sum / (2.0 * D));
+}
+
+enum class ControllerKind { i, pi };
+
+constexpr const char* to_string(ControllerKind k) {
+    return k == ControllerKind::i ? "i" : "pi";
+}
+
+/// The step-size controller: the factor the next step is the last one's. With k = q + 1, q the lower of
+/// the pair's two orders (the estimate is O(h^k)) and err the error norm:
+///   I:  safety · err^(−1/k)
+///   PI: safety · err^(−0.7/k) · err_prev^(0.4/k)   (Gustafsson's PI controller, as in Hairer & Wanner
+///       Vol. II, IV.2, and Söderlind's recommended gains; err_prev the last accepted step's norm)
+/// limited to [shrink_min, grow_max], and to at most 1 right after a rejected step.
+struct Controller {
+    ControllerKind kind = ControllerKind::pi;
+    int q = 1;
+    double safety = 0.9;
+    double grow_max = 5.0;
+    double shrink_min = 0.2;
+
+    double factor(double err, double err_prev, bool after_rejection) const {
+        const double k = q + 1.0;
+        const double e = std::max(err, 1e-10); // an exact step may grow by grow_max, no more
+        double f = kind == ControllerKind::i
+                       ? safety * std::pow(e, -1.0 / k)
+                       : safety * std::pow(e, -0.7 / k) * std::pow(std::max(err_prev, 1e-4), 0.4 / k);
+        f = std::clamp(f, shrink_min, after_rejection ? 1.0 : grow_max);
+        return f;
+    }
+};
+
+/// f(y) = (v, a(x, v)) as a state.
+template <Scene S>
+typename S::StateType derivative(const S& scene, const typename S::StateType& y) {
+    typename S::StateType f;
+    f.x = y.v;
+    f.v = scene.acceleration(y.x, y.v);
+    return f;
+}
+
+/// The starting step of Hairer, Nørsett & Wanner, Vol. I, II.4 ("Automatic step size control", the
+/// algorithm after (4.14)), for a method of order p, in the norm of error_norm with y1 = y0 (sc_i = atol +
+/// rtol·|y0_i|): d0 = ‖y0‖, d1 = ‖f(y0)‖, h0 = 0.01·d0/d1 (10⁻⁶ when either is below 10⁻⁵); one Euler step
+/// of h0 and d2 = ‖f(y1) − f(y0)‖/h0; h1 = (0.01/max(d1, d2))^(1/(p+1)) (max(10⁻⁶, h0·10⁻³) when both are
+/// at most 10⁻¹⁵); the step is min(100·h0, h1). Costs two evaluations.
+template <Scene S>
+double starting_step(const S& scene, const typename S::StateType& y0, int p, const Tolerance& tol) {
+    using St = typename S::StateType;
+    const St f0 = derivative(scene, y0);
+    const double d0 = error_norm(y0, y0, y0, tol);
+    const double d1 = error_norm(f0, y0, y0, tol);
+    const double h0 = d0 < 1e-5 || d1 < 1e-5 ? 1e-6 : 0.01 * d0 / d1;
+    St y1 = y0;
+    y1.x += h0 * f0.x;
+    y1.v += h0 * f0.v;
+    St df = derivative(scene, y1);
+    df.x -= f0.x;
+    df.v -= f0.v;
+    const double d2 = error_norm(df, y0, y0, tol) / h0;
+    const double h1 = std::max(d1, d2) <= 1e-15 ? std::max(1e-6, h0 * 1e-3)
+                                                : std::pow(0.01 / std::max(d1, d2), 1.0 / (p + 1.0));
+    return std::min(100.0 * h0, h1);
+}
+
+/// How an adaptive run steps: its tolerance and controller, its first step (the starting step's when 0),
+/// and the bounds of its steps. A step the controller wants below dt_min fails the run.
+struct AdaptivePlan {
+    Tolerance tol;
+    Controller controller;
+    int order = 1; ///< the order of the solution stepped (for the starting step)
+    double dt0_s = 0.0;
+    double dt_min_s = 0.0;
+    double dt_max_s = std::numeric_limits<double>::infinity();
+};
+
+/// What an adaptive run did, beyond its Outcome (whose steps are the accepted steps).
+struct AdaptiveStats {
+    std::int64_t accepted = 0;
+    std::int64_t rejected = 0;
+    double dt_min_s = std::numeric_limits<double>::infinity(); ///< over the accepted steps
+    double dt_max_s = 0.0;
+    double dt_sum_s = 0.0;
+    bool step_too_small = false; ///< ended as diverged: the controller asked for a step below dt_min
+    double dt_mean_s() const { return accepted > 0 ? dt_sum_s / static_cast<double>(accepted) : 0.0; }
+};
+
+/// The adaptive time loop: steps of the pair's `stepper` (step(scene, h, y, err): y advanced by the
+/// stepped weights, err its embedded estimate), each accepted when its error norm is at most 1, the next
+/// step from the controller. The observer sees every accepted state at its time (t the sum of the
+/// accepted steps; a closed horizon's last step shortened to end on t_end), the event is located inside
+/// the accepted step that crosses, as in the fixed-step loop; a state out of bounds diverges the run.
+template <Scene S, class Stepper, class Event, class Observer>
+[[gnu::noinline]] Outcome integrate_adaptive(const S& scene, const Stepper& stepper, int stages,
+                                             const AdaptivePlan& plan, const Horizon& horizon,
+                                             const Event& event, Observer& observer, AdaptiveStats& stats) {
+    using St = typename S::StateType;
+    St s = scene.initial_state();
+    St shown = s;
+    observer(std::int64_t{0}, 0.0, shown);
+    Outcome out;
+    const bool closed = std::isfinite(horizon.t_end_s);
+    double h = plan.dt0_s > 0.0 ? plan.dt0_s : starting_step(scene, s, plan.order, plan.tol);
+    out.rhs_evals += plan.dt0_s > 0.0 ? 0 : 2;
+    h = std::min(h, plan.dt_max_s);
+    double t = 0.0;
+    double err_prev = 1.0;
+    bool after_rejection = false;
+    bool ended = false;
+    double t_unbounded = -1.0; // the time of the first unbounded state, when there is one
+    std::int64_t evaluations = 0;
+    while (!ended && stats.accepted < horizon.max_steps) {
+        if (h < plan.dt_min_s || !(h > 0.0)) {
+            stats.step_too_small = true;
+            out.status = Status::diverged;
+            break;
+        }
+        const bool last = closed && t + h >= horizon.t_end_s * (1.0 - 1e-12);
+        const double step = last ? horizon.t_end_s - t : h;
+        St next = s;
+        St err;
+        stepper.step(scene, step, next, err);
+        ++evaluations;
+        const double e = error_norm(err, s, next, plan.tol);
+        if (!(e <= 1.0)) { // rejected (a NaN norm too): a smaller step
+            ++stats.rejected;
+            h = step *
+                (std::isfinite(e) ? plan.controller.factor(e, err_prev, true) : plan.controller.shrink_min);
+            after_rejection = true;
+            continue;
+        }
+        if (!is_bounded(next, horizon.divergence_limit)) [[unlikely]] {
+            out.status = Status::diverged;
+            t_unbounded = t + step;
+            break;
+        }
+        ++stats.accepted;
+        stats.dt_min_s = std::min(stats.dt_min_s, step);
+        stats.dt_max_s = std::max(stats.dt_max_s, step);
+        stats.dt_sum_s += step;
+        if (event.crossed(s, next)) [[unlikely]] {
+            const St start = s;
+            shown = next;
+            double t_event = 0.0;
+            s = event.locate(scene, start, shown, t, step, t_event);
+            out.rhs_evals += Event::evaluations;
+            out.status = Status::landed;
+            t = t_event;
+            shown = s;
+            observer(stats.accepted, t, shown);
+            ended = true;
+            break;
+        }
+        s = next;
+        t = last ? horizon.t_end_s : t + step;
+        shown = s;
+        observer(stats.accepted, t, shown);
+        ended = last;
+        h = std::min(step * plan.controller.factor(e, err_prev, after_rejection), plan.dt_max_s);
+        err_prev = e;
+        after_rejection = false;
+    }
+    // As the fixed-step loop reports them: a diverged run's steps and time are its first unbounded
+    // state's, which no observer sees; a run out of steps is diverged.
+    const bool unbounded = t_unbounded >= 0.0;
+    out.steps = stats.accepted + (unbounded ? 1 : 0);
+    out.t_end_s = unbounded ? t_unbounded : t;
+    out.rhs_evals += evaluations * stages;
+    if (!ended && out.status != Status::diverged) {
+        out.status = Status::diverged;
+        out.out_of_steps = true;
+    }
+    shown = s;
+    observer.finish(stats.accepted, t, shown);
+    return out;
+}
+
+} // namespace odesim

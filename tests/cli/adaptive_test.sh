@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Command-line tests of odesim: adaptive runs (--rtol with an embedded pair). Their summary keys and
+# counts, rows at the accepted steps, the refusals of a method without b_hat and of the control's flags
+# without --rtol, and a step below --dt-min. (harness.sh: the helpers and the command line.)
+source "$(dirname "${BASH_SOURCE[0]}")/harness.sh" || exit 1
+
+case_adaptive_spring_summary() {
+    run spring --method dopri5 --rtol 1e-6 --damping 1 -o out.csv --summary s.json
+    assert_rc 0
+    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 7 1e-6
+}
+case_adaptive_cannon_lands() {
+    run cannon --method tsitouras5 --rtol 1e-8 --atol 1e-10 --controller i -o out.csv --summary s.json
+    assert_rc 0
+    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 7 1e-8
+}
+case_adaptive_tighter_takes_more_steps() {
+    run spring --method bogacki-shampine --rtol 1e-4 -q -o /dev/null --summary a.json
+    assert_rc 0
+    run spring --method bogacki-shampine --rtol 1e-7 -q -o /dev/null --summary b.json
+    assert_rc 0
+    py adaptive_tighter "$RUN/a.json" "$RUN/b.json"
+}
+case_adaptive_refuses_a_method_without_b_hat() {
+    expect_usage_error "--rtol: 'rk4' has no embedded weights" "dopri5" -- cannon --method rk4 --rtol 1e-6 "${OUTS[@]}"
+    expect_usage_error "--rtol: 'tr-bdf2' is an implicit pair" -- spring --method tr-bdf2 --rtol 1e-6 "${OUTS[@]}"
+}
+case_adaptive_flags_need_rtol() {
+    local flag
+    for flag in "--atol 1e-6" "--controller i" "--dt-min 1e-3" "--dt-max 0.1"; do
+        # shellcheck disable=SC2086 # the flag and its value
+        expect_usage_error "${flag%% *} requires --rtol" -- spring --method dopri5 $flag "${OUTS[@]}"
+    done
+}
+case_adaptive_step_below_dt_min() {
+    run spring --method heun-euler --rtol 1e-10 --dt-min 1e-3 -o out.csv --summary s.json
+    assert_rc 3
+    assert_contains "$OUT/stderr" "odesim: diverged: the step fell below --dt-min 0.001 s"
+}
+
+harness_main "$@"

@@ -1,0 +1,158 @@
+// Step-size control: the embedded estimate, the starting step by hand, and the adaptive loop on both scenes
+// (tolerance against steps and error, the horizon's end, the ground impact).
+#include "core/adaptive.hpp"
+
+#include "analysis/comparison.hpp"
+#include "analysis/tableau.hpp"
+#include "core/ground_impact.hpp"
+#include "io/tableau_methods.hpp"
+#include "scenes/cannon.hpp"
+#include "scenes/spring.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace odesim {
+namespace {
+
+std::vector<TableauRk> explicit_pairs() {
+    std::vector<TableauRk> pairs;
+    for (TableauRk& t : library_tableaus()) {
+        if (t.tableau().is_pair() && !t.implicit()) {
+            pairs.push_back(std::move(t));
+        }
+    }
+    return pairs;
+}
+
+/// The pair's estimate on one step of h from the scene's start, against the two solutions stepped apart:
+/// the tableau's own fixed step (b) and its embedded method's (b̂).
+template <class S>
+void expect_estimate_is_the_difference(const TableauRk& pair, const S& scene, double h) {
+    const typename S::StateType y0 = scene.initial_state();
+    typename S::StateType y = y0;
+    typename S::StateType err;
+    pair.pair_stepper<S>().step(scene, h, y, err);
+    typename S::StateType by_b = y0;
+    pair.prepare(scene, h).step(scene, by_b);
+    const Tableau e = embedded_tableau(pair.tableau());
+    const TableauRk embedded(e, analyse(e).order);
+    typename S::StateType by_b_hat = y0;
+    embedded.prepare(scene, h).step(scene, by_b_hat);
+    const double scale = (by_b.x - y0.x).norm() + (by_b.v - y0.v).norm();
+    EXPECT_LE((y.x - by_b.x).norm() + (y.v - by_b.v).norm(), 1e-14 * scale) << pair.name();
+    EXPECT_LE((err.x - (by_b.x - by_b_hat.x)).norm() + (err.v - (by_b.v - by_b_hat.v)).norm(), 1e-13 * scale)
+        << pair.name();
+    EXPECT_GT(err.x.norm() + err.v.norm(), 0.0) << pair.name();
+}
+
+TEST(EmbeddedPair, TheEstimateIsTheDifferenceOfTheTwoSolutions) {
+    const std::vector<TableauRk> pairs = explicit_pairs();
+    ASSERT_GE(pairs.size(), 6U);
+    CannonParams cp;
+    cp.drag_kg_per_s = 50.0;
+    SpringParams sp;
+    sp.damping_kg_per_s = 3.0;
+    for (const TableauRk& pair : pairs) {
+        expect_estimate_is_the_difference(pair, Cannon(cp), 0.01);
+        expect_estimate_is_the_difference(pair, Spring(sp), 0.1);
+    }
+}
+
+// Hand computation on y'' = −y from (1, 0), f(y0) = (0, −1), with p = 4:
+//   rtol = atol = 1e-3: sc = (2e-3, 1e-3), d0 = 500/√2, d1 = 1000/√2, h0 = 0.01·d0/d1 = 0.005;
+//   y1 = (1, −0.005), f(y1) − f(y0) = (−0.005, 0), d2 = (2.5/√2)/0.005 = 500/√2;
+//   h1 = (0.01/max(d1, d2))^(1/5) = (0.01·√2/1000)^(1/5) = 0.10718 < 100·h0 = 0.5: the step is h1.
+//   rtol = 1e-3, atol = 1e-6: sc = (1.001e-3, 1e-6), h0 = 0.01·(1/1.001e-3)/(1/1e-6) = 9.99e-6, and
+//   100·h0 = 9.99e-4 < h1 = (0.01·√2/1e6)^(1/5): the step is 100·h0 = 1e-6/1.001e-3.
+TEST(StartingStep, AgreesWithTheHandComputation) {
+    SpringParams sp;
+    sp.mass_kg = 1.0;
+    sp.k_n_per_m = 1.0;
+    sp.gravity_mps2 = 0.0;
+    sp.y0_m = 1.0;
+    const Spring spring(sp);
+    EXPECT_NEAR(starting_step(spring, spring.initial_state(), 4, {1e-3, 1e-3}),
+                std::pow(0.01 * std::sqrt(2.0) / 1000.0, 0.2), 1e-15);
+    EXPECT_NEAR(starting_step(spring, spring.initial_state(), 4, {1e-3, 1e-6}), 1e-6 / 1.001e-3, 1e-17);
+}
+
+struct AdaptiveRun {
+    Outcome outcome;
+    AdaptiveStats stats;
+    double max_error_m;
+};
+
+template <class S, class Event>
+AdaptiveRun run_pair(const TableauRk& pair, const S& scene, double rtol, const Horizon& horizon,
+                     const Event& event, ControllerKind controller = ControllerKind::pi) {
+    const TableauAnalysis a = analyse(pair.tableau());
+    AdaptivePlan plan;
+    plan.tol = {rtol, rtol * 1e-3};
+    plan.controller.kind = controller;
+    plan.controller.q = std::min(a.order, a.embedded->order);
+    plan.order = a.order;
+    Comparison<S> cmp(scene);
+    AdaptiveRun r;
+    r.outcome =
+        integrate_adaptive(scene, pair.pair_stepper<S>(), pair.stages(), plan, horizon, event, cmp, r.stats);
+    r.max_error_m = cmp.max_error_m();
+    return r;
+}
+
+TEST(Adaptive, TighterToleranceTakesMoreStepsForLessError) {
+    SpringParams sp;
+    sp.damping_kg_per_s = 1.0;
+    const Spring spring(sp);
+    Horizon h;
+    h.t_end_s = 20.0;
+    for (const TableauRk& pair : explicit_pairs()) {
+        for (const ControllerKind c : {ControllerKind::i, ControllerKind::pi}) {
+            const AdaptiveRun loose = run_pair(pair, spring, 1e-4, h, NoEvent{}, c);
+            const AdaptiveRun tight = run_pair(pair, spring, 1e-7, h, NoEvent{}, c);
+            EXPECT_EQ(loose.outcome.status, Status::completed) << pair.name();
+            EXPECT_EQ(tight.outcome.t_end_s, 20.0) << pair.name(); // the last step ends on t_end
+            EXPECT_GT(tight.stats.accepted, loose.stats.accepted) << pair.name();
+            EXPECT_LT(tight.stats.dt_mean_s(), loose.stats.dt_mean_s()) << pair.name();
+            EXPECT_LT(tight.max_error_m, loose.max_error_m) << pair.name();
+            EXPECT_EQ(tight.outcome.rhs_evals,
+                      2 + (tight.stats.accepted + tight.stats.rejected) * pair.stages())
+                << pair.name();
+        }
+    }
+}
+
+TEST(Adaptive, AFlightLandsInsideTheAcceptedStep) {
+    CannonParams cp;
+    cp.drag_kg_per_s = 5.0;
+    const Cannon cannon(cp);
+    const TableauRk dopri5 = *library_tableau("dopri5");
+    const AdaptiveRun r = run_pair(dopri5, cannon, 1e-8, Horizon{}, GroundImpact{});
+    EXPECT_EQ(r.outcome.status, Status::landed);
+    EXPECT_NEAR(r.outcome.t_end_s, cannon.exact_impact_time_s(), 1e-6);
+    EXPECT_LT(r.max_error_m, 1e-5);
+}
+
+TEST(Adaptive, AStepBelowTheMinimumFailsTheRun) {
+    const Spring spring{SpringParams{}};
+    Horizon h;
+    h.t_end_s = 20.0;
+    const TableauRk pair = *library_tableau("heun-euler");
+    AdaptivePlan plan;
+    plan.tol = {1e-12, 1e-15};
+    plan.controller.q = 1;
+    plan.order = 2;
+    plan.dt_min_s = 1e-3; // heun-euler at 1e-12 needs far smaller steps
+    Comparison<Spring> cmp(spring);
+    AdaptiveStats stats;
+    const Outcome o = integrate_adaptive(spring, pair.pair_stepper<Spring>(), pair.stages(), plan, h,
+                                         NoEvent{}, cmp, stats);
+    EXPECT_EQ(o.status, Status::diverged);
+    EXPECT_TRUE(stats.step_too_small);
+    EXPECT_LT(o.t_end_s, 20.0);
+}
+
+} // namespace
+} // namespace odesim
