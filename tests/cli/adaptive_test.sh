@@ -38,4 +38,29 @@ case_adaptive_step_below_dt_min() {
     assert_contains "$OUT/stderr" "odesim: diverged: the step fell below --dt-min 0.001 s"
 }
 
+
+# A sweep with both kinds of rows: the same columns, dt_s on fixed-step rows, rtol on adaptive ones.
+case_adaptive_sweep_both_kinds() {
+    run sweep spring --methods rk4,dopri5 --dt 0.1,0.01 --rtol 1e-4,1e-8 --no-timing
+    assert_rc 0
+    py adaptive_sweep "$OUT/stdout" "rk4:dt=0.1 rk4:dt=0.01 dopri5:dt=0.1 dopri5:dt=0.01 dopri5:rtol=0.0001 dopri5:rtol=1e-08"
+}
+# --methods all with tolerances only: every explicit pair of the library, at each tolerance.
+case_adaptive_sweep_all_pairs() {
+    run sweep cannon --tol-range 1e-8:1e-4:3 --no-timing
+    assert_rc 0
+    local expected="" m r
+    for m in bogacki-shampine cash-karp dopri5 fehlberg45 heun-euler tsitouras5; do
+        for r in 1e-08 1e-06 0.0001; do expected+="$m:rtol=$r "; done
+    done
+    py adaptive_sweep "$OUT/stdout" "$expected"
+}
+case_adaptive_sweep_refusals() {
+    expect_usage_error "--methods: 'rk4' is not an explicit embedded pair" -- sweep spring --methods rk4,dopri5 --rtol 1e-6 -o out.csv
+    expect_usage_error "--rtol: none of the methods is an explicit embedded pair" -- \
+        sweep spring --methods euler,rk4 --dt 0.01 --rtol 1e-6 -o out.csv
+    expect_usage_error "--atol, --controller" "with --rtol or --tol-range" -- sweep spring --atol 1e-6 -o out.csv
+    expect_usage_error "--rtol: '0' has '0', which is not a tolerance in [1e-14, 1]" -- sweep spring --rtol 0 -o out.csv
+}
+
 harness_main "$@"

@@ -541,6 +541,22 @@ def adaptive_summary(csv_path, json_path, stages, rtol):
 
 
 @cli_check
+def adaptive_sweep(csv_path, expected):
+    """The sweep's rows are exactly `expected` (METHOD:dt=X or METHOD:rtol=X, in order): a fixed-step row has
+    dt_s and no rtol, an adaptive one rtol and no dt_s, and every row its error and cost."""
+    header, rows = read_csv(csv_path)
+    col = {k: i for i, k in enumerate(header)}
+    got = []
+    for r in rows:
+        dt, rtol = r[col["dt_s"]], r[col["rtol"]]
+        check((dt == "") != (rtol == ""), f"row {r[:4]}: exactly one of dt_s and rtol")
+        got.append(f"{r[col['method']]}:" + (f"dt={dt}" if dt else f"rtol={rtol}"))
+        check(r[col["status"]] in ("completed", "landed") and r[col["max_abs_error_m"]] != "", f"row {r[:8]}")
+        check(int(r[col["rhs_evals"]]) > 0, f"row {r[:8]}: no evaluations")
+    check(got == expected.split(), f"rows {got}, expected {expected.split()}")
+
+
+@cli_check
 def adaptive_tighter(loose_path, tight_path):
     """A tighter rtol: more accepted steps, a smaller mean step, a smaller error."""
     a, b = load_json(loose_path), load_json(tight_path)

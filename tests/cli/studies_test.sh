@@ -14,7 +14,7 @@ SWEEP_COMMON="scene,method,dt_s,steps,rhs_evals,status,mean_rel_error_pct,max_ab
 case_sweep_cannon_columns() {
     run sweep cannon --config "$SCENARIOS/cannon-drag-free.toml" --methods euler,midpoint,rk4 --dt 0.01,0.05,0.1
     assert_rc 0
-    check_table "$OUT/stdout" "$SWEEP_COMMON,impact_error_m,mass_kg,powder_kg,force_per_kg_n,contact_time_s,azimuth_deg,elevation_deg,drag_kg_per_s,gravity_mps2,note" 9
+    check_table "$OUT/stdout" "$SWEEP_COMMON,impact_error_m,mass_kg,powder_kg,force_per_kg_n,contact_time_s,azimuth_deg,elevation_deg,drag_kg_per_s,gravity_mps2,rtol,note" 9
     py sweep_cannon_columns "$OUT/stdout"
 }
 
@@ -23,7 +23,7 @@ case_sweep_spring_range() {
     load_methods
     run sweep spring --methods all --dt-range 0.001:0.1:5
     assert_rc 0
-    check_table "$OUT/stdout" "$SWEEP_COMMON,energy_error_rel,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s,note" $((5 * ${#METHODS[@]}))
+    check_table "$OUT/stdout" "$SWEEP_COMMON,energy_error_rel,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s,rtol,note" $((5 * ${#METHODS[@]}))
     py sweep_spring_range "$OUT/stdout" "$METHODS_CSV"
 }
 
@@ -32,7 +32,7 @@ case_sweep_method_quiet_steps_in_order() {
     run sweep spring --method rk4 -q --dt 0.1,0.01,0.05
     assert_rc 0
     assert_empty "$OUT/stderr"
-    check_table "$OUT/stdout" "$SWEEP_COMMON,energy_error_rel,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s,note" 3
+    check_table "$OUT/stdout" "$SWEEP_COMMON,energy_error_rel,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s,rtol,note" 3
     py column_values "$OUT/stdout" method rk4,rk4,rk4
     py column_values "$OUT/stdout" dt_s 0.1,0.01,0.05
 }

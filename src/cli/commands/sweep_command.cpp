@@ -6,9 +6,11 @@
 #include "cli/commands/study.hpp"
 #include "cli/flags/flags.hpp"
 #include "cli/scenes/measure.hpp"
+#include "cli/scenes/run_options.hpp"
 #include "io/ordered_rows.hpp"
 #include "io/output_file.hpp"
 #include "io/progress.hpp"
+#include "io/tableau_methods.hpp"
 
 #include <algorithm>
 #include <array>
@@ -81,12 +83,80 @@ std::string announcement(const Rows& rows, std::size_t threads) {
         rows.rows(), total_s, readable, threads, threads == 1 ? "" : "s", size, sampled_rows);
 }
 
-/// One grid point: a scene point, a method, a step.
+/// One run of a scene point: a method at a fixed step, or an explicit pair at a tolerance.
+struct RunSpec {
+    AnyMethod method;
+    double value; ///< the step (s), or the relative tolerance
+    bool adaptive;
+};
+
+/// One grid point: a scene point and one of its runs.
 struct GridPoint {
     std::size_t scene;
-    std::size_t method;
-    std::size_t step;
+    std::size_t run;
 };
+
+/// The sweep's own flags, beside the study's.
+struct SweepFlags {
+    std::int64_t jobs = 0;                   ///< 0: one per core
+    std::array<std::int64_t, 2> chunk{1, 1}; ///< --chunk K/N
+    std::vector<double> tolerances;          ///< --rtol, --tol-range: the pairs' rows
+    double atol = 1e-9;                      ///< --atol
+    std::string controller = "pi";           ///< --controller
+    bool control_given = false;              ///< --atol or --controller given
+};
+
+/// Whether `m` is an explicit embedded pair, which --rtol can step.
+bool is_explicit_pair(const AnyMethod& m) {
+    const auto* t = std::get_if<TableauRk>(&m);
+    return t != nullptr && t->tableau().is_pair() && !t->implicit();
+}
+
+/// The runs of every scene point, in the rows' order: each method at each step (the steps given, or the
+/// seed's when no tolerance is), then each explicit pair at each tolerance. `all`: the methods are every
+/// built-in one, to which tolerances add the library's explicit pairs. With tolerances and no steps, a
+/// method named that is not an explicit pair is refused: it would have no row.
+std::vector<RunSpec> run_specs(const StudyOptions& opt, const SweepFlags& flags,
+                               const std::vector<double>& steps) {
+    if (flags.control_given && flags.tolerances.empty()) {
+        throw UsageError(
+            "--atol, --controller: they set the step-size control; allowed: with --rtol or --tol-range");
+    }
+    std::vector<AnyMethod> methods = opt.methods;
+    bool all = methods.size() == all_methods().size();
+    for (std::size_t i = 0; all && i < methods.size(); ++i) {
+        all = info(methods[i]).name == info(all_methods()[i]).name;
+    }
+    if (all && !flags.tolerances.empty()) {
+        for (TableauRk& t : library_tableaus()) {
+            if (is_explicit_pair(t)) {
+                methods.emplace_back(std::move(t));
+            }
+        }
+    }
+    if (!flags.tolerances.empty() && std::none_of(methods.begin(), methods.end(), is_explicit_pair)) {
+        throw UsageError("--rtol: none of the methods is an explicit embedded pair, which it steps; allowed: "
+                         "--methods with a pair (odesim methods: an embedded_order), or no --rtol");
+    }
+    const bool fixed = !opt.steps.empty() || flags.tolerances.empty();
+    std::vector<RunSpec> runs;
+    for (const AnyMethod& m : methods) {
+        if (!fixed && !all && !is_explicit_pair(m)) {
+            throw UsageError(
+                fmt::format("--methods: '{}' is not an explicit embedded pair, which --rtol steps, "
+                            "and no --dt was given for its fixed steps; allowed: the pairs, or --dt "
+                            "besides",
+                            info(m).name));
+        }
+        for (const double dt : fixed ? steps : std::vector<double>{}) {
+            runs.push_back({m, dt, false});
+        }
+        for (const double rtol : is_explicit_pair(m) ? flags.tolerances : std::vector<double>{}) {
+            runs.push_back({m, rtol, true});
+        }
+    }
+    return runs;
+}
 
 template <SceneSetup Setup>
 class Sweep {
@@ -96,11 +166,12 @@ public:
     /// A worker's scene point and its setup, kept between the rows of one point (write_in_order's cache).
     using Cache = std::optional<std::pair<std::size_t, Setup>>;
 
-    Sweep(const SceneGrid<Flags>& grid, const StudyOptions& opt, const std::vector<double>& steps)
-        : grid_(grid), opt_(opt), steps_(steps) {}
+    Sweep(const SceneGrid<Flags>& grid, const StudyOptions& opt, const SweepFlags& flags,
+          std::vector<RunSpec> runs)
+        : grid_(grid), opt_(opt), flags_(flags), runs_(std::move(runs)) {}
 
     /// Every row of the grid.
-    std::size_t grid_rows() const { return grid_.points() * opt_.methods.size() * steps_.size(); }
+    std::size_t grid_rows() const { return grid_.points() * runs_.size(); }
 
     /// The rows this process writes: those of its chunk (--chunk K/N: rows [(K-1)·R/N, K·R/N) of the R
     /// rows of the grid), or all.
@@ -111,12 +182,9 @@ public:
     }
     std::size_t rows() const { return end_ - begin_; }
 
-    /// Row r in grid order: the scene point varies slowest, then the method, then the step.
-    GridPoint point(std::size_t r) const {
-        const std::size_t t = steps_.size();
-        const std::size_t m = opt_.methods.size();
-        return {r / (m * t), (r / t) % m, r % t};
-    }
+    /// Row r in grid order: the scene point varies slowest, then the run (the method, then its steps and
+    /// tolerances).
+    GridPoint point(std::size_t r) const { return {r / runs_.size(), r % runs_.size()}; }
 
     /// The CSV line of the i-th row written (with the header line first for i = 0). `setup` caches the
     /// scene point's setup between the rows of one worker.
@@ -126,14 +194,15 @@ public:
         if (!setup || setup->first != p.scene) {
             setup.emplace(p.scene, Setup(grid_.at(p.scene, Setup::flags())));
         }
-        const Summary row = measure_row(setup->second, opt_.methods[p.method], steps_[p.step]);
+        const Summary row = measure_row(setup->second, runs_[p.run]);
         return i == 0 ? to_csv(row) : to_csv_row(row); // the header with the first row written
     }
 
 private:
     const SceneGrid<Flags>& grid_;
     const StudyOptions& opt_;
-    const std::vector<double>& steps_;
+    const SweepFlags& flags_;
+    std::vector<RunSpec> runs_;
     std::size_t begin_ = 0;
     std::size_t end_ = grid_rows();
 
@@ -155,15 +224,36 @@ private:
         }
     }
 
-    Summary measure_row(const Setup& setup, const AnyMethod& method, double dt) const {
+    /// The run's measurement: at its fixed step, or adaptive at its tolerance.
+    Measured measured(const Setup& setup, const RunSpec& run, Comparison<S>& comparison) const {
+        RunOutput<S> none;
+        const double timing_s = opt_.no_timing ? 0.0 : sweep_timing_s;
+        if (!run.adaptive) {
+            return measure(setup, run.method, run.value, opt_.max_steps, comparison, none, timing_s,
+                           opt_.warn_above_pct);
+        }
+        RunOptions adaptive;
+        adaptive.method = run.method;
+        adaptive.rtol = run.value;
+        adaptive.atol = flags_.atol;
+        adaptive.controller = flags_.controller;
+        AdaptiveStats stats;
+        Measured m = measure_adaptive(setup, adaptive_pair(run.method), adaptive_plan(adaptive),
+                                      opt_.max_steps, comparison, none, timing_s, opt_.warn_above_pct, stats);
+        m.summary.add("rtol", run.value);
+        return m;
+    }
+
+    Summary measure_row(const Setup& setup, const RunSpec& run) const {
+        const AnyMethod& method = run.method;
         Summary row;
-        const std::string refused = refusal(setup, dt);
+        const std::string refused = run.adaptive ? std::string() : refusal(setup, run.value);
         if (!refused.empty()) {
             for (const char* key : row_keys) {
                 const std::string_view k = key;
                 row.add(key, k == "scene"    ? SummaryValue(std::string(Setup::name))
                              : k == "method" ? SummaryValue(std::string(info(method).name))
-                             : k == "dt_s"   ? SummaryValue(dt)
+                             : k == "dt_s"   ? SummaryValue(run.value)
                              : k == "status" ? SummaryValue(std::string("refused"))
                                              : SummaryValue{});
             }
@@ -171,13 +261,12 @@ private:
             row.add(std::string(Setup::sweep_key), SummaryValue{});
             add_target_columns(row, setup, nullptr);
             add_parameter_columns(row, setup);
+            row.add("rtol", SummaryValue{});
             row.add("note", refused);
             return row;
         }
         Comparison<S> comparison(setup.scene);
-        RunOutput<S> none;
-        const Measured m = measure(setup, method, dt, opt_.max_steps, comparison, none,
-                                   opt_.no_timing ? 0.0 : sweep_timing_s, opt_.warn_above_pct);
+        const Measured m = measured(setup, run, comparison);
         for (const char* key : row_keys) {
             copy_field(row, m.summary, key);
         }
@@ -191,22 +280,17 @@ private:
         copy_field(row, m.summary, Setup::sweep_key);
         add_target_columns(row, setup, &m.summary);
         add_parameter_columns(row, setup);
+        copy_field(row, m.summary, "rtol"); // an adaptive row's; empty on a fixed-step one
         row.add("note", SummaryValue{});
         return row;
     }
 };
 
-/// The sweep's own flags, beside the study's.
-struct SweepFlags {
-    std::int64_t jobs = 0;                   ///< 0: one per core
-    std::array<std::int64_t, 2> chunk{1, 1}; ///< --chunk K/N
-};
-
 template <SceneSetup Setup>
 int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& opt, const SweepFlags& flags,
               const RunBounds& bounds) {
-    const std::vector<double>& steps = opt.steps_or(seed_steps);
-    double rows_in_grid = static_cast<double>(opt.methods.size() * steps.size()); // no overflow: a double
+    std::vector<RunSpec> runs = run_specs(opt, flags, opt.steps_or(seed_steps));
+    double rows_in_grid = static_cast<double>(runs.size()); // no overflow: a double
     for (std::size_t i : grid.order) {
         check_points(grid.values[i].size(), std::string(Setup::flags()[i].name).c_str(), bounds);
         rows_in_grid *= static_cast<double>(grid.values[i].size());
@@ -217,7 +301,7 @@ int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& 
                         rows_in_grid, max_grid_rows));
     }
     check_points(grid.points(), "sweep: the grid's scene points", bounds); // after: it cannot overflow now
-    Sweep<Setup> rows(grid, opt, steps);
+    Sweep<Setup> rows(grid, opt, flags, std::move(runs));
     rows.set_chunk(static_cast<std::size_t>(flags.chunk[0]), static_cast<std::size_t>(flags.chunk[1]));
     OutputFile out(opt.output_path);
     const std::size_t threads = flags.jobs > 0 ? static_cast<std::size_t>(flags.jobs)
@@ -249,6 +333,8 @@ Runner setup_sweep(CLI::App& app) {
               [flags](CLI::App& sub) {
                   add_jobs(sub, flags->jobs);
                   add_chunk(sub, flags->chunk);
+                  add_tolerances(sub, flags->tolerances, flags->atol, flags->controller,
+                                 flags->control_given);
               });
     return study_runner(opt, [opt, flags](const RunBounds& bounds) {
         if (const std::optional<int> code =

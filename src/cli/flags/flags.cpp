@@ -157,6 +157,24 @@ void add_warn_above(CLI::App& app, double& into) {
         between(0.0, 1e6, true));
 }
 
+void add_tolerances(CLI::App& app, std::vector<double>& into, double& atol, std::string& controller,
+                    bool& control_given) {
+    CLI::Option* list = add_parsed(app, "--rtol",
+                                   "comma-separated relative tolerances: each explicit embedded pair also "
+                                   "runs adaptive at each",
+                                   tolerance_list(into));
+    CLI::Option* range =
+        add_parsed(app, "--tol-range", "LO:HI:N, N tolerances log-spaced, as --rtol", tolerance_range(into));
+    list->excludes(range);
+    add_number(app, "--atol", atol, "with --rtol or --tol-range: the absolute tolerance (m, m/s)",
+               between(0.0, 1e6));
+    add_choice(app, "--controller", controller, "with --rtol or --tol-range: step-size controller",
+               {"i", "pi"});
+    for (const char* flag : {"--atol", "--controller"}) {
+        app.get_option(flag)->each([&control_given](const std::string&) { control_given = true; });
+    }
+}
+
 void add_jobs(CLI::App& app, std::int64_t& into) {
     app.add_option("--jobs", into, "threads that run the points (the output is the same for every N)")
         ->check(validator(integer_at_least(1, 4096)))

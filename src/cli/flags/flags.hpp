@@ -37,6 +37,8 @@ constexpr Interval between(double lo, double hi, bool lo_open = false) {
 /// A time step: (0, 10⁶] s.
 inline constexpr double max_step_s = 1e6;
 inline constexpr Interval step_s = between(0.0, max_step_s, true);
+/// The smallest relative tolerance a step-size control is given: near the round-off of a double.
+inline constexpr double min_rtol = 1e-14;
 
 /// A point X,Z on the ground (m), each coordinate of magnitude at most max_point_m.
 using PointXz = std::array<double, 2>;
@@ -111,6 +113,10 @@ void add_values(CLI::App& app, std::string_view name, std::vector<double>& into,
 
 /// --jobs N, N in [1, 4096], into `into`; left as it is (the caller's "one per core") when not given.
 void add_jobs(CLI::App& app, std::int64_t& into);
+/// A sweep's --rtol (a list) and --tol-range (LO:HI:N, log-spaced), one or the other, into the pairs'
+/// tolerances; --atol and --controller beside them (`control_given` set when either is given).
+void add_tolerances(CLI::App& app, std::vector<double>& into, double& atol, std::string& controller,
+                    bool& control_given);
 
 /// --chunk K/N (1 <= K <= N <= 10⁶), into `into` as {K, N}: the K-th of N consecutive parts of a grid's rows.
 void add_chunk(CLI::App& app, std::array<std::int64_t, 2>& into);

@@ -341,24 +341,79 @@ Check method_list(std::vector<AnyMethod>& into) {
         "all, or distinct names from: " + methods_allowed(method_names()), "all|NAME,NAME,...");
 }
 
-Check dt_list(std::vector<double>& into) {
+namespace {
+/// A positive quantity a list or a log-spaced range gives several of: the steps, the tolerances.
+struct Quantity {
+    const char* one;          ///< "step"
+    const char* many;         ///< "steps"
+    double lo;                ///< the smallest allowed: 0 itself excluded, any other included
+    double hi;                ///< the largest allowed
+    const char* unit;         ///< " s", or ""
+    const char* example;      ///< of a list
+    const char* range_sample; ///< of a range
+    const char* list_name;    ///< the list's value name
+};
+constexpr Quantity steps_q{"step", "steps",         0.0,           max_step_s,
+                           " s",   "0.01,0.05,0.1", "1e-4:0.1:13", "DT,DT,..."};
+constexpr Quantity tolerances_q{"tolerance", "tolerances",     min_rtol,       1.0,
+                                "",          "1e-3,1e-6,1e-9", "1e-10:1e-3:8", "R,R,..."};
+
+std::string interval_text(const Quantity& q) {
+    return q.lo == 0.0 ? fmt::format("(0, {}]{}", q.hi, q.unit)
+                       : fmt::format("[{}, {}]{}", q.lo, q.hi, q.unit);
+}
+
+Check distinct_list(std::vector<double>& into, const Quantity& q) {
     return checked(
-        [&into](std::string_view text) -> std::string {
-            std::vector<double> steps;
+        [&into, &q](std::string_view text) -> std::string {
+            std::vector<double> values;
             for (std::string_view item : split(text, ',')) {
                 const std::optional<double> v = parse_finite(item);
-                if (!v || *v <= 0.0 || *v > max_step_s) {
-                    return fmt::format("has {}, which is not a step in (0, {}] s", shown(item), max_step_s);
+                if (!v || *v <= 0.0 || *v < q.lo || *v > q.hi) {
+                    return fmt::format("has {}, which is not a {} in {}", shown(item), q.one,
+                                       interval_text(q));
                 }
-                if (std::find(steps.begin(), steps.end(), *v) != steps.end()) {
+                if (std::find(values.begin(), values.end(), *v) != values.end()) {
                     return fmt::format("lists {} twice", shown(item));
                 }
-                steps.push_back(*v);
+                values.push_back(*v);
             }
-            into = std::move(steps);
+            into = std::move(values);
             return {};
         },
-        fmt::format("distinct steps in (0, {}] s, e.g. 0.01,0.05,0.1", max_step_s), "DT,DT,...");
+        fmt::format("distinct {} in {}, e.g. {}", q.many, interval_text(q), q.example), q.list_name);
+}
+
+Check log_range(std::vector<double>& into, const Quantity& q) {
+    return checked(
+        [&into, &q](std::string_view text) -> std::string {
+            Grid g;
+            const std::string problem = grid_problem(text, max_dt_range, &g);
+            if (!problem.empty()) {
+                return problem;
+            }
+            if (g.lo <= 0.0 || g.lo < q.lo) {
+                return q.lo == 0.0 ? "needs 0 < LO" : fmt::format("needs LO >= {}", q.lo);
+            }
+            if (g.hi > q.hi) {
+                return fmt::format("needs HI <= {}{}", q.hi, q.unit);
+            }
+            into = grid_values(g, true);
+            return {};
+        },
+        fmt::format("LO:HI:N, N in [2, {}] {} log-spaced from LO to HI, {} LO < HI <= {}{}, e.g. {}",
+                    max_dt_range, q.many, q.lo == 0.0 ? "0 <" : fmt::format("{} <=", q.lo), q.hi, q.unit,
+                    q.range_sample),
+        "LO:HI:N");
+}
+} // namespace
+
+Check dt_list(std::vector<double>& into) {
+    return distinct_list(into, steps_q);
+}
+
+Check tolerance_list(std::vector<double>& into) {
+    return distinct_list(into, tolerances_q);
 }
 
 double to_12_digits(double v) {
@@ -366,26 +421,11 @@ double to_12_digits(double v) {
 }
 
 Check dt_range(std::vector<double>& into) {
-    return checked(
-        [&into](std::string_view text) -> std::string {
-            Grid g;
-            const std::string problem = grid_problem(text, max_dt_range, &g);
-            if (!problem.empty()) {
-                return problem;
-            }
-            if (g.lo <= 0.0) {
-                return "needs 0 < LO";
-            }
-            if (g.hi > max_step_s) {
-                return fmt::format("needs HI <= {} s", max_step_s);
-            }
-            into = grid_values(g, true);
-            return {};
-        },
-        fmt::format("LO:HI:N, N in [2, {}] steps log-spaced from LO to HI, 0 < LO < HI <= {} s, e.g. "
-                    "1e-4:0.1:13",
-                    max_dt_range, max_step_s),
-        "LO:HI:N");
+    return log_range(into, steps_q);
+}
+
+Check tolerance_range(std::vector<double>& into) {
+    return log_range(into, tolerances_q);
 }
 
 namespace {

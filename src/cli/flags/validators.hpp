@@ -57,6 +57,8 @@ Check method_as_list(std::vector<AnyMethod>& into);
 
 /// A comma-separated list of distinct steps in (0, 10⁶] s, in any order (kept as given).
 Check dt_list(std::vector<double>& into);
+/// A comma-separated list of distinct relative tolerances in [min_rtol, 1], in any order.
+Check tolerance_list(std::vector<double>& into);
 
 /// The double nearest to v rounded to 12 significant digits: what a generated value (a log-spaced step, a
 /// grid's point) is, so that 1e-4:0.1:13 gives 0.01 and not 0.009999999999999998.
@@ -65,6 +67,8 @@ double to_12_digits(double v);
 /// "LO:HI:N": N >= 2 steps log-spaced from LO to HI, 0 < LO < HI <= 10⁶ s, LO and HI as given, the others
 /// to 12 significant digits.
 Check dt_range(std::vector<double>& into);
+/// "LO:HI:N": N >= 2 tolerances log-spaced from LO to HI, min_rtol <= LO < HI <= 1.
+Check tolerance_range(std::vector<double>& into);
 
 /// "LO:HI:N": N in [2, 2000] evenly spaced values from LO to HI, LO < HI, both finite (either sign); LO
 /// and HI as given, the others to 12 significant digits (0 where they are 0 but for round-off).

@@ -28,7 +28,7 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
     add_optional_number(app, "--rtol", opt.rtol,
                         "relative tolerance: step-size control by an embedded pair (odesim methods: those "
                         "with an embedded_order), --dt its first step",
-                        between(1e-14, 1.0));
+                        between(min_rtol, 1.0));
     add_number(app, "--atol", opt.atol, "absolute tolerance of each component (m, m/s)", between(0.0, 1e6));
     add_choice(app, "--controller", opt.controller, "step-size controller: i, or pi (Gustafsson's)",
                {"i", "pi"});
