@@ -382,8 +382,8 @@ int run_app(const AppSpec& spec, int argc, const char* const* argv, const RunBou
 
 int run_odesim(int argc, const char* const* argv, const RunBounds& bounds, Declare which) {
     return run_app(
-        {"odesim", "odesim: fixed-step ODE integrators compared on a cannon and a spring", commands()}, argc,
-        argv, bounds, which);
+        {"odesim", "odesim: ODE integrators, fixed-step and adaptive, on a cannon and a spring", commands()},
+        argc, argv, bounds, which);
 }
 
 } // namespace odesim::cli

@@ -48,14 +48,14 @@ struct Controller {
     double grow_max = 5.0;
     double shrink_min = 0.2;
 
+    /// The factor, from the logarithms of err and err_prev (one exp a step instead of two powers).
     double factor(double err, double err_prev, bool after_rejection) const {
         const double k = q + 1.0;
-        const double e = std::max(err, 1e-10); // an exact step may grow by grow_max, no more
-        double f = kind == ControllerKind::i
-                       ? safety * std::pow(e, -1.0 / k)
-                       : safety * std::pow(e, -0.7 / k) * std::pow(std::max(err_prev, 1e-4), 0.4 / k);
-        f = std::clamp(f, shrink_min, after_rejection ? 1.0 : grow_max);
-        return f;
+        const double log_e = std::log(std::max(err, 1e-10)); // an exact step may grow by grow_max, no more
+        const double exponent = kind == ControllerKind::i
+                                    ? -log_e / k
+                                    : (-0.7 * log_e + 0.4 * std::log(std::max(err_prev, 1e-4))) / k;
+        return std::clamp(safety * std::exp(exponent), shrink_min, after_rejection ? 1.0 : grow_max);
     }
 };
 

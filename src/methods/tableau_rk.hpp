@@ -131,14 +131,33 @@ public:
 
         ODESIM_PREPARED_STEP void step(const S& scene, double h, typename S::StateType& s,
                                        typename S::StateType& err) const {
+            // As ExplicitStepper: the library's stage counts known to the compiler, any other read at run
+            // time.
+            switch (n) {
+            case 2:
+                return stages<2>(scene, h, s, err, 2);
+            case 4:
+                return stages<4>(scene, h, s, err, 4);
+            case 6:
+                return stages<6>(scene, h, s, err, 6);
+            case 7:
+                return stages<7>(scene, h, s, err, 7);
+            default:
+                return stages<max_stages>(scene, h, s, err, n);
+            }
+        }
+
+        template <int N>
+        ODESIM_PREPARED_STEP void stages(const S& scene, double h, typename S::StateType& s,
+                                         typename S::StateType& err, int count) const {
             constexpr int d = S::dim;
-            std::array<Vec<d>, max_stages> kx;
-            std::array<Vec<d>, max_stages> kv;
+            std::array<Vec<d>, N> kx;
+            std::array<Vec<d>, N> kv;
             Vec<d> dx = Vec<d>::Zero();
             Vec<d> dv = Vec<d>::Zero();
             Vec<d> ex = Vec<d>::Zero();
             Vec<d> ev = Vec<d>::Zero();
-            for (int i = 0; i < n; ++i) {
+            for (int i = 0; i < count; ++i) {
                 Vec<d> xi = s.x;
                 Vec<d> vi = s.v;
                 for (int j = 0; j < i; ++j) {
@@ -148,18 +167,22 @@ public:
                         vi += (h * c) * kv[static_cast<std::size_t>(j)];
                     }
                 }
-                kx[static_cast<std::size_t>(i)] = vi;
-                kv[static_cast<std::size_t>(i)] = scene.acceleration(xi, vi);
                 const auto k = static_cast<std::size_t>(i);
-                dx += (h * b[k]) * kx[k];
-                dv += (h * b[k]) * kv[k];
-                ex += (h * e[k]) * kx[k];
-                ev += (h * e[k]) * kv[k];
+                kx[k] = vi;
+                kv[k] = scene.acceleration(xi, vi);
+                if (b[k] != 0.0) {
+                    dx += b[k] * kx[k];
+                    dv += b[k] * kv[k];
+                }
+                if (e[k] != 0.0) {
+                    ex += e[k] * kx[k];
+                    ev += e[k] * kv[k];
+                }
             }
-            s.x += dx;
-            s.v += dv;
-            err.x = ex;
-            err.v = ev;
+            s.x += h * dx;
+            s.v += h * dv;
+            err.x = h * ex;
+            err.v = h * ev;
         }
     };
 

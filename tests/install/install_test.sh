@@ -82,8 +82,8 @@ description=$(man_section DESCRIPTION) examples=$(man_section EXAMPLES) files=$(
 for s in description examples files output; do
     [ -n "${!s}" ] || fail "the man page has no ${s^^} section"
 done
-grep -qF "compares fixed-step ODE integrators" <<<"$description" || fail "DESCRIPTION: $(head -3 <<<"$description")"
-! grep -qF "odesim: fixed-step ODE integrators compared" <<<"$description" || fail "DESCRIPTION repeats NAME"
+grep -qF "compares ODE integrators honestly" <<<"$description" || fail "DESCRIPTION: $(head -3 <<<"$description")"
+! grep -qF "odesim: ODE integrators compared" <<<"$description" || fail "DESCRIPTION repeats NAME"
 grep -qF "odesim sweep spring --methods euler,midpoint,rk4" <<<"$examples" || fail "EXAMPLES lacks the first recipe"
 grep -qF "[tableau]" <<<"$files" && grep -qF "[cannon] or [spring]" <<<"$files" ||
     fail "FILES lacks the scenario or the tableau file format"
