@@ -5,6 +5,7 @@ add_executable(odesim_tests
   analysis/comparison_test.cpp
   analysis/convergence_test.cpp
   analysis/fire_control_test.cpp
+  analysis/prediction_test.cpp
   analysis/stability_map_test.cpp
   analysis/stability_test.cpp
   analysis/tableau_test.cpp

@@ -25,6 +25,12 @@ struct SymplecticEuler {
         return m;
     }
 
+    /// The step's response to a constant acceleration a0 (x'' = −ω²·x − γ·x' + a0): one step is
+    /// w ↦ M·w + d·a0 with d = (h², h) (v gains h·a0, and x then h times that).
+    static Eigen::Vector2d forcing_response(double h, double /*omega2*/, double /*gamma*/) {
+        return {h * h, h};
+    }
+
     /// v_{n+1} = v_n + h·a(x_n, v_n),  x_{n+1} = x_n + h·v_{n+1}.
     template <Scene S>
     ODESIM_STEP void step(const S& scene, typename S::StateType& s, double h) {

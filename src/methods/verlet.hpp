@@ -30,6 +30,14 @@ struct Verlet {
         return m;
     }
 
+    /// The step's response to a constant acceleration a0 (x'' = −ω²·x − γ·x' + a0): one step is
+    /// w ↦ M·w + d·a0 with d_x = h²/2 (from x's update) and, a0 entering a(x_n, v_n) once and a(x_{n+1}, 0)
+    /// once directly and once through x_{n+1}'s h²/2·a0,
+    ///   (1 + hγ/2)·d_v = (h/2)·(2 − ω²·h²/2) = h·(1 − ω²·h²/4).
+    static Eigen::Vector2d forcing_response(double h, double omega2, double gamma) {
+        return {0.5 * h * h, h * (1.0 - 0.25 * omega2 * h * h) / (1.0 + 0.5 * h * gamma)};
+    }
+
     /// x_{n+1} = x_n + h·v_n + h²/2·a(x_n, v_n),
     /// v_{n+1} = v_n + h/2·(a(x_n, v_n) + a(x_{n+1}, v_{n+1})).
     /// The second line is implicit in v_{n+1} because drag makes a depend on v. The scene's

@@ -44,7 +44,8 @@ def load_json(path):
 
 
 COMMON_KEYS = ["scene", "method", "dt_s", "steps", "rhs_evals", "status", "t_end_s", "mean_rel_error_pct",
-               "max_abs_error_m", "rms_error_m", "final_error_m", "motion_scale_m", "error_of_scale_pct", "warning",
+               "max_abs_error_m", "rms_error_m", "final_error_m", "predicted_max_abs_error_m", "predicted_final_error_m",
+               "motion_scale_m", "error_of_scale_pct", "warning",
                "ns_per_step"]
 CANNON_KEYS = ["muzzle_speed_mps", "impact_t_s", "impact_x_m", "impact_z_m", "impact_speed_mps", "range_m",
                "apex_m", "exact_impact_t_s", "exact_impact_x_m", "exact_impact_z_m", "impact_error_m"]
@@ -1033,8 +1034,9 @@ def order_study(path, methods_csv):
     """The order study recovers every method's declared order (max_abs norm)."""
     names = list(method_rows(methods_csv))
     h, rows = read_csv(path)
-    check(",".join(h[:11]) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,note,warning"
-          and h[11] == "mass_kg", f"header {h}: then the scene's parameters")
+    check(",".join(h[:13]) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,"
+          "predicted_max_abs_error_m,predicted_final_error_m,note,warning"
+          and h[13] == "mass_kg", f"header {h}: then the scene's parameters")
     col = {k: i for i, k in enumerate(h)}
     import re
     for r in rows:
@@ -1048,6 +1050,7 @@ def order_study(path, methods_csv):
         check(abs(est - dec) <= 0.15, f"{r[col['method']]}: estimated {est}, declared {dec}")
         check(float(r[col["dt_lo_s"]]) < float(r[col["dt_hi_s"]]), "range")
         check(float(r[col["r2"]]) > 0.99, "r2")
+        check(float(r[col["predicted_max_abs_error_m"]]) > 0, f"{r[col['method']]}: no predicted error at dt_lo_s")
     for r in rows:
         # a refusal has no estimate and says why
         check((r[col["estimated_order"]] == "") == (r[col["note"]] != ""), f"estimate and note: {r}")

@@ -6,7 +6,7 @@
 # (studies_test.sh --list | studies_test.sh ODESIM SCENARIOS CASE).
 source "$(dirname "${BASH_SOURCE[0]}")/harness.sh" || exit 1
 
-SWEEP_COMMON="scene,method,dt_s,steps,rhs_evals,status,mean_rel_error_pct,max_abs_error_m,rms_error_m,final_error_m,motion_scale_m,error_of_scale_pct,warning,ns_per_step,ns_per_sim_s"
+SWEEP_COMMON="scene,method,dt_s,steps,rhs_evals,status,mean_rel_error_pct,max_abs_error_m,rms_error_m,final_error_m,predicted_max_abs_error_m,predicted_final_error_m,motion_scale_m,error_of_scale_pct,warning,ns_per_step,ns_per_sim_s"
 
 # ---------------------------------------------------------------------------------------------------------
 # sweep
@@ -55,7 +55,7 @@ case_order_refuses_exact_methods() {
     # drag-free, RK4 is exact: only round-off is left, and the study says so instead of fitting it
     run order cannon --drag 0 --methods rk4
     assert_rc 0
-    assert_contains "$OUT/stdout" "rk4,max_abs,4,,,,,0,no asymptotic range"
+    assert_contains "$OUT/stdout" "rk4,max_abs,4,,,,,0,,,no asymptotic range"
 }
 
 # ---------------------------------------------------------------------------------------------------------

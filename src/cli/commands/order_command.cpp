@@ -58,8 +58,14 @@ struct StepVerdicts {
     }
 };
 
+/// The predicted errors of the run at the fit's finest step, dt_lo_s (none without a fit).
+struct PredictedAt {
+    std::optional<double> max_abs_error_m;
+    std::optional<double> final_error_m;
+};
+
 Summary order_row(std::string_view scene, const MethodInfo& info, std::string_view norm,
-                  const OrderEstimate& e, const std::string& warning) {
+                  const OrderEstimate& e, const PredictedAt& predicted, const std::string& warning) {
     Summary row;
     row.add("scene", std::string(scene));
     row.add("method", std::string(info.name));
@@ -70,6 +76,8 @@ Summary order_row(std::string_view scene, const MethodInfo& info, std::string_vi
     row.add("dt_hi_s", only_if(e.order.has_value(), e.dt_hi_s));
     row.add("r2", only_if(e.order.has_value(), e.r2));
     row.add("points", std::int64_t{e.points});
+    row.add("predicted_max_abs_error_m", predicted.max_abs_error_m);
+    row.add("predicted_final_error_m", predicted.final_error_m);
     row.add("note", e.note);
     row.add("warning", warning);
     return row;
@@ -81,45 +89,72 @@ double number(const Summary& s, std::string_view key) {
     return v != nullptr && std::holds_alternative<double>(*v) ? std::get<double>(*v) : NAN;
 }
 
+/// One method's runs over the steps: their errors (NaN where a run diverged), predicted and measured, and
+/// their verdicts.
+struct Series {
+    std::vector<double> max_abs;
+    std::vector<double> extra_errors;
+    std::vector<double> predicted_max_abs;
+    std::vector<double> predicted_final;
+    double scale_m = 0.0;
+    StepVerdicts verdicts;
+
+    /// The predicted errors at the fit's finest step.
+    PredictedAt at(const std::vector<double>& steps, const OrderEstimate& e) const {
+        const auto i =
+            static_cast<std::size_t>(std::find(steps.begin(), steps.end(), e.dt_lo_s) - steps.begin());
+        const bool fitted = e.order.has_value() && i < steps.size() && std::isfinite(predicted_max_abs[i]);
+        return {only_if(fitted, fitted ? predicted_max_abs[i] : 0.0),
+                only_if(fitted, fitted ? predicted_final[i] : 0.0)};
+    }
+};
+
+template <SceneSetup Setup>
+Series measure_series(const Setup& setup, const AnyMethod& method, const std::vector<double>& steps,
+                      const StudyOptions& opt, const std::optional<ExtraNorm>& extra) {
+    using S = typename Setup::SceneType;
+    Series r;
+    for (double dt : steps) {
+        // the same errors a run's summary reports, untimed
+        Comparison<S> c(setup.scene);
+        RunOutput<S> none;
+        const Measured m = measure(setup, method, dt, opt.max_steps, c, none, 0.0, opt.warn_above_pct);
+        r.verdicts.add(dt, m.verdict);
+        const bool ok = m.outcome.status != Status::diverged;
+        r.max_abs.push_back(ok ? number(m.summary, "max_abs_error_m") : NAN);
+        r.predicted_max_abs.push_back(ok ? number(m.summary, "predicted_max_abs_error_m") : NAN);
+        r.predicted_final.push_back(ok ? number(m.summary, "predicted_final_error_m") : NAN);
+        r.scale_m = std::max(r.scale_m, c.max_exact_norm_m());
+        if (extra) {
+            r.extra_errors.push_back(ok ? number(m.summary, extra->key) : NAN);
+        }
+    }
+    return r;
+}
+
 template <SceneSetup Setup>
 int run_order(const Setup& setup, const StudyOptions& opt) {
-    using S = typename Setup::SceneType;
     const std::vector<double> steps = opt.steps_or(default_steps(setup));
     check_steps(setup, steps, opt.max_steps);
     const std::optional<ExtraNorm> extra = setup.extra_norm();
     std::vector<Summary> rows;
     for (const AnyMethod& method : opt.methods) {
-        std::vector<double> max_abs;
-        std::vector<double> extra_errors;
-        double scale_m = 0.0;
-        StepVerdicts verdicts;
-        for (double dt : steps) {
-            // the same errors a run's summary reports, untimed
-            Comparison<S> c(setup.scene);
-            RunOutput<S> none;
-            const Measured m = measure(setup, method, dt, opt.max_steps, c, none, 0.0, opt.warn_above_pct);
-            verdicts.add(dt, m.verdict);
-            const bool ok = m.outcome.status != Status::diverged;
-            max_abs.push_back(ok ? number(m.summary, "max_abs_error_m") : NAN);
-            scale_m = std::max(scale_m, c.max_exact_norm_m());
-            if (extra) {
-                extra_errors.push_back(ok ? number(m.summary, extra->key) : NAN);
-            }
-        }
-        const std::string warning = verdicts.text(steps.size());
-        rows.push_back(order_row(Setup::name, info(method), "max_abs",
-                                 estimate_order(steps, max_abs, floor_rel * scale_m, ceiling_rel * scale_m),
-                                 warning));
+        const Series r = measure_series(setup, method, steps, opt, extra);
+        const std::string warning = r.verdicts.text(steps.size());
+        const OrderEstimate e =
+            estimate_order(steps, r.max_abs, floor_rel * r.scale_m, ceiling_rel * r.scale_m);
+        rows.push_back(order_row(Setup::name, info(method), "max_abs", e, r.at(steps, e), warning));
         add_parameter_columns(rows.back(), setup); // what ran, as a sweep's rows say it
         if (extra) {
-            OrderEstimate e;
+            OrderEstimate x;
             if (extra->scale_m) {
-                e = estimate_order(steps, extra_errors, floor_rel * *extra->scale_m,
+                x = estimate_order(steps, r.extra_errors, floor_rel * *extra->scale_m,
                                    ceiling_rel * *extra->scale_m);
             } else {
-                e.note = std::string(extra->no_scale_note);
+                x.note = std::string(extra->no_scale_note);
             }
-            rows.push_back(order_row(Setup::name, info(method), extra->name, e, warning));
+            // the prediction is of the trajectory's error, not of the extra norm's
+            rows.push_back(order_row(Setup::name, info(method), extra->name, x, PredictedAt{}, warning));
             add_parameter_columns(rows.back(), setup);
         }
     }

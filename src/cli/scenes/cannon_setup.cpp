@@ -106,6 +106,8 @@ std::optional<ExtraNorm> CannonSetup::extra_norm() const {
 template Measured measure(const CannonSetup&, const AnyMethod&, double, std::int64_t, Comparison<Cannon>&,
                           RunOutput<Cannon>&, double, double);
 template StepModes step_modes(const CannonSetup&, const AnyMethod&, double);
+template std::optional<Prediction> predicted_errors(const CannonSetup&, const AnyMethod&, double,
+                                                    const Horizon&);
 template StabilityLimits stability_limits(const CannonSetup&, const AnyMethod&, double,
                                           const StabilityCriterion&);
 template StepStability step_stability(const CannonSetup&, const AnyMethod&, double);

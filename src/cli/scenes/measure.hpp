@@ -4,6 +4,7 @@
 #pragma once
 
 #include "analysis/comparison.hpp"
+#include "analysis/prediction.hpp"
 #include "analysis/verdict.hpp"
 #include "core/integrate.hpp"
 #include "core/observers.hpp"
@@ -46,6 +47,8 @@ struct Measured {
     Summary summary;
     StepModes modes; ///< the theory of the run's step on the scene's modes
     Verdict verdict; ///< the run judged against the closed form
+    /// The run's errors predicted by the linear theory (analysis/prediction.hpp), when the method has a map.
+    std::optional<Prediction> prediction;
 };
 
 /// Runs `method` on the setup's scene at dt_s. `comparison` (of the setup's scene) observes the run, then
@@ -57,6 +60,12 @@ template <class Setup>
 Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
                  Comparison<typename Setup::SceneType>& comparison,
                  RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct);
+
+/// The errors the linear theory predicts for `method`'s run at dt_s over `horizon` (predict_run), from
+/// its tableau or its one-step matrix; nothing for a method with neither.
+template <class Setup>
+std::optional<Prediction> predicted_errors(const Setup& setup, const AnyMethod& method, double dt_s,
+                                           const Horizon& horizon);
 
 /// StepModes of `method` at dt_s on the setup's scene.
 template <class Setup>

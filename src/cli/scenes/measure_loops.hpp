@@ -86,6 +86,12 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
     s.add("max_abs_error_m", only_if(compared, comparison.max_error_m()));
     s.add("rms_error_m", only_if(compared, comparison.rms_error_m()));
     s.add("final_error_m", only_if(compared, comparison.error_m()));
+    m.prediction = predicted_errors(setup, method, dt_s, horizon);
+    const Prediction none;
+    const bool predicted = compared && m.prediction && m.prediction->compared > 0;
+    const Prediction& p = predicted ? *m.prediction : none;
+    s.add("predicted_max_abs_error_m", only_if(predicted, p.max_abs_error_m));
+    s.add("predicted_final_error_m", only_if(predicted, p.final_error_m));
     // The verdict: a run with no state compared (none after the first) is judged on none.
     if constexpr (AffineScene<S>) { // a scene that is not affine has no linear theory: no modes
         m.modes = step_modes(setup, method, dt_s);
@@ -98,6 +104,28 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
     s.add("ns_per_step", ns_per_step);
     setup.add_fields(s, out, comparison);
     return m;
+}
+
+template <class Setup>
+std::optional<Prediction> predicted_errors(const Setup& setup, const AnyMethod& method, double dt_s,
+                                           const Horizon& horizon) {
+    using S = typename Setup::SceneType;
+    return std::visit(
+        [&]<class M>(const M& m) -> std::optional<Prediction> {
+            if constexpr (!AffineScene<S>) { // no linear theory
+                return std::nullopt;
+            } else if constexpr (std::is_same_v<M, TableauRk>) {
+                return predict_run(setup.scene, dt_s, horizon, setup.event(),
+                                   [&](double h, double omega2, double gamma) {
+                                       return tableau_step(m.tableau(), h, omega2, gamma);
+                                   });
+            } else if constexpr (HasTableau<M> || PartitionedAffine<M>) {
+                return predict_run(setup.scene, dt_s, horizon, setup.event(), &method_step<M>);
+            } else {
+                return std::nullopt;
+            }
+        },
+        method);
 }
 
 template <class Setup>

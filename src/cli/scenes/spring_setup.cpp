@@ -54,6 +54,8 @@ void SpringSetup::add_fields(Summary& s, const Outcome& /*outcome*/, const Compa
 template Measured measure(const SpringSetup&, const AnyMethod&, double, std::int64_t, Comparison<Spring>&,
                           RunOutput<Spring>&, double, double);
 template StepModes step_modes(const SpringSetup&, const AnyMethod&, double);
+template std::optional<Prediction> predicted_errors(const SpringSetup&, const AnyMethod&, double,
+                                                    const Horizon&);
 template StabilityLimits stability_limits(const SpringSetup&, const AnyMethod&, double,
                                           const StabilityCriterion&);
 template StepStability step_stability(const SpringSetup&, const AnyMethod&, double);
