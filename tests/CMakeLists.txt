@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(odesim_tests
   analysis/comparison_test.cpp
   analysis/convergence_test.cpp
+  analysis/error_coefficient_test.cpp
   analysis/fire_control_test.cpp
   analysis/prediction_test.cpp
   analysis/stability_map_test.cpp

@@ -15,22 +15,24 @@ namespace odesim {
 namespace {
 
 constexpr int max_order = 6;
+/// The trees listed: one order beyond the conditions checked, for the error coefficients of order p + 1.
+constexpr int max_tree_order = max_order + 1;
 /// Of the order conditions and A's eigenvalues: quantities computed from the coefficients by sums and
 /// products of s² terms, not a bound on |R|.
 constexpr double tolerance = 1e-12;
 
 /// A rooted tree: its order (number of nodes) and the trees at its root's children (indices into the
-/// list being built, non-increasing, so that each tree is listed once).
+/// list being built, non-increasing, so that each tree is listed once and equal children are adjacent).
 struct Tree {
     int order;
     std::vector<int> children;
 };
 
-/// Every rooted tree of order 1..max_order, by increasing order: a root and a forest of smaller trees.
+/// Every rooted tree of order 1..max_tree_order, by increasing order: a root and a forest of smaller trees.
 const std::vector<Tree>& rooted_trees() {
     static const std::vector<Tree> trees = [] {
         std::vector<Tree> all{{1, {}}};
-        for (int n = 2; n <= max_order; ++n) {
+        for (int n = 2; n <= max_tree_order; ++n) {
             std::vector<Tree> of_order_n;
             std::vector<int> forest;
             const std::function<void(int, int)> grow = [&](int remaining, int largest) {
@@ -54,6 +56,41 @@ const std::vector<Tree>& rooted_trees() {
     return trees;
 }
 
+/// A tree's order condition on a tableau: bᵀΦ(t) against 1/γ(t), with Σ|b|·|Φ| for scale, and σ(t).
+struct TreeCondition {
+    int order;
+    double weight;   ///< bᵀΦ(t)
+    double density;  ///< γ(t)
+    double scale;    ///< Σ_i |b_i|·|Φ_i(t)|
+    double symmetry; ///< σ(t), the order of its automorphism group
+};
+
+/// Every tree's condition. Φ(tree): the stages' elementary weights, 1 for the single node, else the product
+/// over the root's children of A·Φ(child); γ(tree): its order times its children's γ; σ(tree): the product
+/// of its children's σ and of m! for each child repeated m times.
+std::vector<TreeCondition> tree_conditions(const Tableau& t) {
+    const std::vector<Tree>& trees = rooted_trees();
+    std::vector<Eigen::VectorXd> phi;
+    std::vector<TreeCondition> out;
+    for (const Tree& tree : trees) {
+        Eigen::VectorXd weights = Eigen::VectorXd::Ones(t.stages());
+        TreeCondition c{tree.order, 0.0, static_cast<double>(tree.order), 0.0, 1.0};
+        int repeated = 0; // how many times the child so far has occurred in a row
+        for (std::size_t k = 0; k < tree.children.size(); ++k) {
+            const auto child = static_cast<std::size_t>(tree.children[k]);
+            weights = weights.cwiseProduct(t.a * phi[child]);
+            repeated = k > 0 && tree.children[k - 1] == tree.children[k] ? repeated + 1 : 1;
+            c.density *= out[child].density;
+            c.symmetry *= out[child].symmetry * repeated; // the m-th of m equal children: m!'s factor m
+        }
+        c.weight = t.b.dot(weights);
+        c.scale = t.b.cwiseAbs().dot(weights.cwiseAbs());
+        phi.push_back(std::move(weights));
+        out.push_back(c);
+    }
+    return out;
+}
+
 bool close(double value, double expected, double scale) {
     return std::abs(value - expected) <= tolerance * std::max(std::abs(expected), scale);
 }
@@ -63,33 +100,49 @@ bool close(double value, double expected, double scale) {
 std::vector<std::size_t> rooted_tree_counts() {
     std::vector<std::size_t> counts(max_order, 0);
     for (const Tree& t : rooted_trees()) {
-        ++counts[static_cast<std::size_t>(t.order - 1)];
+        if (t.order <= max_order) {
+            ++counts[static_cast<std::size_t>(t.order - 1)];
+        }
     }
     return counts;
 }
 
 int order(const Tableau& t) {
-    const std::vector<Tree>& trees = rooted_trees();
-    // Φ(tree): the stages' elementary weights, 1 for the single node, else the product over the root's
-    // children of A·Φ(child); γ(tree): its order times its children's γ.
-    std::vector<Eigen::VectorXd> phi;
-    std::vector<double> gamma;
     int holds_up_to = max_order;
-    for (const Tree& tree : trees) {
-        Eigen::VectorXd weights = Eigen::VectorXd::Ones(t.stages());
-        double g = tree.order;
-        for (int child : tree.children) {
-            weights = weights.cwiseProduct(t.a * phi[static_cast<std::size_t>(child)]);
-            g *= gamma[static_cast<std::size_t>(child)];
+    for (const TreeCondition& c : tree_conditions(t)) {
+        if (c.order <= max_order && !close(c.weight, 1.0 / c.density, c.scale)) {
+            holds_up_to = std::min(holds_up_to, c.order - 1);
         }
-        const double scale = t.b.cwiseAbs().dot(weights.cwiseAbs());
-        if (!close(t.b.dot(weights), 1.0 / g, scale)) {
-            holds_up_to = std::min(holds_up_to, tree.order - 1);
-        }
-        phi.push_back(std::move(weights));
-        gamma.push_back(g);
     }
     return holds_up_to;
+}
+
+std::optional<double> principal_error_norm(const Tableau& t, int p) {
+    if (p < 1 || p > max_order) {
+        return std::nullopt;
+    }
+    double sum = 0.0;
+    for (const TreeCondition& c : tree_conditions(t)) {
+        if (c.order == p + 1) {
+            const double coefficient = (c.weight - 1.0 / c.density) / c.symmetry;
+            sum += coefficient * coefficient;
+        }
+    }
+    return std::sqrt(sum);
+}
+
+std::optional<double> error_constant(const Tableau& t, int p) {
+    if (p < 1) {
+        return std::nullopt;
+    }
+    // r_(p+1) = bᵀ·A^p·1, from R(z) = 1 + z·bᵀ(I − zA)⁻¹·1 = 1 + Σ_k z^k·bᵀA^(k−1)·1.
+    Eigen::VectorXd v = Eigen::VectorXd::Ones(t.stages());
+    double factorial = 1.0;
+    for (int k = 1; k <= p; ++k) {
+        v = t.a * v;
+        factorial *= k;
+    }
+    return t.b.dot(v) - 1.0 / (factorial * (p + 1));
 }
 
 int stage_order(const Tableau& t) {
@@ -177,7 +230,8 @@ TableauStability stability(const Tableau& t) {
 }
 
 TableauAnalysis analyse(const Tableau& t) {
-    return {kind(t), order(t), stage_order(t), stability(t)};
+    const int p = order(t);
+    return {kind(t), p, stage_order(t), stability(t), error_constant(t, p), principal_error_norm(t, p)};
 }
 
 } // namespace odesim

@@ -1,5 +1,6 @@
 // The analysis of a Butcher tableau: its order from the order conditions of the rooted trees, its stage
-// order, its stability function R(z) and what R says: A- and L-stability, the stable intervals on the axes.
+// order, its error constants, its stability function R(z) and what R says: A- and L-stability, the stable
+// intervals on the axes.
 #pragma once
 
 #include "core/tableau.hpp"
@@ -21,6 +22,16 @@ int order(const Tableau& t);
 /// The largest q ≤ s such that Σ_j a_ij·c_j^(k-1) = c_i^k/k for every stage i and k = 1..q (to 10⁻¹²).
 int stage_order(const Tableau& t);
 
+/// The error constant of order p on linear problems: c = r_(p+1) − 1/(p+1)!, where R(z) = Σ r_k·z^k first
+/// departs from e^z (so that one step's error on y' = λy is c·(hλ)^(p+1)·y to leading order); nothing for
+/// p < 1.
+std::optional<double> error_constant(const Tableau& t, int p);
+
+/// The principal error norm A^(p+1) as NodePy defines it: the 2-norm over the rooted trees t of order p + 1
+/// of the error coefficients (bᵀΦ(t) − 1/γ(t))/σ(t), σ the tree's symmetry. Euler's is 1/2, classical
+/// RK4's √1745/2880. Nothing for p < 1 or p > 6 (the trees are listed to order 7).
+std::optional<double> principal_error_norm(const Tableau& t, int p);
+
 // stability_function(t, z), R(z), is in core/tableau.hpp.
 
 struct TableauStability {
@@ -40,6 +51,8 @@ struct TableauAnalysis {
     int order;
     int stage_order;
     TableauStability stability;
+    std::optional<double> error_constant;       ///< at its order
+    std::optional<double> principal_error_norm; ///< at its order
 };
 
 TableauAnalysis analyse(const Tableau& t);

@@ -11,6 +11,20 @@ MethodInfo info(const AnyMethod& m) {
     return method_infos[m.index()];
 }
 
+std::optional<Tableau> tableau_of(const AnyMethod& m) {
+    return std::visit(
+        []<class M>(const M& method) -> std::optional<Tableau> {
+            if constexpr (std::is_same_v<M, TableauRk>) {
+                return method.tableau();
+            } else if constexpr (HasTableau<M>) {
+                return M::tableau();
+            } else {
+                return std::nullopt;
+            }
+        },
+        m);
+}
+
 std::optional<AnyMethod> method_by_name(std::string_view name) {
     return [&]<std::size_t... I>(std::index_sequence<I...>) {
         std::optional<AnyMethod> found;

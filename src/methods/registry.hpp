@@ -101,6 +101,10 @@ bool runs_on(const AnyMethod& m) {
         m);
 }
 
+/// The Butcher tableau of a Runge–Kutta method (a built-in's or a tableau method's); nothing for the
+/// partitioned methods.
+std::optional<Tableau> tableau_of(const AnyMethod& m);
+
 /// The method of that name, or nothing.
 std::optional<AnyMethod> method_by_name(std::string_view name);
 

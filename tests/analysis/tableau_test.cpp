@@ -41,6 +41,11 @@ const Tableau gauss6 = make("gauss-legendre-6",
                              {5.0 / 36 + r15 / 30, 2.0 / 9 + r15 / 15, 5.0 / 36}},
                             {5.0 / 18, 4.0 / 9, 5.0 / 18});
 const Tableau radau3 = make("radau-iia-3", {{5.0 / 12, -1.0 / 12}, {0.75, 0.25}}, {0.75, 0.25});
+const Tableau heun = make("heun", {{0, 0}, {1, 0}}, {0.5, 0.5});
+const Tableau ralston = make("ralston", {{0, 0}, {2.0 / 3, 0}}, {0.25, 0.75});
+const Tableau implicit_midpoint = make("implicit-midpoint", {{0.5}}, {1});
+const Tableau ralston3 =
+    make("ralston3", {{0, 0, 0}, {0.5, 0, 0}, {0, 0.75, 0}}, {2.0 / 9, 1.0 / 3, 4.0 / 9});
 
 TEST(RootedTrees, OneOneTwoFourNineTwenty) {
     EXPECT_EQ(rooted_tree_counts(), (std::vector<std::size_t>{1, 1, 2, 4, 9, 20}));
@@ -66,6 +71,56 @@ TEST(TableauOrder, ClassicMethodsHaveTheirKnownOrder) {
     off.b(1) += 1e-6;
     off.b(2) -= 1e-6;
     EXPECT_EQ(order(off), 2);
+}
+
+/// The error constant c and the principal error norm A^(p+1) of a tableau at its order, to 1e-14.
+void expect_constants(const Tableau& t, double c, double norm) {
+    SCOPED_TRACE(t.name);
+    const TableauAnalysis a = analyse(t);
+    ASSERT_TRUE(a.error_constant && a.principal_error_norm);
+    EXPECT_NEAR(*a.error_constant, c, 1e-14);
+    EXPECT_NEAR(*a.principal_error_norm, norm, 1e-14);
+}
+
+// Published values: c from R(z)'s Taylor series (Euler 1 + z: r₂ = 0; the trapezoid's (1 + z/2)/(1 − z/2):
+// r₃ = 1/4), the norms as NodePy's principal_error_norm gives them (Euler 1/2; midpoint √17/24, Heun
+// √5/12, Ralston 1/6, the minimum over the two-stage family; Kutta's third order √2/24; RK4 √1745/2880).
+TEST(TableauErrorConstants, PublishedValues) {
+    expect_constants(euler, -0.5, 0.5);
+    expect_constants(midpoint, -1.0 / 6, std::sqrt(17.0) / 24);
+    expect_constants(heun, -1.0 / 6, std::sqrt(5.0) / 12);
+    expect_constants(ralston, -1.0 / 6, 1.0 / 6);
+    expect_constants(kutta3, -1.0 / 24, std::sqrt(2.0) / 24);
+    expect_constants(rk4, -1.0 / 120, std::sqrt(1745.0) / 2880);
+    expect_constants(trapezoid, 1.0 / 12, std::sqrt(2.0) / 12);
+}
+
+// Derived here, tree by tree: e(t) = (bᵀΦ(t) − 1/γ(t))/σ(t) over the trees of order p + 1.
+// Backward Euler (p = 1): the one tree [τ], bᵀc = 1: e = 1/2; R = 1/(1 − z): r₂ = 1, c = 1/2.
+// Implicit midpoint (p = 2): [[τ]] bᵀAc = 1/4, e = 1/12; [τ,τ] bᵀc² = 1/4, e = (1/4 − 1/3)/2 = −1/24:
+//   √(1/144 + 1/576) = √5/24; R = (1 + z/2)/(1 − z/2), c = 1/12.
+// SSPRK3 (p = 3), c = (0, 1, 1/2), Ac = (0, 0, 1/4): [τ³] bᵀc³ = 1/4, e = 0; [[τ],τ] bᵀ(c·Ac) = 1/12,
+//   e = −1/24; [[τ,τ]] bᵀAc² = 1/6, e = (1/6 − 1/12)/2 = 1/24; [[[τ]]] bᵀA²c = 0, e = −1/24: √3/24, c =
+//   −1/24.
+// Ralston's third order (p = 3), c = (0, 1/2, 3/4), Ac = (0, 0, 3/8): [τ³] bᵀc³ = 11/48,
+//   e = (11/48 − 1/4)/6 = −1/288; [[τ],τ] bᵀ(c·Ac) = 1/8, e = 0; [[τ,τ]] bᵀAc² = 1/12, e = 0;
+//   [[[τ]]] bᵀA²c = 0, e = −1/24: √(1/576 + 1/82944) = √145/288, c = −1/24.
+TEST(TableauErrorConstants, OwnDerivations) {
+    expect_constants(backward_euler, 0.5, 0.5);
+    expect_constants(implicit_midpoint, 1.0 / 12, std::sqrt(5.0) / 24);
+    expect_constants(ssprk3, -1.0 / 24, std::sqrt(3.0) / 24);
+    expect_constants(ralston3, -1.0 / 24, std::sqrt(145.0) / 288);
+}
+
+// A sixth-order method's norm comes from the trees of order 7, listed beyond the conditions checked;
+// Gauss–Legendre 6's c is that of the (3, 3) Padé approximant, (3!)²/(6!·7!).
+TEST(TableauErrorConstants, SixthOrderFromTheOrderSevenTrees) {
+    const TableauAnalysis a = analyse(gauss6);
+    ASSERT_TRUE(a.error_constant && a.principal_error_norm);
+    EXPECT_NEAR(*a.error_constant, 36.0 / (720.0 * 5040.0), 1e-15);
+    EXPECT_GT(*a.principal_error_norm, std::abs(*a.error_constant)); // the tall tree is one of 48
+    EXPECT_FALSE(principal_error_norm(gauss6, 7).has_value());
+    EXPECT_FALSE(error_constant(gauss6, 0).has_value());
 }
 
 TEST(TableauOrder, StageOrder) {

@@ -89,7 +89,8 @@ def methods_csv(path, method_error):
     """`odesim methods` (path) against the methods `--method` allows (the stderr of a bad --method)."""
     header, rows = read_csv(path)
     check(header == ["name", "order", "stages", "implicit", "symplectic", "kind", "stage_order", "real_axis_limit",
-                     "imag_axis_limit", "a_stable", "l_stable", "source", "description"], f"header {header}")
+                     "imag_axis_limit", "a_stable", "l_stable", "error_constant", "principal_error_norm", "source",
+                     "description"], f"header {header}")
     names = [r[0] for r in rows]
     with open(path, newline="") as f:
         lines = f.read().split("\n")
@@ -106,22 +107,24 @@ def methods_csv(path, method_error):
     check(builtin != "" and library != "", f"no 'allowed: BUILT-INS; from the library: ...' in {err!r}")
     allowed = builtin.split(", ") + library.split(", ")
     check(names == allowed, f"method rows {names}, --method allows {allowed}")
-    check([r[11] for r in rows] == ["built-in"] * len(builtin.split(", ")) + ["library"] * len(library.split(", ")),
+    check([r[13] for r in rows] == ["built-in"] * len(builtin.split(", ")) + ["library"] * len(library.split(", ")),
           "the built-ins first, then the library")
     for r in rows:
-        check(len(r) == 13, f"row {r} has {len(r)} cells")
-        check(r[11] in ("built-in", "library"), f"source of {r}")
+        check(len(r) == 15, f"row {r} has {len(r)} cells")
+        check(r[13] in ("built-in", "library"), f"source of {r}")
         check(int(r[1]) >= 1 and int(r[2]) >= 1, f"order/stages of {r}")
         check(r[3] in ("true", "false") and r[4] in ("true", "false"), f"implicit/symplectic of {r}")
         check(r[5] in ("explicit", "diagonally-implicit", "implicit"), f"kind of {r}")
         check((r[5] == "explicit") == (r[3] == "false"), f"kind and implicit of {r} disagree")
-        if r[4] == "true":  # partitioned: no tableau, no R(z)
-            check(r[6:11] == [""] * 5, f"a partitioned method with tableau columns: {r}")
+        if r[4] == "true":  # partitioned: no tableau, no R(z), no error constants
+            check(r[6:13] == [""] * 7, f"a partitioned method with tableau columns: {r}")
         else:
             check(1 <= int(r[6]) <= int(r[1]), f"stage order of {r}")
             check(r[9] in ("true", "false") and r[10] in ("true", "false"), f"A/L-stable of {r}")
             check((r[7] == "") == (r[9] == "true"), f"{r}: a bounded real-axis interval exactly when not A-stable")
-        check(r[12] != "", f"no description in {r}")
+            # the error constant is one of the order-(p+1) error coefficients: |c| <= their 2-norm
+            check(0 < abs(float(r[11])) <= float(r[12]) * (1 + 1e-11), f"error constant and norm of {r}")
+        check(r[14] != "", f"no description in {r}")
     by = {r[0]: r for r in rows}
     # Known properties of particular methods.
     check(by["rk4"][1] == "4" and by["euler"][1] == "1", "orders of rk4 / euler")
@@ -138,7 +141,8 @@ def check_row(path, expected):
     """`odesim methods --check FILE` (path): its header, then exactly the row `expected`."""
     with open(path, newline="") as f:
         lines = f.read().split("\n")
-    check(lines[0] == "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable",
+    check(lines[0] == "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,"
+          "error_constant,principal_error_norm",
           f"header {lines[0]!r}")
     check(lines[1:] == [expected, ""], f"rows {lines[1:]!r}, expected [{expected!r}]")
 
@@ -1034,9 +1038,9 @@ def order_study(path, methods_csv):
     """The order study recovers every method's declared order (max_abs norm)."""
     names = list(method_rows(methods_csv))
     h, rows = read_csv(path)
-    check(",".join(h[:13]) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,"
-          "predicted_max_abs_error_m,predicted_final_error_m,note,warning"
-          and h[13] == "mass_kg", f"header {h}: then the scene's parameters")
+    check(",".join(h[:15]) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,"
+          "predicted_max_abs_error_m,predicted_final_error_m,fitted_error_coefficient,theory_error_coefficient,"
+          "note,warning" and h[15] == "mass_kg", f"header {h}: then the scene's parameters")
     col = {k: i for i, k in enumerate(h)}
     import re
     for r in rows:

@@ -161,7 +161,7 @@ load_methods() {
     local name symplectic
     {
         IFS= read -r _ # the header: name,order,stages,implicit,symplectic,...,source,description
-        while IFS=, read -r name _ _ _ symplectic _ _ _ _ _ _ source _; do
+        while IFS=, read -r name _ _ _ symplectic _ _ _ _ _ _ _ _ source _; do
             [[ "$source" == built-in ]] || continue # the library's tableaus: not in --methods all
             METHODS+=("$name")
             [[ "$symplectic" != true ]] || PARTITIONED+=("$name")

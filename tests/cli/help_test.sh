@@ -113,7 +113,7 @@ case_methods_csv() {
     assert_empty "$OUT/stderr"
     py methods_csv "$OUT/stdout" "$OUT/method-error.txt"
     # The first line is exactly the header (no BOM, no spaces).
-    [[ "$(head -n 1 "$OUT/stdout")" == "name,order,stages,implicit,symplectic,kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,source,description" ]] ||
+    [[ "$(head -n 1 "$OUT/stdout")" == "name,order,stages,implicit,symplectic,kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,error_constant,principal_error_norm,source,description" ]] ||
         fail "first line is not the exact header"
 }
 

@@ -55,7 +55,7 @@ case_order_refuses_exact_methods() {
     # drag-free, RK4 is exact: only round-off is left, and the study says so instead of fitting it
     run order cannon --drag 0 --methods rk4
     assert_rc 0
-    assert_contains "$OUT/stdout" "rk4,max_abs,4,,,,,0,,,no asymptotic range"
+    assert_contains "$OUT/stdout" "rk4,max_abs,4,,,,,0,,,,0,no asymptotic range"
 }
 
 # ---------------------------------------------------------------------------------------------------------

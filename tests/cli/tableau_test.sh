@@ -7,12 +7,14 @@ source "$(dirname "${BASH_SOURCE[0]}")/harness.sh" || exit 1
 
 LIBRARY=$CLI_TEST_DIR/../../src/methods/tableaus
 
-# A library file: Gauss–Legendre's three stages, implicit, order 6 and stage order 3, A- but not L-stable.
+# A library file: Gauss–Legendre's three stages, implicit, order 6 and stage order 3, A- but not L-stable;
+# c = (3!)²/(6!·7!) of the (3, 3) Padé approximant, and the norm over the 48 trees of order 7 (the same to 12
+# digits from an enumeration of the trees written separately, in Python).
 case_tableau_check_library_file() {
     run methods --check "$LIBRARY/gauss-legendre-6.toml"
     assert_rc 0
     assert_empty "$OUT/stderr"
-    py check_row "$OUT/stdout" "gauss-legendre-6,3,implicit,6,3,,,true,false"
+    py check_row "$OUT/stdout" "gauss-legendre-6,3,implicit,6,3,,,true,false,9.92063492063e-06,0.000165046690524"
     assert_run_dir_empty
 }
 
@@ -29,7 +31,8 @@ order = 2
 TOML
     run methods --check "$IN/mine.toml"
     assert_rc 0
-    py check_row "$OUT/stdout" "ralston,2,explicit,2,1,2,0,false,false"
+    # c = −1/6 and A³ = 1/6, the smallest norm of the two-stage second-order methods
+    py check_row "$OUT/stdout" "ralston,2,explicit,2,1,2,0,false,false,-0.166666666667,0.166666666667"
 }
 
 # A declared order the conditions refute: both numbers, the file and the key.

@@ -18,7 +18,8 @@ namespace odesim::cli {
 namespace {
 
 /// The analysis columns of `odesim methods`.
-constexpr const char* analysis_header = "kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable";
+constexpr const char* analysis_header =
+    "kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,error_constant,principal_error_norm";
 
 /// A stable interval's end, to 10 significant digits (the analysis finds it to 10⁻¹² relative); empty when
 /// the interval is unbounded or there is no R(z).
@@ -26,11 +27,18 @@ std::string limit_text(const std::optional<double>& limit) {
     return limit ? fmt::format("{:.10g}", *limit) : std::string();
 }
 
-/// kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable of a tableau.
+/// An error constant to 12 significant digits (the analysis sums a few dozen products of coefficients, to
+/// about 10⁻¹⁵ relative); empty when there is none.
+std::string constant_text(const std::optional<double>& c) {
+    return c ? fmt::format("{:.12g}", *c) : std::string();
+}
+
+/// The analysis_header's columns of a tableau.
 std::string analysis_columns(const TableauAnalysis& a) {
-    return fmt::format("{},{},{},{},{},{}", to_string(a.kind), a.stage_order,
+    return fmt::format("{},{},{},{},{},{},{},{}", to_string(a.kind), a.stage_order,
                        limit_text(a.stability.real_axis_limit), limit_text(a.stability.imag_axis_limit),
-                       a.stability.a_stable, a.stability.l_stable);
+                       a.stability.a_stable, a.stability.l_stable, constant_text(a.error_constant),
+                       constant_text(a.principal_error_norm));
 }
 
 /// The same columns of a built-in method: from its tableau; a partitioned method has none, so only its
@@ -40,7 +48,7 @@ std::string analysis_columns() {
     if constexpr (HasTableau<M>) {
         return analysis_columns(analyse(M::tableau()));
     } else {
-        return fmt::format("{},,,,,", M::implicit ? "implicit" : "explicit");
+        return fmt::format("{},,,,,,,", M::implicit ? "implicit" : "explicit");
     }
 }
 
@@ -78,7 +86,8 @@ Runner setup_methods(CLI::App& app) {
                 // name,stages,kind,order, then the analysis columns after kind
                 const std::string columns = analysis_columns(a);
                 fmt::print(
-                    "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable\n"
+                    "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,"
+                    "error_constant,principal_error_norm\n"
                     "{},{},{},{},{}\n",
                     t.name, t.stages(), to_string(a.kind), a.order, columns.substr(columns.find(',') + 1));
                 return int{exit_ok};

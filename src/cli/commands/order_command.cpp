@@ -1,7 +1,9 @@
 // `odesim order cannon|spring`: each method's convergence order estimated from its errors over a range of
 // steps, next to its declared order.
 #include "analysis/convergence.hpp"
+#include "analysis/error_coefficient.hpp"
 #include "analysis/stability.hpp"
+#include "analysis/tableau.hpp"
 #include "cli/base/command.hpp"
 #include "cli/commands/study.hpp"
 #include "cli/scenes/measure.hpp"
@@ -58,10 +60,13 @@ struct StepVerdicts {
     }
 };
 
-/// The predicted errors of the run at the fit's finest step, dt_lo_s (none without a fit).
+/// The predicted errors of the run at the fit's finest step, dt_lo_s (none without a fit), and the error
+/// coefficient C of e ≈ C·dtᵖ fitted over the range and the one theory gives.
 struct PredictedAt {
     std::optional<double> max_abs_error_m;
     std::optional<double> final_error_m;
+    std::optional<double> fitted_c;
+    std::optional<double> theory_c;
 };
 
 Summary order_row(std::string_view scene, const MethodInfo& info, std::string_view norm,
@@ -78,6 +83,8 @@ Summary order_row(std::string_view scene, const MethodInfo& info, std::string_vi
     row.add("points", std::int64_t{e.points});
     row.add("predicted_max_abs_error_m", predicted.max_abs_error_m);
     row.add("predicted_final_error_m", predicted.final_error_m);
+    row.add("fitted_error_coefficient", predicted.fitted_c);
+    row.add("theory_error_coefficient", predicted.theory_c);
     row.add("note", e.note);
     row.add("warning", warning);
     return row;
@@ -105,7 +112,7 @@ struct Series {
             static_cast<std::size_t>(std::find(steps.begin(), steps.end(), e.dt_lo_s) - steps.begin());
         const bool fitted = e.order.has_value() && i < steps.size() && std::isfinite(predicted_max_abs[i]);
         return {only_if(fitted, fitted ? predicted_max_abs[i] : 0.0),
-                only_if(fitted, fitted ? predicted_final[i] : 0.0)};
+                only_if(fitted, fitted ? predicted_final[i] : 0.0), std::nullopt, std::nullopt};
     }
 };
 
@@ -143,7 +150,12 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
         const std::string warning = r.verdicts.text(steps.size());
         const OrderEstimate e =
             estimate_order(steps, r.max_abs, floor_rel * r.scale_m, ceiling_rel * r.scale_m);
-        rows.push_back(order_row(Setup::name, info(method), "max_abs", e, r.at(steps, e), warning));
+        const int p = info(method).order;
+        PredictedAt at = r.at(steps, e);
+        at.fitted_c = fitted_error_coefficient(steps, r.max_abs, e, p);
+        const std::optional<Tableau> tableau = tableau_of(method);
+        at.theory_c = setup.error_coefficient(tableau ? error_constant(*tableau, p) : std::nullopt, p);
+        rows.push_back(order_row(Setup::name, info(method), "max_abs", e, at, warning));
         add_parameter_columns(rows.back(), setup); // what ran, as a sweep's rows say it
         if (extra) {
             OrderEstimate x;

@@ -2,6 +2,7 @@
 // here.
 #include "cli/scenes/cannon_setup.hpp"
 
+#include "analysis/error_coefficient.hpp"
 #include "cli/scenes/measure_loops.hpp"
 
 #include <fmt/format.h>
@@ -94,6 +95,10 @@ void CannonSetup::add_fields(Summary& s, const Outcome& outcome, const Compariso
         s.add("hit", only_if(landed, miss_m <= flags_given.hit_radius_m));
         s.add("hit_radius_m", flags_given.hit_radius_m);
     }
+}
+
+std::optional<double> CannonSetup::error_coefficient(std::optional<double> c, int p) const {
+    return cannon_error_coefficient(scene, c, p);
 }
 
 std::optional<ExtraNorm> CannonSetup::extra_norm() const {

@@ -2,6 +2,7 @@
 // here.
 #include "cli/scenes/spring_setup.hpp"
 
+#include "analysis/error_coefficient.hpp"
 #include "cli/scenes/measure_loops.hpp"
 
 #include <fmt/format.h>
@@ -44,6 +45,10 @@ Horizon SpringSetup::horizon(std::int64_t max_steps) const {
     h.t_end_s = flags_given.duration_s;
     h.max_steps = max_steps;
     return h;
+}
+
+std::optional<double> SpringSetup::error_coefficient(std::optional<double> c, int p) const {
+    return spring_error_coefficient(scene, flags_given.duration_s, c, p);
 }
 
 void SpringSetup::add_fields(Summary& s, const Outcome& /*outcome*/, const Comparison<Spring>& c) const {
