@@ -72,6 +72,7 @@ add_library(odesim_core STATIC
   src/core/tableau.cpp
   src/methods/registry.cpp
   src/analysis/convergence.cpp
+  src/analysis/drift.cpp
   src/analysis/error_coefficient.cpp
   src/analysis/prediction.cpp
   src/analysis/stability.cpp

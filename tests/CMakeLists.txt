@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(odesim_tests
   analysis/comparison_test.cpp
   analysis/convergence_test.cpp
+  analysis/drift_test.cpp
   analysis/error_coefficient_test.cpp
   analysis/fire_control_test.cpp
   analysis/prediction_test.cpp
