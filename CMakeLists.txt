@@ -101,6 +101,7 @@ add_library(odesim_core STATIC
   src/cli/commands/stability_command.cpp
   src/cli/scenes/verdict_warning.cpp
   src/cli/commands/aim_command.cpp
+  src/cli/commands/drift_command.cpp
   src/cli/commands/methods_command.cpp
   src/cli/version.cpp
   src/cli/app.cpp

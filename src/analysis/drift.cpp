@@ -7,6 +7,7 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace odesim {
 
@@ -32,8 +33,11 @@ struct LineFit {
 /// The oscillation about the equilibrium y_eq: its log energy ratio ε = ln(E/E₀) and unwrapped phase θ.
 class DriftObserver {
 public:
-    DriftObserver(const Spring& spring, const LineFit* energy_line)
-        : omega_(std::sqrt(-spring.linearisation().dadx(0, 0))),
+    /// With `energy_line`, the range of ε about it; with `samples`, the states at sample_periods' ends.
+    DriftObserver(const Spring& spring, const LineFit* energy_line,
+                  std::vector<DriftSample>* samples = nullptr, std::vector<std::int64_t> sample_periods = {})
+        : samples_(samples), sample_periods_(std::move(sample_periods)), period_s_(spring.period_s()),
+          omega_(std::sqrt(-spring.linearisation().dadx(0, 0))),
           y_eq_(-spring.linearisation().a0(0) / spring.linearisation().dadx(0, 0)), line_(energy_line) {}
 
     void operator()(std::int64_t n, double t_s, const State<1>& s) {
@@ -63,6 +67,11 @@ public:
         energy.add(t_s, eps);
         phase.add(t_s, theta_ - theta0_ - omega_ * t_s);
         max_rel = std::max(max_rel, std::abs(e / e0_ - 1.0));
+        while (samples_ != nullptr && next_ < sample_periods_.size() &&
+               t_s >= static_cast<double>(sample_periods_[next_]) * period_s_) {
+            samples_->push_back(
+                {sample_periods_[next_++], t_s, e / e0_ - 1.0, theta_ - theta0_ - omega_ * t_s});
+        }
         if (line_ != nullptr) {
             const double r = eps - (line_->intercept() + line_->slope() * t_s);
             lo = std::min(lo, r);
@@ -78,21 +87,29 @@ public:
     double hi = -std::numeric_limits<double>::infinity();
 
 private:
-    double omega_, y_eq_;
+    std::vector<DriftSample>* samples_;
+    std::vector<std::int64_t> sample_periods_;
+    std::size_t next_ = 0;
+    double period_s_, omega_, y_eq_;
     const LineFit* line_;
     double e0_ = 1.0, theta_ = 0.0, theta0_ = 0.0, last_angle_ = 0.0;
     bool stopped_ = false;
 };
+
+/// Whole steps only, the nearest number to the periods asked: a shortened last step would be a step of
+/// another R(iy) than the others.
+Horizon drift_horizon(const Spring& spring, double dt_s, std::int64_t periods) {
+    Horizon horizon;
+    horizon.t_end_s = std::round(static_cast<double>(periods) * spring.period_s() / dt_s) * dt_s;
+    return horizon;
+}
 
 } // namespace
 
 DriftMeasured measure_drift(const AnyMethod& method, const Spring& spring, double dt_s,
                             std::int64_t periods) {
     const double period = spring.period_s();
-    // Whole steps only, the nearest number to the periods asked: a shortened last step would be a step of
-    // another R(iy) than the others.
-    Horizon horizon;
-    horizon.t_end_s = std::round(static_cast<double>(periods) * period / dt_s) * dt_s;
+    const Horizon horizon = drift_horizon(spring, dt_s, periods);
     DriftObserver first(spring, nullptr);
     const Outcome out = integrate(method, spring, dt_s, horizon, NoEvent{}, first);
     DriftObserver second(spring, &first.energy);
@@ -105,6 +122,24 @@ DriftMeasured measure_drift(const AnyMethod& method, const Spring& spring, doubl
     m.steps = out.steps;
     m.diverged = out.status == Status::diverged;
     return m;
+}
+
+std::vector<DriftSample> drift_series(const AnyMethod& method, const Spring& spring, double dt_s,
+                                      std::int64_t periods) {
+    std::vector<std::int64_t> at;
+    for (int j = 0;; ++j) {
+        const auto k = static_cast<std::int64_t>(std::round(std::pow(10.0, j / 10.0)));
+        if (k > periods) {
+            break;
+        }
+        if (at.empty() || k != at.back()) {
+            at.push_back(k);
+        }
+    }
+    std::vector<DriftSample> samples;
+    DriftObserver observer(spring, nullptr, &samples, std::move(at));
+    integrate(method, spring, dt_s, drift_horizon(spring, dt_s, periods), NoEvent{}, observer);
+    return samples;
 }
 
 namespace {

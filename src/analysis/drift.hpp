@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace odesim {
 
@@ -26,6 +27,19 @@ struct DriftMeasured {
 /// The undamped spring (the caller checks γ = 0 and a moving mass) run with `method` at dt_s for
 /// `periods` periods.
 DriftMeasured measure_drift(const AnyMethod& method, const Spring& spring, double dt_s, std::int64_t periods);
+
+/// A long run's state at the end of a period: for log-log plots of its energy and phase error.
+struct DriftSample {
+    std::int64_t period = 0;
+    double t_s = 0.0;              ///< of the first step at or after period·P
+    double energy_error_rel = 0.0; ///< E/E(0) − 1
+    double phase_error_rad = 0.0;  ///< θ − θ(0) − ω·t
+};
+
+/// The same run as measure_drift's, sampled at the ends of the periods round(10^(j/10)), j = 0, 1, …:
+/// 1, 2, 3, 4, 5, 6, 8, 10, 13, 16, 20, …, about 10 a decade, up to `periods`.
+std::vector<DriftSample> drift_series(const AnyMethod& method, const Spring& spring, double dt_s,
+                                      std::int64_t periods);
 
 /// Theory, per period of P/h steps, y = ω·h:
 /// - a Runge–Kutta method multiplies the oscillation by R(iy) each step, in the coordinates (ω·u, v) a

@@ -13,6 +13,7 @@ Runner setup_sweep(CLI::App& app);
 Runner setup_order(CLI::App& app);
 Runner setup_timing(CLI::App& app);
 Runner setup_stability(CLI::App& app);
+Runner setup_drift(CLI::App& app);
 Runner setup_aim(CLI::App& app);
 Runner setup_methods(CLI::App& app);
 
@@ -27,6 +28,7 @@ constexpr std::array other_commands{
     Command{"order", "convergence order of each method", &setup_order},
     Command{"timing", "time for N steps of each method", &setup_timing},
     Command{"stability", "largest stable step of each method", &setup_stability},
+    Command{"drift", "long-run energy and phase error of each method", &setup_drift},
     Command{"aim", "find the elevation (or powder) that hits --target", &setup_aim},
     Command{"methods", "list the integration methods as CSV", &setup_methods},
 };

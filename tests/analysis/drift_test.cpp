@@ -75,5 +75,34 @@ TEST(Drift, SymplecticMethodsKeepTheirEnergyBoundedOverAHundredThousandPeriods) 
     }
 }
 
+// The samples lie at the periods round(10^(j/10)) and on the run's own line: RK4's energy error at period k
+// is e^(k·drift) − 1, its phase error k times the phase error per period (both to the fits' accuracy).
+TEST(Drift, SeriesSamplesTheSameRun) {
+    const Spring spring{SpringParams{}};
+    const AnyMethod rk4{Rk4{}};
+    const std::vector<DriftSample> s = drift_series(rk4, spring, 0.1, 1000);
+    std::vector<std::int64_t> expected; // 1, 2, 3, 4, 5, 6, 8, 10, 13, 16, 20, ..., 794, 1000
+    for (int j = 0; j <= 30; ++j) {
+        const auto k = static_cast<std::int64_t>(std::lround(std::pow(10.0, j / 10.0)));
+        if (expected.empty() || expected.back() != k) {
+            expected.push_back(k);
+        }
+    }
+    std::vector<std::int64_t> periods;
+    for (const DriftSample& d : s) {
+        periods.push_back(d.period);
+        EXPECT_GE(d.t_s, static_cast<double>(d.period) * spring.period_s());
+        EXPECT_LT(d.t_s, static_cast<double>(d.period) * spring.period_s() + 0.1);
+    }
+    EXPECT_EQ(periods, expected);
+    const DriftMeasured m = measure_drift(rk4, spring, 0.1, 1000);
+    for (const DriftSample& d : s) {
+        const double k = d.t_s / spring.period_s();
+        EXPECT_NEAR(d.energy_error_rel, std::expm1(k * m.energy_drift_per_period),
+                    1e-3 * std::abs(d.energy_error_rel));
+        EXPECT_NEAR(d.phase_error_rad, k * m.phase_error_per_period_rad, 1e-3 * std::abs(d.phase_error_rad));
+    }
+}
+
 } // namespace
 } // namespace odesim

@@ -17,7 +17,7 @@ case_bad_flag_unknown() { expect_usage_error --bogus -- cannon --bogus "${OUTS[@
 case_bad_flag_unknown_study() { expect_usage_error --bogus -- sweep spring --bogus -o out.csv; }
 case_bad_flag_of_other_scene() { expect_usage_error --k -- cannon --k 3 "${OUTS[@]}"; }
 case_bad_flag_single_dash() { expect_usage_error -mass -- cannon -mass 2 "${OUTS[@]}"; }
-case_bad_subcommand_unknown() { expect_usage_error bogus "allowed: cannon, spring, sweep, order, timing, stability, aim, methods" -- bogus "${OUTS[@]}"; }
+case_bad_subcommand_unknown() { expect_usage_error bogus "allowed: cannon, spring, sweep, order, timing, stability, drift, aim, methods" -- bogus "${OUTS[@]}"; }
 # Bare odesim: the error line, then every subcommand with its description, a line each, and its help's hint.
 case_bad_subcommand_missing() {
     run
@@ -26,7 +26,7 @@ case_bad_subcommand_missing() {
     [[ $(head -n 1 "$OUT/stderr") == "odesim: error: a subcommand is required; allowed:" ]] ||
         fail "first line: $(head -n 1 "$OUT/stderr")"
     local sub
-    for sub in cannon spring sweep order timing stability aim methods; do
+    for sub in cannon spring sweep order timing stability drift aim methods; do
         grep -qE "^  $sub +[a-z]" "$OUT/stderr" || fail "no line for $sub: $(cat "$OUT/stderr")"
     done
     [[ $(tail -n 1 "$OUT/stderr") == "(see odesim --help)" ]] || fail "last line: $(tail -n 1 "$OUT/stderr")"

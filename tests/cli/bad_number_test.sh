@@ -32,6 +32,7 @@ case_bad_numbers_timing_cannon() { bad_numbers timing cannon; }
 case_bad_numbers_timing_spring() { bad_numbers timing spring; }
 case_bad_numbers_stability_cannon() { bad_numbers stability cannon; }
 case_bad_numbers_stability_spring() { bad_numbers stability spring; }
+case_bad_numbers_drift_spring() { bad_numbers drift spring; }
 case_bad_numbers_stability() { bad_numbers stability; }
 case_bad_numbers_aim() { bad_numbers aim; }
 # The bad-number walks cover the subcommands that the flag walks cover (help_test.sh checks those against

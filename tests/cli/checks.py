@@ -504,6 +504,7 @@ WALK_BASE = {
     "timing cannon": ["--methods", "euler", "--dt", "0.01", "--steps", "20", "--min-time-ms", "1"],
     "timing spring": ["--methods", "euler", "--dt", "0.01", "--steps", "20", "--min-time-ms", "1"],
     "stability cannon": ["--methods", "euler,rk4"], "stability spring": ["--methods", "euler,rk4"],
+    "drift spring": ["--methods", "euler,rk4", "--periods", "10"],
     "stability": ["--region", "rk4", "--re", "-1:0:3", "--im", "0:1:3"],
     "aim": ["--target", "0.3,0"],
     "methods": [],
@@ -516,7 +517,8 @@ WALK_VALUES = {
     "--max-steps": ["3"], "--warn-above": ["1e-9", "1e6"], "--target": ["0.3,0.1"], "--hit-radius": ["0.01"],
     "--chunk": ["1/2"], "--solve": ["powder"], "--arc": ["both"], "--region": ["euler"], "--map": ["euler"],
     "--re": ["-2:0:3"], "--im": ["0:2:3"], "--steps": ["30"], "--check": ["TABLEAU"], "--min-time-ms": ["300"],
-    "--azimuth": ["30"], "--y0": ["1"], "--v0": ["1"], "--damping": ["1"],
+    "--azimuth": ["30"], "--y0": ["1"], "--v0": ["1"], "--damping": ["1"], "--periods": ["20"],
+    "--series": ["series.csv"],
 }
 # A flag that means something only beside another, or that excludes one the base has: (add, remove).
 WALK_CONTEXT = {
@@ -1058,6 +1060,41 @@ def order_study(path, methods_csv):
     for r in rows:
         # a refusal has no estimate and says why
         check((r[col["estimated_order"]] == "") == (r[col["note"]] != ""), f"estimate and note: {r}")
+
+
+@cli_check
+def drift_rows(path):
+    """`odesim drift spring` (path): measured against theory, 5 % where theory's figure is resolvable."""
+    h, rows = read_csv(path)
+    col = {k: i for i, k in enumerate(h)}
+    for r in rows:
+        name = r[col["method"]]
+        for measured, theory in (("energy_drift_per_period", "theory_energy_drift_per_period"),
+                                 ("phase_error_per_period_rad", "theory_phase_error_per_period_rad"),
+                                 ("energy_oscillation", "theory_energy_oscillation")):
+            m, t = float(r[col[measured]]), float(r[col[theory]])
+            if abs(t) > 1e-9:
+                check(abs(m - t) <= 0.05 * abs(t), f"{name}: {measured} {m}, theory {t}")
+        if name in ("verlet", "symplectic-euler"):
+            check(r[col["status"]] == "completed" and abs(float(r[col["energy_drift_per_period"]])) < 1e-7,
+                  f"{name}: the energy drifts: {r}")
+            check(float(r[col["energy_oscillation"]]) > 0, f"{name}: no energy band: {r}")
+
+
+@cli_check
+def drift_series(path):
+    """--series of `odesim drift spring --periods 2000`: per method the distinct periods round(10^(j/10)),
+    all 31 up to 1995 for a method that neither diverges nor decays (a diverged or decayed run's stop early)."""
+    h, rows = read_csv(path)
+    check(h == ["scene", "method", "dt_s", "period", "t_s", "energy_error_rel", "phase_error_rad"], f"header {h}")
+    schedule = sorted({round(10 ** (j / 10)) for j in range(34)})
+    by = {}
+    for r in rows:
+        by.setdefault(r[1], []).append(int(r[3]))
+    for name, periods in by.items():
+        check(periods == schedule[:len(periods)], f"{name}: periods {periods}")
+    for name in ("rk4", "verlet", "symplectic-euler", "trapezoid"):
+        check(len(by.get(name, [])) == len(schedule), f"{name}: {len(by.get(name, []))} samples of {len(schedule)}")
 
 
 @cli_check

@@ -148,6 +148,7 @@ case_flags_used_timing_spring() { flags_walk timing spring; }
 case_flags_used_stability_cannon() { flags_walk stability cannon; }
 case_flags_used_stability_spring() { flags_walk stability spring; }
 case_flags_used_stability() { flags_walk stability; }
+case_flags_used_drift_spring() { flags_walk drift spring; }
 case_flags_used_aim() { flags_walk aim; }
 case_flags_used_methods() { flags_walk methods; }
 # Every subcommand's walk is above: a new one must be added (and given a base run in checks.py).

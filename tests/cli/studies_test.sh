@@ -59,6 +59,30 @@ case_order_refuses_exact_methods() {
 }
 
 # ---------------------------------------------------------------------------------------------------------
+# drift
+
+DRIFT_HEADER="scene,method,dt_s,periods,steps,status,energy_drift_per_period,theory_energy_drift_per_period,energy_oscillation,theory_energy_oscillation,energy_error_max_rel,phase_error_per_period_rad,theory_phase_error_per_period_rad,mass_kg,k_n_per_m,damping_kg_per_s,gravity_mps2,y0_m,v0_mps,duration_s"
+
+# Every built-in method's row; the measured drift and phase within 5 % of theory where theory's are
+# resolvable, the symplectic methods' energy bounded (no drift, their band's half-range as theory says).
+case_drift_columns() {
+    load_methods
+    run drift spring --periods 2000 --series series.csv
+    assert_rc 0
+    check_table "$OUT/stdout" "$DRIFT_HEADER" "${#METHODS[@]}"
+    py drift_rows "$OUT/stdout"
+    py drift_series "$RUN/series.csv"
+}
+
+case_drift_refusals() {
+    expect_usage_error "--periods" "'0'" -- drift spring --periods 0
+    expect_usage_error "--damping: 2 kg/s; allowed: 0" -- drift spring --damping 2
+    expect_usage_error "--duration: 5 s" -- drift spring --duration 5
+    expect_usage_error "'cannon': not a subcommand of odesim drift; allowed: spring" -- drift cannon
+    expect_usage_error "--periods: 100000 periods" "at most --max-steps 1000" -- drift spring --periods 100000 --max-steps 1000
+}
+
+# ---------------------------------------------------------------------------------------------------------
 # timing
 
 case_timing_columns() {

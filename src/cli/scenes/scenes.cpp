@@ -38,5 +38,6 @@ void SceneChoiceOf<SceneList<S...>>::add_subcommands(CLI::App& parent,
     (add(std::type_identity<S>{}), ...);
 }
 template class SceneChoiceOf<Scenes>;
+template class SceneChoiceOf<SceneList<SpringSetup>>; // drift's
 
 } // namespace odesim::cli
