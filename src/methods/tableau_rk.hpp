@@ -20,6 +20,37 @@
 
 namespace odesim {
 
+/// How a step's increment δ joins the state: plainly, s += δ; or, Compensated, by Kahan's compensated
+/// summation, each component's low-order part lost to rounding carried into the next step's increment:
+///   y = δ − c,  t = s + y,  c = (t − s) − y,  s = t,
+/// so that the state's round-off no longer grows with the number of steps (the increments are small
+/// against the state, and s + δ drops most of δ's digits).
+template <class St, bool Compensated>
+struct IncrementSum {
+    template <class V>
+    ODESIM_PREPARED_STEP void add(St& s, const V& dx, const V& dv) const {
+        s.x += dx;
+        s.v += dv;
+    }
+};
+
+template <class St>
+struct IncrementSum<St, true> {
+    mutable St carry; ///< c, per component; zero at the start of a run
+    template <class V>
+    ODESIM_PREPARED_STEP void add(St& s, const V& dx, const V& dv) const {
+        kahan(s.x, dx, carry.x);
+        kahan(s.v, dv, carry.v);
+    }
+    template <class V>
+    static void kahan(V& sum, const V& delta, V& c) {
+        const V y = delta - c;
+        const V t = sum + y;
+        c = (t - sum) - y;
+        sum = t;
+    }
+};
+
 class TableauRk {
 public:
     /// At most this many stages (tableau files allow 16).
@@ -51,11 +82,12 @@ public:
     /// Explicit: the stages in turn, k_i = f(y + h·Σ_{j<i} a_ij·k_j), each an evaluation of the scene's
     /// acceleration (any Scene). On y = (x, v), f(y) = (v, a(x, v)). The products h·a_ij and h·b_i are
     /// formed once, when the stepper is prepared, and zero coefficients are skipped.
-    template <Scene S>
+    template <Scene S, bool Compensated = false>
     struct ExplicitStepper {
         int n = 0;
         std::array<double, max_stages * max_stages> ha{}; ///< h·a_ij, row-major
         std::array<double, max_stages> hb{};              ///< h·b_i
+        [[no_unique_address]] IncrementSum<typename S::StateType, Compensated> sum;
         ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
             // The common stage counts with the count known to the compiler (its loops unrolled, the stages
             // kept in registers); any other through the same code with the count read at run time.
@@ -98,8 +130,7 @@ public:
                     dv += c * kv[static_cast<std::size_t>(i)];
                 }
             }
-            s.x += dx;
-            s.v += dv;
+            sum.add(s, dx, dv);
         }
     };
 
@@ -107,25 +138,26 @@ public:
     /// system, (I − h·A⊗J)·K = 1⊗f(y_n), whose matrix is the same at every step of size h. So it is
     /// factored once, here, and folded with the weights into one 2D × 2D matrix G = h·(bᵀ⊗I)·(I − h·A⊗J)⁻¹
     /// ·(1⊗I): each step is then y_{n+1} = y_n + G·f(y_n), one evaluation and one product.
-    template <Scene S> // prepared only for an AffineScene (prepare() computes G from the linearisation)
+    template <Scene S,
+              bool Compensated = false> // prepared only for an AffineScene (G is its linearisation's)
     struct ImplicitStepper {
         static constexpr int d = S::dim;
         Eigen::Matrix<double, 2 * d, 2 * d> g = Eigen::Matrix<double, 2 * d, 2 * d>::Zero();
+        [[no_unique_address]] IncrementSum<typename S::StateType, Compensated> sum;
         ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
             Eigen::Matrix<double, 2 * d, 1> f;
             f << s.v, scene.acceleration(s.x, s.v);
             const Eigen::Matrix<double, 2 * d, 1> dy = g * f;
-            s.x += dy.template head<d>();
-            s.v += dy.template tail<d>();
+            sum.add(s, Vec<d>(dy.template head<d>()), Vec<d>(dy.template tail<d>()));
         }
     };
 
     /// One stepper for either kind: the loop is compiled once per scene, for every tableau.
-    template <Scene S>
+    template <Scene S, bool Compensated = false>
     struct Stepper {
         bool explicit_;
-        ExplicitStepper<S> ex;
-        ImplicitStepper<S> im;
+        ExplicitStepper<S, Compensated> ex;
+        ImplicitStepper<S, Compensated> im;
         ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
             if constexpr (AffineScene<S>) {
                 if (!explicit_) {
@@ -137,10 +169,12 @@ public:
         }
     };
 
-    /// The stepper for steps of h on this scene (an implicit tableau needs an AffineScene).
-    template <Scene S>
-    Stepper<S> prepare(const S& scene, double h) const {
-        Stepper<S> st{!implicit(), {}, {}};
+    /// The stepper for steps of h on this scene (an implicit tableau needs an AffineScene); Compensated,
+    /// its increments summed by IncrementSum's Kahan summation (each stepper carries its own compensation:
+    /// a run's shortened last step starts without the carry, at most an ulp of its state).
+    template <bool Compensated = false, Scene S>
+    Stepper<S, Compensated> prepare(const S& scene, double h) const {
+        Stepper<S, Compensated> st{!implicit(), {}, {}};
         const Tableau& t = data_->tableau;
         st.ex.n = t.stages();
         for (int i = 0; i < t.stages(); ++i) {
@@ -213,6 +247,15 @@ Outcome integrate(const TableauRk& method, const S& scene, double dt_s, const Ho
     return integrate_with(
         scene, [&](double h) { return method.prepare(scene, h); }, method.stages(), dt_s, horizon, event,
         observer);
+}
+
+/// The same loop with the increments summed with compensation (IncrementSum<St, true>).
+template <Scene S, class Event, class Observer>
+Outcome integrate_compensated(const TableauRk& method, const S& scene, double dt_s, const Horizon& horizon,
+                              const Event& event, Observer& observer) {
+    return integrate_with(
+        scene, [&](double h) { return method.template prepare<true>(scene, h); }, method.stages(), dt_s,
+        horizon, event, observer);
 }
 
 } // namespace odesim
