@@ -25,6 +25,16 @@ std::optional<Tableau> tableau_of(const AnyMethod& m) {
         m);
 }
 
+std::optional<AnyMethod> compensated(const AnyMethod& m) {
+    if (const auto* t = std::get_if<TableauRk>(&m)) {
+        return AnyMethod(t->with_compensation());
+    }
+    if (const std::optional<Tableau> t = tableau_of(m)) {
+        return AnyMethod(TableauRk(*t, info(m).order).with_compensation());
+    }
+    return std::nullopt;
+}
+
 std::optional<AnyMethod> method_by_name(std::string_view name) {
     return [&]<std::size_t... I>(std::index_sequence<I...>) {
         std::optional<AnyMethod> found;

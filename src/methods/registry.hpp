@@ -105,6 +105,10 @@ bool runs_on(const AnyMethod& m) {
 /// partitioned methods.
 std::optional<Tableau> tableau_of(const AnyMethod& m);
 
+/// `m` run from its tableau with its increments summed with compensation (TableauRk::with_compensation);
+/// nothing for a method without a tableau (the partitioned ones).
+std::optional<AnyMethod> compensated(const AnyMethod& m);
+
 /// The method of that name, or nothing.
 std::optional<AnyMethod> method_by_name(std::string_view name);
 

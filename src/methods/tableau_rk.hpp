@@ -70,6 +70,14 @@ public:
     std::string_view summary() const { return data_->tableau.summary; }
     int order() const { return data_->order; }
     int stages() const { return data_->tableau.stages(); }
+    /// Whether its runs sum their increments with compensation (IncrementSum<St, true>).
+    bool compensated() const { return compensated_; }
+    /// The same method with compensated summation of its increments.
+    TableauRk with_compensation() const {
+        TableauRk m = *this;
+        m.compensated_ = true;
+        return m;
+    }
     TableauKind kind() const { return data_->kind; }
     bool implicit() const { return data_->kind != TableauKind::explicit_; }
 
@@ -202,6 +210,7 @@ private:
         std::string label;
     };
     std::shared_ptr<const Data> data_;
+    bool compensated_ = false;
 
     static std::shared_ptr<const Data> make_data(Tableau t, int order, const std::string& file) {
         if (t.stages() < 1 || t.stages() > max_stages) {
@@ -240,22 +249,18 @@ private:
 };
 
 /// The time loop for a tableau method: the same loop as every method's, with its stepper prepared from
-/// the tableau's data.
+/// the tableau's data (its increments summed with compensation when the method says so).
 template <Scene S, class Event, class Observer>
 Outcome integrate(const TableauRk& method, const S& scene, double dt_s, const Horizon& horizon,
                   const Event& event, Observer& observer) {
+    if (method.compensated()) {
+        return integrate_with(
+            scene, [&](double h) { return method.template prepare<true>(scene, h); }, method.stages(), dt_s,
+            horizon, event, observer);
+    }
     return integrate_with(
         scene, [&](double h) { return method.prepare(scene, h); }, method.stages(), dt_s, horizon, event,
         observer);
-}
-
-/// The same loop with the increments summed with compensation (IncrementSum<St, true>).
-template <Scene S, class Event, class Observer>
-Outcome integrate_compensated(const TableauRk& method, const S& scene, double dt_s, const Horizon& horizon,
-                              const Event& event, Observer& observer) {
-    return integrate_with(
-        scene, [&](double h) { return method.template prepare<true>(scene, h); }, method.stages(), dt_s,
-        horizon, event, observer);
 }
 
 } // namespace odesim

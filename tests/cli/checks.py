@@ -1098,6 +1098,15 @@ def drift_series(path):
 
 
 @cli_check
+def compensated_floor(plain, kahan):
+    """Two summaries of the same 10^7-step run: with --compensated, the final error at least 10 x lower."""
+    p, k = load_json(plain), load_json(kahan)
+    check(p["steps"] == k["steps"] == 10_000_000, f"steps {p['steps']}, {k['steps']}")
+    check(k["final_error_m"] * 10 <= p["final_error_m"],
+          f"final error {p['final_error_m']} m plain, {k['final_error_m']} m compensated")
+
+
+@cli_check
 def timing_columns(path):
     h, rows = read_csv(path)
     col = {k: i for i, k in enumerate(h)}

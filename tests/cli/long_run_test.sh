@@ -26,4 +26,14 @@ case_big_sweep_announces_itself() {
     py big_sweep_announces_itself "$ODESIM" "$RUN"
 }
 
+# 10^7 steps of RK4 at 1e-6 s, where truncation (10^-23 m) is nothing beside round-off: --compensated
+# lowers the final error at least tenfold.
+case_compensated_lowers_the_round_off() {
+    run spring --method rk4 --dt 1e-6 --duration 10 -q --no-timing -o /dev/null --summary plain.json
+    assert_rc 0
+    run spring --method rk4 --dt 1e-6 --duration 10 -q --no-timing -o /dev/null --summary kahan.json --compensated
+    assert_rc 0
+    py compensated_floor "$RUN/plain.json" "$RUN/kahan.json"
+}
+
 harness_main "$@"

@@ -114,8 +114,8 @@ double rk4_round_off_m(bool compensated, std::int64_t steps) {
     Horizon h;
     h.t_end_s = static_cast<double>(steps) * dt;
     FinalState<State<1>> last;
-    const Outcome out = compensated ? integrate_compensated(rk4, spring, dt, h, NoEvent{}, last)
-                                    : integrate(rk4, spring, dt, h, NoEvent{}, last);
+    const Outcome out =
+        integrate(compensated ? rk4.with_compensation() : rk4, spring, dt, h, NoEvent{}, last);
     EXPECT_EQ(out.steps, steps);
     const State<1> exact = spring.exact(h.t_end_s);
     return std::hypot(last.state.x(0) - exact.x(0), (last.state.v(0) - exact.v(0)) / std::sqrt(3.0));
@@ -138,7 +138,7 @@ TEST(TableauRk, CompensatedSummationKeepsTheMethod) {
         Horizon h;
         h.t_end_s = 20.0;
         integrate(t, spring, 0.01, h, NoEvent{}, plain);
-        integrate_compensated(t, spring, 0.01, h, NoEvent{}, compensated);
+        integrate(t.with_compensation(), spring, 0.01, h, NoEvent{}, compensated);
         EXPECT_NEAR(compensated.max_error_m(), plain.max_error_m(), 1e-6 * plain.max_error_m()) << t.name();
     }
 }

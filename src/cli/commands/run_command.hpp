@@ -30,9 +30,26 @@ struct RunCommandOptions {
 
 /// Integrates the setup's scene as `opt` says and writes the trajectory; then, unless the summary would
 /// be shown nowhere, times the integration alone and writes the summary. Returns the exit code.
+/// The run's method: the one given, or with --compensated the same from its tableau with compensated
+/// summation; refused for a method without a tableau.
+inline AnyMethod run_method(const RunOptions& opt) {
+    if (!opt.compensated) {
+        return opt.method;
+    }
+    if (std::optional<AnyMethod> m = compensated(opt.method)) {
+        return *m;
+    }
+    throw UsageError(fmt::format("--compensated: --method {} is partitioned, its step no sum of a Butcher "
+                                 "tableau's increments; allowed: a method with a tableau (odesim methods: "
+                                 "not symplectic-euler, verlet)",
+                                 info(opt.method).name));
+}
+
 template <SceneSetup Setup>
-int run_scene(const Setup& setup, const RunOptions& opt) {
+int run_scene(const Setup& setup, const RunOptions& given) {
     using S = typename Setup::SceneType;
+    RunOptions opt = given;
+    opt.method = run_method(given);
     check_method<Setup>(opt.method);
     check_steps(setup, {opt.dt_s}, opt.max_steps);
     if (opt.summary_path == "-" && opt.output_path == "-") {

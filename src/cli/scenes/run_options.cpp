@@ -15,6 +15,9 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
     add_switch(app, "-q,--quiet", opt.quiet, "no summary on stderr");
     add_switch(app, "--no-timing", opt.no_timing,
                "measure no ns_per_step (left empty): identical runs give identical summaries");
+    add_switch(app, "--compensated", opt.compensated,
+               "run the method from its Butcher tableau, each step's increment added with Kahan's "
+               "compensated summation (not symplectic-euler or verlet)");
     add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
     add_warn_above(app, opt.warn_above_pct);
 }
