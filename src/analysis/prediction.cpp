@@ -12,8 +12,9 @@ Eigen::Matrix3d augmented_generator(double omega2, double gamma) {
 }
 
 namespace {
-AffineStep affine_part(const Eigen::Matrix3d& map) {
-    return {map.topLeftCorner<2, 2>(), map.topRightCorner<2, 1>()};
+/// The step of the map ŵ ↦ ŵ + K·ŵ on ŵ = (x, v, 1), from its increment K.
+AffineStep affine_part(const Eigen::Matrix3d& increment) {
+    return {increment.topLeftCorner<2, 2>(), increment.topRightCorner<2, 1>()};
 }
 } // namespace
 
@@ -33,15 +34,16 @@ std::optional<AffineStep> tableau_step(const Tableau& t, double h, double omega2
     if (!lu.isInvertible()) {
         return std::nullopt;
     }
+    // R(Z) − I = (bᵀ⊗I)·K, formed without the identity
     const Eigen::MatrixXd k = lu.solve(rhs);
-    Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d increment = Eigen::Matrix3d::Zero();
     for (int i = 0; i < s; ++i) {
-        r += t.b(i) * k.block<3, 3>(3 * i, 0);
+        increment += t.b(i) * k.block<3, 3>(3 * i, 0);
     }
-    if (!r.allFinite()) {
+    if (!increment.allFinite()) {
         return std::nullopt;
     }
-    return affine_part(r);
+    return affine_part(increment);
 }
 
 } // namespace odesim

@@ -20,9 +20,10 @@
 namespace odesim {
 
 /// One step of h on one axis of an isotropic affine scene, x'' = −ω²·x − γ·x' + a0, as an affine map of
-/// w = (x, v): w ↦ m·w + d·a0.
+/// w = (x, v): w ↦ w + k·w + d·a0, its increment kept apart from the identity (k = M − I) so that the
+/// states can be summed as a run sums them, without the digits of I + k that k would lose.
 struct AffineStep {
-    Eigen::Matrix2d m;
+    Eigen::Matrix2d k;
     Eigen::Vector2d d;
 };
 
@@ -30,7 +31,7 @@ struct AffineStep {
 /// homogeneous, so that a Runge–Kutta step is exactly ŵ ↦ R(h·Ĵ)·ŵ, the forcing included.
 Eigen::Matrix3d augmented_generator(double omega2, double gamma);
 
-/// A Runge–Kutta method's step from its tableau: R(Z) at the matrix Z = h·Ĵ,
+/// A Runge–Kutta method's step from its tableau: R(Z) at the matrix Z = h·Ĵ (its increment R(Z) − I),
 ///   R(Z) = I + (bᵀ⊗I)·(I − A⊗Z)⁻¹·(1⊗Z),
 /// which is what the stages do on a linear system (k = (I − A⊗Z)⁻¹·(1⊗Z)·ŵ, ŵ₁ = ŵ + (bᵀ⊗I)·k): one solve
 /// of size 3s. Nothing when I − A⊗Z is singular (h·λ at a pole of R).
@@ -69,13 +70,21 @@ std::optional<Eigen::Vector2d> isotropic_rates(const Linearisation<D>& lin) {
 }
 
 namespace detail {
-/// The predicted numerical state, one column (x_i, v_i) per axis, advanced by an AffineStep.
+/// The predicted numerical state, one column (x_i, v_i) per axis, advanced by an AffineStep: its increment
+/// added with Kahan's compensated summation (c the part rounded away, carried to the next step), so that
+/// the prediction's own round-off does not grow with the steps and stays below a run's.
 template <int D>
 struct AxisStates {
     Eigen::Matrix<double, 2, D> w;
     Eigen::Matrix<double, 1, D> a0;
+    Eigen::Matrix<double, 2, D> c = Eigen::Matrix<double, 2, D>::Zero();
 
-    void advance(const AffineStep& step) { w = step.m * w + step.d * a0; }
+    void advance(const AffineStep& step) {
+        const Eigen::Matrix<double, 2, D> y = step.k * w + step.d * a0 - c;
+        const Eigen::Matrix<double, 2, D> t = w + y;
+        c = (t - w) - y;
+        w = t;
+    }
     State<D> state() const {
         State<D> s;
         s.x = w.row(0).transpose();
@@ -142,7 +151,8 @@ std::optional<Prediction> predict_run(const S& scene, double dt_s, const Horizon
 template <class M>
 std::optional<AffineStep> method_step(double h, double omega2, double gamma) {
     if constexpr (PartitionedAffine<M>) {
-        return AffineStep{M::stability_matrix(h, omega2, gamma), M::forcing_response(h, omega2, gamma)};
+        return AffineStep{M::stability_matrix(h, omega2, gamma) - Eigen::Matrix2d::Identity(),
+                          M::forcing_response(h, omega2, gamma)};
     } else {
         static const Tableau t = M::tableau();
         return tableau_step(t, h, omega2, gamma);

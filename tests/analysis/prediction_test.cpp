@@ -43,10 +43,11 @@ TEST(TableauStep, KeepsTheCannonsInvariantAndIsRAtMinusKh) {
             ASSERT_TRUE(s.has_value());
             const std::complex<double> r = *stability_function(t, -k * h);
             const double tol = 1e-14 * std::max(1.0, std::abs(r.real()));
-            EXPECT_NEAR(s->m(1, 1), r.real(), tol);
-            EXPECT_EQ(s->m(1, 0), 0.0); // the velocity does not see the position
-            EXPECT_NEAR(s->m(0, 0), 1.0, 1e-15);
-            EXPECT_NEAR(s->m(0, 1) + s->m(1, 1) / k, 1.0 / k, tol / k);
+            // the increment k = M − I: M's velocity entry R(−kh), its position entry 1
+            EXPECT_NEAR(1.0 + s->k(1, 1), r.real(), tol);
+            EXPECT_EQ(s->k(1, 0), 0.0); // the velocity does not see the position
+            EXPECT_NEAR(s->k(0, 0), 0.0, 1e-15);
+            EXPECT_NEAR(s->k(0, 1) + (1.0 + s->k(1, 1)) / k, 1.0 / k, tol / k);
             EXPECT_NEAR(s->d(0) + s->d(1) / k, h / k, tol * h / k);
         }
     }
