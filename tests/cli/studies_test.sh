@@ -78,6 +78,7 @@ case_drift_refusals() {
     expect_usage_error "--periods" "'0'" -- drift spring --periods 0
     expect_usage_error "--damping: 2 kg/s; allowed: 0" -- drift spring --damping 2
     expect_usage_error "--duration: 5 s" -- drift spring --duration 5
+    expect_usage_error "--duration: 20 s" -- drift spring --duration 20 # the default: given, still refused
     expect_usage_error "'cannon': not a subcommand of odesim drift; allowed: spring" -- drift cannon
     expect_usage_error "--periods: 100000 periods" "at most --max-steps 1000" -- drift spring --periods 100000 --max-steps 1000
 }

@@ -25,6 +25,7 @@ struct DriftOptions {
     std::string series_path; ///< --series; empty: none
     std::int64_t periods = 1000;
     std::int64_t max_steps = 1'000'000'000;
+    const CLI::App* app = nullptr; ///< drift spring's, for the flags given
 };
 
 /// Refuses what drift cannot measure: a damped spring, a --duration (its length is --periods), a mass that
@@ -36,7 +37,10 @@ void check_drift(const SpringSetup& setup, const DriftOptions& opt, const std::v
                                      "energy is kept)",
                                      f.damping_kg_per_s));
     }
-    if (f.duration_s != SpringSetup::Flags{}.duration_s) {
+    const std::vector<std::string> given = given_in_order(*opt.app);
+    // on the command line, or another value from a scenario file
+    if (std::find(given.begin(), given.end(), "--duration") != given.end() ||
+        f.duration_s != SpringSetup::Flags{}.duration_s) {
         throw UsageError(fmt::format("--duration: {} s; drift runs for --periods periods instead; allowed: "
                                      "--periods N",
                                      f.duration_s));
@@ -117,6 +121,7 @@ Runner setup_drift(CLI::App& drift) {
     auto opt = std::make_shared<DriftOptions>();
     at_most_one_subcommand(drift);
     opt->scene.add_subcommands(drift, [opt](CLI::App& app) {
+        opt->app = &app;
         add_methods(app, opt->methods);
         add_steps(app, opt->steps, "0.1");
         add_whole(app, "--periods", opt->periods, "periods of the undamped oscillation to run", 1,
