@@ -72,6 +72,9 @@ add_library(odesim_core STATIC
   src/core/tableau.cpp
   src/methods/registry.cpp
   src/analysis/convergence.cpp
+  src/analysis/drift.cpp
+  src/analysis/error_coefficient.cpp
+  src/analysis/prediction.cpp
   src/analysis/stability.cpp
   src/analysis/verdict.cpp
   src/analysis/tableau.cpp
@@ -98,6 +101,7 @@ add_library(odesim_core STATIC
   src/cli/commands/stability_command.cpp
   src/cli/scenes/verdict_warning.cpp
   src/cli/commands/aim_command.cpp
+  src/cli/commands/drift_command.cpp
   src/cli/commands/methods_command.cpp
   src/cli/version.cpp
   src/cli/app.cpp

@@ -44,7 +44,8 @@ def load_json(path):
 
 
 COMMON_KEYS = ["scene", "method", "dt_s", "steps", "rhs_evals", "status", "t_end_s", "mean_rel_error_pct",
-               "max_abs_error_m", "rms_error_m", "final_error_m", "motion_scale_m", "error_of_scale_pct", "warning",
+               "max_abs_error_m", "rms_error_m", "final_error_m", "predicted_max_abs_error_m", "predicted_final_error_m",
+               "motion_scale_m", "error_of_scale_pct", "warning",
                "ns_per_step"]
 CANNON_KEYS = ["muzzle_speed_mps", "impact_t_s", "impact_x_m", "impact_z_m", "impact_speed_mps", "range_m",
                "apex_m", "exact_impact_t_s", "exact_impact_x_m", "exact_impact_z_m", "impact_error_m"]
@@ -88,7 +89,8 @@ def methods_csv(path, method_error):
     """`odesim methods` (path) against the methods `--method` allows (the stderr of a bad --method)."""
     header, rows = read_csv(path)
     check(header == ["name", "order", "stages", "implicit", "symplectic", "kind", "stage_order", "real_axis_limit",
-                     "imag_axis_limit", "a_stable", "l_stable", "embedded_order", "embedded_real_axis_limit", "source",
+                     "imag_axis_limit", "a_stable", "l_stable", "error_constant", "principal_error_norm",
+                     "embedded_order", "embedded_real_axis_limit", "source",
                      "description"], f"header {header}")
     names = [r[0] for r in rows]
     with open(path, newline="") as f:
@@ -110,21 +112,23 @@ def methods_csv(path, method_error):
           "the built-ins first, then the library")
     for r in rows:
         check(len(r) == len(header), f"row {r} has {len(r)} cells")
-        check(r[13] in ("built-in", "library"), f"source of {r}")
+        check(r[15] in ("built-in", "library"), f"source of {r}")
         check(int(r[1]) >= 1 and int(r[2]) >= 1, f"order/stages of {r}")
         check(r[3] in ("true", "false") and r[4] in ("true", "false"), f"implicit/symplectic of {r}")
         check(r[5] in ("explicit", "diagonally-implicit", "implicit"), f"kind of {r}")
         check((r[5] == "explicit") == (r[3] == "false"), f"kind and implicit of {r} disagree")
-        if r[4] == "true":  # partitioned: no tableau, no R(z)
-            check(r[6:13] == [""] * 7, f"a partitioned method with tableau columns: {r}")
+        if r[4] == "true":  # partitioned: no tableau, no R(z), no error constants
+            check(r[6:15] == [""] * 9, f"a partitioned method with tableau columns: {r}")
         else:
             check(1 <= int(r[6]) <= int(r[1]), f"stage order of {r}")
             check(r[9] in ("true", "false") and r[10] in ("true", "false"), f"A/L-stable of {r}")
             check((r[7] == "") == (r[9] == "true"), f"{r}: a bounded real-axis interval exactly when not A-stable")
+            # the error constant is one of the order-(p+1) error coefficients: |c| <= their 2-norm
+            check(0 < abs(float(r[11])) <= float(r[12]) * (1 + 1e-11), f"error constant and norm of {r}")
             # a pair's embedded order differs from its order by one; a method that is not a pair has none
-            check(r[11] == "" or abs(int(r[11]) - int(r[1])) == 1, f"embedded order of {r}")
-            check((r[11] == "") == (r[12] == "") or r[5] != "explicit", f"embedded columns of {r}")
-        check(r[14] != "", f"no description in {r}")
+            check(r[13] == "" or abs(int(r[13]) - int(r[1])) == 1, f"embedded order of {r}")
+            check((r[13] == "") == (r[14] == "") or r[5] != "explicit", f"embedded columns of {r}")
+        check(r[16] != "", f"no description in {r}")
     by = {r[0]: r for r in rows}
     # Known properties of particular methods.
     check(by["rk4"][1] == "4" and by["euler"][1] == "1", "orders of rk4 / euler")
@@ -142,7 +146,8 @@ def check_row(path, expected):
     with open(path, newline="") as f:
         lines = f.read().split("\n")
     check(lines[0] == "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,"
-                      "embedded_order,embedded_real_axis_limit", f"header {lines[0]!r}")
+                      "error_constant,principal_error_norm,embedded_order,embedded_real_axis_limit",
+          f"header {lines[0]!r}")
     check(lines[1:] == [expected, ""], f"rows {lines[1:]!r}, expected [{expected!r}]")
 
 
@@ -576,6 +581,7 @@ WALK_BASE = {
     "timing cannon": ["--methods", "euler", "--dt", "0.01", "--steps", "20", "--min-time-ms", "1"],
     "timing spring": ["--methods", "euler", "--dt", "0.01", "--steps", "20", "--min-time-ms", "1"],
     "stability cannon": ["--methods", "euler,rk4"], "stability spring": ["--methods", "euler,rk4"],
+    "drift spring": ["--methods", "euler,rk4", "--periods", "10"],
     "stability": ["--region", "rk4", "--re", "-1:0:3", "--im", "0:1:3"],
     "aim": ["--target", "0.3,0"],
     "methods": [],
@@ -588,7 +594,8 @@ WALK_VALUES = {
     "--max-steps": ["3"], "--warn-above": ["1e-9", "1e6"], "--target": ["0.3,0.1"], "--hit-radius": ["0.01"],
     "--chunk": ["1/2"], "--solve": ["powder"], "--arc": ["both"], "--region": ["euler"], "--map": ["euler"],
     "--re": ["-2:0:3"], "--im": ["0:2:3"], "--steps": ["30"], "--check": ["TABLEAU"], "--min-time-ms": ["300"],
-    "--azimuth": ["30"], "--y0": ["1"], "--v0": ["1"], "--damping": ["1"],
+    "--azimuth": ["30"], "--y0": ["1"], "--v0": ["1"], "--damping": ["1"], "--periods": ["20"],
+    "--series": ["series.csv"],
 }
 # A flag that means something only beside another, or that excludes one the base has: (add, remove).
 WALK_CONTEXT = {
@@ -1120,8 +1127,9 @@ def order_study(path, methods_csv):
     """The order study recovers every method's declared order (max_abs norm)."""
     names = list(method_rows(methods_csv))
     h, rows = read_csv(path)
-    check(",".join(h[:11]) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,note,warning"
-          and h[11] == "mass_kg", f"header {h}: then the scene's parameters")
+    check(",".join(h[:15]) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,"
+          "predicted_max_abs_error_m,predicted_final_error_m,fitted_error_coefficient,theory_error_coefficient,"
+          "note,warning" and h[15] == "mass_kg", f"header {h}: then the scene's parameters")
     col = {k: i for i, k in enumerate(h)}
     import re
     for r in rows:
@@ -1135,9 +1143,54 @@ def order_study(path, methods_csv):
         check(abs(est - dec) <= 0.15, f"{r[col['method']]}: estimated {est}, declared {dec}")
         check(float(r[col["dt_lo_s"]]) < float(r[col["dt_hi_s"]]), "range")
         check(float(r[col["r2"]]) > 0.99, "r2")
+        check(float(r[col["predicted_max_abs_error_m"]]) > 0, f"{r[col['method']]}: no predicted error at dt_lo_s")
     for r in rows:
         # a refusal has no estimate and says why
         check((r[col["estimated_order"]] == "") == (r[col["note"]] != ""), f"estimate and note: {r}")
+
+
+@cli_check
+def drift_rows(path):
+    """`odesim drift spring` (path): measured against theory, 5 % where theory's figure is resolvable."""
+    h, rows = read_csv(path)
+    col = {k: i for i, k in enumerate(h)}
+    for r in rows:
+        name = r[col["method"]]
+        for measured, theory in (("energy_drift_per_period", "theory_energy_drift_per_period"),
+                                 ("phase_error_per_period_rad", "theory_phase_error_per_period_rad"),
+                                 ("energy_oscillation", "theory_energy_oscillation")):
+            m, t = float(r[col[measured]]), float(r[col[theory]])
+            if abs(t) > 1e-9:
+                check(abs(m - t) <= 0.05 * abs(t), f"{name}: {measured} {m}, theory {t}")
+        if name in ("verlet", "symplectic-euler"):
+            check(r[col["status"]] == "completed" and abs(float(r[col["energy_drift_per_period"]])) < 1e-7,
+                  f"{name}: the energy drifts: {r}")
+            check(float(r[col["energy_oscillation"]]) > 0, f"{name}: no energy band: {r}")
+
+
+@cli_check
+def drift_series(path):
+    """--series of `odesim drift spring --periods 2000`: per method the distinct periods round(10^(j/10)),
+    all 31 up to 1995 for a method that neither diverges nor decays (a diverged or decayed run's stop early)."""
+    h, rows = read_csv(path)
+    check(h == ["scene", "method", "dt_s", "period", "t_s", "energy_error_rel", "phase_error_rad"], f"header {h}")
+    schedule = sorted({round(10 ** (j / 10)) for j in range(34)})
+    by = {}
+    for r in rows:
+        by.setdefault(r[1], []).append(int(r[3]))
+    for name, periods in by.items():
+        check(periods == schedule[:len(periods)], f"{name}: periods {periods}")
+    for name in ("rk4", "verlet", "symplectic-euler", "trapezoid"):
+        check(len(by.get(name, [])) == len(schedule), f"{name}: {len(by.get(name, []))} samples of {len(schedule)}")
+
+
+@cli_check
+def compensated_floor(plain, kahan):
+    """Two summaries of the same 10^7-step run: with --compensated, the final error at least 10 x lower."""
+    p, k = load_json(plain), load_json(kahan)
+    check(p["steps"] == k["steps"] == 10_000_000, f"steps {p['steps']}, {k['steps']}")
+    check(k["final_error_m"] * 10 <= p["final_error_m"],
+          f"final error {p['final_error_m']} m plain, {k['final_error_m']} m compensated")
 
 
 @cli_check

@@ -113,7 +113,7 @@ case_methods_csv() {
     assert_empty "$OUT/stderr"
     py methods_csv "$OUT/stdout" "$OUT/method-error.txt"
     # The first line is exactly the header (no BOM, no spaces).
-    [[ "$(head -n 1 "$OUT/stdout")" == "name,order,stages,implicit,symplectic,kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,embedded_order,embedded_real_axis_limit,source,description" ]] ||
+    [[ "$(head -n 1 "$OUT/stdout")" == "name,order,stages,implicit,symplectic,kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,error_constant,principal_error_norm,embedded_order,embedded_real_axis_limit,source,description" ]] ||
         fail "first line is not the exact header"
 }
 
@@ -148,6 +148,7 @@ case_flags_used_timing_spring() { flags_walk timing spring; }
 case_flags_used_stability_cannon() { flags_walk stability cannon; }
 case_flags_used_stability_spring() { flags_walk stability spring; }
 case_flags_used_stability() { flags_walk stability; }
+case_flags_used_drift_spring() { flags_walk drift spring; }
 case_flags_used_aim() { flags_walk aim; }
 case_flags_used_methods() { flags_walk methods; }
 # Every subcommand's walk is above: a new one must be added (and given a base run in checks.py).

@@ -7,21 +7,24 @@ source "$(dirname "${BASH_SOURCE[0]}")/harness.sh" || exit 1
 
 LIBRARY=$CLI_TEST_DIR/../../src/methods/tableaus
 
-# A library file: Gauss–Legendre's three stages, implicit, order 6 and stage order 3, A- but not L-stable.
+# A library file: Gauss–Legendre's three stages, implicit, order 6 and stage order 3, A- but not L-stable;
+# c = (3!)²/(6!·7!) of the (3, 3) Padé approximant, and the norm over the 48 trees of order 7 (the same to 12
+# digits from an enumeration of the trees written separately, in Python).
 case_tableau_check_library_file() {
     run methods --check "$LIBRARY/gauss-legendre-6.toml"
     assert_rc 0
     assert_empty "$OUT/stderr"
-    py check_row "$OUT/stdout" "gauss-legendre-6,3,implicit,6,3,,,true,false,,"
+    py check_row "$OUT/stdout" "gauss-legendre-6,3,implicit,6,3,,,true,false,9.92063492063e-06,0.000165046690524,,"
     assert_run_dir_empty
 }
 
 # A pair: Bogacki–Shampine 3(2), its embedded order from the same order conditions, and its embedded
-# method's real-axis limit (R̂(z) = 1 + z + z²/2 + 3z³/16 + z⁴/48, stable to 3.152).
+# method's real-axis limit (R̂(z) = 1 + z + z²/2 + 3z³/16 + z⁴/48, stable to 3.152); its error constant
+# −1/24 (three stages of weight: R is e^z's cubic).
 case_tableau_check_pair_file() {
     run methods --check "$LIBRARY/bogacki-shampine.toml"
     assert_rc 0
-    py check_row "$OUT/stdout" "bogacki-shampine,4,explicit,3,1,2.512745327,1.732050808,false,false,2,3.152346612"
+    py check_row "$OUT/stdout" "bogacki-shampine,4,explicit,3,1,2.512745327,1.732050808,false,false,-0.0416666666667,0.0418110922875,2,3.152346612"
 }
 
 # Embedded weights of the wrong length, or the same as b: refused with the file and the key.
@@ -45,7 +48,8 @@ order = 2
 TOML
     run methods --check "$IN/mine.toml"
     assert_rc 0
-    py check_row "$OUT/stdout" "ralston,2,explicit,2,1,2,0,false,false,,"
+    # c = −1/6 and A³ = 1/6, the smallest norm of the two-stage second-order methods
+    py check_row "$OUT/stdout" "ralston,2,explicit,2,1,2,0,false,false,-0.166666666667,0.166666666667,,"
 }
 
 # A declared order the conditions refute: both numbers, the file and the key.

@@ -19,7 +19,7 @@ namespace {
 
 /// The analysis columns of `odesim methods`.
 constexpr const char* analysis_header = "kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,"
-                                        "embedded_order,embedded_real_axis_limit";
+                                        "error_constant,principal_error_norm,embedded_order,embedded_real_axis_limit";
 
 /// A stable interval's end, to 10 significant digits (the analysis finds it to 10⁻¹² relative); empty when
 /// the interval is unbounded or there is no R(z).
@@ -27,11 +27,18 @@ std::string limit_text(const std::optional<double>& limit) {
     return limit ? fmt::format("{:.10g}", *limit) : std::string();
 }
 
-/// The analysis columns of a tableau; the embedded ones empty for a method that is not a pair.
+/// An error constant to 12 significant digits (the analysis sums a few dozen products of coefficients, to
+/// about 10⁻¹⁵ relative); empty when there is none.
+std::string constant_text(const std::optional<double>& c) {
+    return c ? fmt::format("{:.12g}", *c) : std::string();
+}
+
+/// The analysis_header's columns of a tableau; the embedded ones empty for a method that is not a pair.
 std::string analysis_columns(const TableauAnalysis& a) {
-    return fmt::format("{},{},{},{},{},{},{},{}", to_string(a.kind), a.stage_order,
+    return fmt::format("{},{},{},{},{},{},{},{},{},{}", to_string(a.kind), a.stage_order,
                        limit_text(a.stability.real_axis_limit), limit_text(a.stability.imag_axis_limit),
-                       a.stability.a_stable, a.stability.l_stable,
+                       a.stability.a_stable, a.stability.l_stable, constant_text(a.error_constant),
+                       constant_text(a.principal_error_norm),
                        a.embedded ? fmt::to_string(a.embedded->order) : std::string(),
                        a.embedded ? limit_text(a.embedded->real_axis_limit) : std::string());
 }
@@ -43,7 +50,7 @@ std::string analysis_columns() {
     if constexpr (HasTableau<M>) {
         return analysis_columns(analyse(M::tableau()));
     } else {
-        return fmt::format("{},,,,,,,", M::implicit ? "implicit" : "explicit");
+        return fmt::format("{},,,,,,,,,", M::implicit ? "implicit" : "explicit");
     }
 }
 

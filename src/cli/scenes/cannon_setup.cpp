@@ -2,6 +2,7 @@
 // here.
 #include "cli/scenes/cannon_setup.hpp"
 
+#include "analysis/error_coefficient.hpp"
 #include "cli/scenes/measure_loops.hpp"
 
 #include <fmt/format.h>
@@ -96,6 +97,10 @@ void CannonSetup::add_fields(Summary& s, const Outcome& outcome, const Compariso
     }
 }
 
+std::optional<double> CannonSetup::error_coefficient(std::optional<double> c, int p) const {
+    return cannon_error_coefficient(scene, c, p);
+}
+
 std::optional<ExtraNorm> CannonSetup::extra_norm() const {
     const State<3> exact = scene.exact(flight_s);
     const double range_m = std::hypot(exact.x(0), exact.x(2));
@@ -108,6 +113,8 @@ template Measured measure_adaptive(const CannonSetup&, const TableauRk&, const A
 template Measured measure(const CannonSetup&, const AnyMethod&, double, std::int64_t, Comparison<Cannon>&,
                           RunOutput<Cannon>&, double, double);
 template StepModes step_modes(const CannonSetup&, const AnyMethod&, double);
+template std::optional<Prediction> predicted_errors(const CannonSetup&, const AnyMethod&, double,
+                                                    const Horizon&);
 template StabilityLimits stability_limits(const CannonSetup&, const AnyMethod&, double,
                                           const StabilityCriterion&);
 template StepStability step_stability(const CannonSetup&, const AnyMethod&, double);

@@ -79,12 +79,15 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
     } else {
         m.modes.known = false; // a scene that is not affine has no linear theory
     }
+    m.prediction = predicted_errors(setup, method, dt_s, horizon);
     summarize(setup, method, dt_s, comparison, ns_per_step, warn_above_pct, m);
     return m;
 }
 
-/// The summary of a measured run (m.outcome, with m.modes the theory of its step): the common keys in
-/// their documented order, the verdict's, then the setup's scene fields; dt_s empty for an adaptive run.
+/// The summary of a measured run (m.outcome, with m.modes the theory of its step and m.prediction the
+/// errors theory predicts, if any): the common keys in their documented order, the verdict's, then the
+/// setup's scene fields; dt_s empty for an adaptive run (which has no prediction: the theory is of fixed
+/// steps).
 template <class Setup>
 void summarize(const Setup& setup, const AnyMethod& method, std::optional<double> dt_s,
                const Comparison<typename Setup::SceneType>& comparison, std::optional<double> ns_per_step,
@@ -103,6 +106,11 @@ void summarize(const Setup& setup, const AnyMethod& method, std::optional<double
     s.add("max_abs_error_m", only_if(compared, comparison.max_error_m()));
     s.add("rms_error_m", only_if(compared, comparison.rms_error_m()));
     s.add("final_error_m", only_if(compared, comparison.error_m()));
+    const Prediction none;
+    const bool predicted = compared && m.prediction && m.prediction->compared > 0;
+    const Prediction& p = predicted ? *m.prediction : none;
+    s.add("predicted_max_abs_error_m", only_if(predicted, p.max_abs_error_m));
+    s.add("predicted_final_error_m", only_if(predicted, p.final_error_m));
     // The verdict: a run with no state compared (none after the first) is judged on none.
     m.verdict = judge(compared ? setup.verdict_error_m(out, comparison) : 0.0, setup.motion_scale_m(),
                       warn_above_pct, out.steps, m.modes);
@@ -149,6 +157,28 @@ Measured measure_adaptive(const Setup& setup, const TableauRk& pair, const Adapt
     }
     summarize(setup, AnyMethod(pair), std::nullopt, comparison, ns_per_step, warn_above_pct, m);
     return m;
+}
+
+template <class Setup>
+std::optional<Prediction> predicted_errors(const Setup& setup, const AnyMethod& method, double dt_s,
+                                           const Horizon& horizon) {
+    using S = typename Setup::SceneType;
+    return std::visit(
+        [&]<class M>(const M& m) -> std::optional<Prediction> {
+            if constexpr (!AffineScene<S>) { // no linear theory
+                return std::nullopt;
+            } else if constexpr (std::is_same_v<M, TableauRk>) {
+                return predict_run(setup.scene, dt_s, horizon, setup.event(),
+                                   [&](double h, double omega2, double gamma) {
+                                       return tableau_step(m.tableau(), h, omega2, gamma);
+                                   });
+            } else if constexpr (HasTableau<M> || PartitionedAffine<M>) {
+                return predict_run(setup.scene, dt_s, horizon, setup.event(), &method_step<M>);
+            } else {
+                return std::nullopt;
+            }
+        },
+        method);
 }
 
 template <class Setup>

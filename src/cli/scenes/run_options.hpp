@@ -24,7 +24,8 @@ struct RunOptions {
     std::int64_t every = 1;
     std::string summary_path; ///< empty: no summary file
     bool quiet = false;
-    bool no_timing = false; ///< --no-timing: ns_per_step left empty, nothing timed
+    bool no_timing = false;   ///< --no-timing: ns_per_step left empty, nothing timed
+    bool compensated = false; ///< --compensated: the method from its tableau, increments Kahan-summed
     std::int64_t max_steps = 1'000'000'000;
     double warn_above_pct = default_warn_above_pct; ///< --warn-above: the verdict's threshold
     // Step-size control (an embedded pair): on when --rtol is given.
@@ -36,9 +37,9 @@ struct RunOptions {
     bool dt_given = false; ///< --dt given: with --rtol, the first step (else the starting-step algorithm's)
 };
 
-/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --no-timing, --max-steps, --warn-above
-/// and the step-size control's --rtol, --atol, --controller, --dt-min, --dt-max to a scene subcommand, with
-/// their validators.
+/// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --no-timing, --compensated, --max-steps,
+/// --warn-above and the step-size control's --rtol, --atol, --controller, --dt-min, --dt-max to a scene
+/// subcommand, with their validators.
 void add_run_options(CLI::App& app, RunOptions& opt);
 
 /// A diverged run's line on stderr and exit_diverged; exit_ok for any other run (`stats` of an adaptive

@@ -2,6 +2,7 @@
 // here.
 #include "cli/scenes/spring_setup.hpp"
 
+#include "analysis/error_coefficient.hpp"
 #include "cli/scenes/measure_loops.hpp"
 
 #include <fmt/format.h>
@@ -46,6 +47,10 @@ Horizon SpringSetup::horizon(std::int64_t max_steps) const {
     return h;
 }
 
+std::optional<double> SpringSetup::error_coefficient(std::optional<double> c, int p) const {
+    return spring_error_coefficient(scene, flags_given.duration_s, c, p);
+}
+
 void SpringSetup::add_fields(Summary& s, const Outcome& /*outcome*/, const Comparison<Spring>& c) const {
     s.add("energy_error_rel", c.max_energy_error_j() / scene.energy_scale_j());
     s.add("period_s", scene.period_s());
@@ -56,6 +61,8 @@ template Measured measure_adaptive(const SpringSetup&, const TableauRk&, const A
 template Measured measure(const SpringSetup&, const AnyMethod&, double, std::int64_t, Comparison<Spring>&,
                           RunOutput<Spring>&, double, double);
 template StepModes step_modes(const SpringSetup&, const AnyMethod&, double);
+template std::optional<Prediction> predicted_errors(const SpringSetup&, const AnyMethod&, double,
+                                                    const Horizon&);
 template StabilityLimits stability_limits(const SpringSetup&, const AnyMethod&, double,
                                           const StabilityCriterion&);
 template StepStability step_stability(const SpringSetup&, const AnyMethod&, double);
