@@ -13,6 +13,10 @@
 // times DRIVER alone (one of the names above): RUNS runs of STEPS steps, and prints their total time in
 // nanoseconds. odesim_bench runs this as one iteration of a benchmark, so that Google Benchmark interleaves
 // the g++ references' repetitions with its own (--benchmark_enable_random_interleaving).
+//
+//   odeint_gxx ... STEPS fairness RUNS
+// the fairness check's figures: for each reference, "name harness_ns example_ns", the fastest of RUNS
+// alternate runs of the harness form and of the same stepper written as in odeint's examples.
 #include "references.hpp"
 
 #include <algorithm>
@@ -26,56 +30,38 @@ namespace {
 
 using odesim::bench::Array6;
 using odesim::bench::CannonSystem;
+using odesim::bench::Reference;
+using odesim::bench::references;
 
-/// A driver: `steps` steps of dt_s from y, in place.
-using Driver = void (*)(const CannonSystem& system, Array6& y, double dt_s, std::int64_t steps);
-
-/// The references, in the order the full run prints them.
-struct NamedDriver {
-    std::string_view name;
-    Driver run;
-};
-constexpr NamedDriver drivers[] = {
-    {"runge_kutta4/integrate_n_steps", odesim::bench::odeint_n_steps<odesim::bench::OdeintRk4, CannonSystem>},
-    {"runge_kutta4/do_step", odesim::bench::odeint_do_step<odesim::bench::OdeintRk4, CannonSystem>},
-    {"runge_kutta4_classic/do_step",
-     odesim::bench::odeint_do_step<odesim::bench::OdeintRk4Classic, CannonSystem>},
-    {"euler/integrate_n_steps", odesim::bench::odeint_n_steps<odesim::bench::OdeintEuler, CannonSystem>},
-    {"euler/do_step", odesim::bench::odeint_do_step<odesim::bench::OdeintEuler, CannonSystem>},
-    {"hand_rk4", odesim::bench::hand_rk4<CannonSystem>},
-};
-
-/// The full run's line for one driver: its median ns per step and the state it ends in.
-void time_driver(const NamedDriver& driver, const CannonSystem& system, const Array6& y0, double dt_s,
+/// The full run's line for one reference: its median ns per step and the state it ends in.
+void time_driver(const Reference& r, const CannonSystem& system, const Array6& y0, double dt_s,
                  std::int64_t steps) {
     using clock = std::chrono::steady_clock;
     std::vector<double> ns_per_step;
     Array6 y = y0;
     const clock::time_point start = clock::now();
     while (ns_per_step.size() < 7 || clock::now() - start < std::chrono::milliseconds(300)) {
-        y = y0;
         const clock::time_point t0 = clock::now();
-        driver.run(system, y, dt_s, steps);
+        y = r.harness(system, y0, dt_s, steps);
         const clock::time_point t1 = clock::now();
         ns_per_step.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() /
                               static_cast<double>(steps));
     }
     std::sort(ns_per_step.begin(), ns_per_step.end());
-    std::printf("%.*s %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<int>(driver.name.size()),
-                driver.name.data(), ns_per_step[ns_per_step.size() / 2], y[0], y[1], y[2], y[3], y[4], y[5]);
+    std::printf("%s %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", r.name, ns_per_step[ns_per_step.size() / 2],
+                y[0], y[1], y[2], y[3], y[4], y[5]);
 }
 
-/// RUNS runs of one driver, their total time in nanoseconds (and the sum of their final x, so that the
+/// RUNS runs of one reference, their total time in nanoseconds (and the sum of their final x, so that the
 /// runs cannot be optimised away) on stdout.
-void time_runs(Driver driver, const CannonSystem& system, const Array6& y0, double dt_s, std::int64_t steps,
-               long runs) {
+void time_runs(const Reference& r, const CannonSystem& system, const Array6& y0, double dt_s,
+               std::int64_t steps, long runs) {
     using clock = std::chrono::steady_clock;
     double total_ns = 0.0;
     double sink = 0.0;
-    for (long r = 0; r < runs; ++r) {
-        Array6 y = y0;
+    for (long run = 0; run < runs; ++run) {
         const clock::time_point t0 = clock::now();
-        driver(system, y, dt_s, steps);
+        const Array6 y = r.harness(system, y0, dt_s, steps);
         const clock::time_point t1 = clock::now();
         total_ns += std::chrono::duration<double, std::nano>(t1 - t0).count();
         sink += y[0];
@@ -102,17 +88,26 @@ int main(int argc, char** argv) {
     if (argc == 13) {
         const std::string_view name = argv[11];
         const long runs = std::strtol(argv[12], nullptr, 10);
-        for (const NamedDriver& d : drivers) {
-            if (d.name == name) {
-                time_runs(d.run, system, y0, dt_s, steps, runs);
+        if (name == "fairness") {
+            const odesim::bench::ExampleInputs in{system.drag_rate_per_s, system.gravity_mps2, y0, dt_s,
+                                                  steps};
+            for (const Reference& r : references) {
+                const odesim::bench::Fairness f = odesim::bench::time_fairness(r, in, static_cast<int>(runs));
+                std::printf("%s %.17g %.17g\n", r.name, f.harness_ns, f.example_ns);
+            }
+            return 0;
+        }
+        for (const Reference& r : references) {
+            if (r.name == name) {
+                time_runs(r, system, y0, dt_s, steps, runs);
                 return 0;
             }
         }
         std::fprintf(stderr, "odeint_gxx: unknown driver '%s'\n", argv[11]);
         return 2;
     }
-    for (const NamedDriver& d : drivers) {
-        time_driver(d, system, y0, dt_s, steps);
+    for (const Reference& r : references) {
+        time_driver(r, system, y0, dt_s, steps);
     }
     return 0;
 }

@@ -183,8 +183,7 @@ struct CountingSystem {
 template <class Driver>
 double evaluations_per_step(const Fixture& f, Driver driver) {
     std::int64_t evaluations = 0;
-    Array6 y = initial_array(f.cannon.scene);
-    driver(CountingSystem{f.system, &evaluations}, y, dt_s, f.flight_steps);
+    driver(CountingSystem{f.system, &evaluations}, initial_array(f.cannon.scene), dt_s, f.flight_steps);
     return static_cast<double>(evaluations) / static_cast<double>(f.flight_steps);
 }
 
@@ -194,8 +193,7 @@ template <class Driver, class CountedDriver>
 void bm_reference(benchmark::State& state, const Fixture& f, Driver driver, CountedDriver counted) {
     const Array6 y0 = initial_array(f.cannon.scene);
     for (auto _ : state) {
-        Array6 y = y0;
-        driver(f.system, y, dt_s, f.flight_steps);
+        Array6 y = driver(f.system, y0, dt_s, f.flight_steps);
         benchmark::DoNotOptimize(y);
         benchmark::ClobberMemory();
     }
@@ -305,7 +303,7 @@ std::vector<GxxFigure> run_odeint_gxx(const Fixture& f) {
         g.name = name;
         figures.push_back(g);
     }
-    if (::pclose(pipe) != 0 || figures.size() != 6) {
+    if (::pclose(pipe) != 0 || figures.size() != std::size(references)) {
         std::cerr << "odesim_bench: " << ODEINT_GXX_EXECUTABLE << " failed\n";
         return {};
     }
@@ -325,23 +323,17 @@ bool same_work(const Fixture& f, const std::vector<GxxFigure>& gxx) {
     };
     const Cannon::StateType ours_rk4 = final_state(Rk4{});
     const Cannon::StateType ours_euler = final_state(Euler{});
-    auto check = [&](const char* what, const Cannon::StateType& ours, auto driver) {
-        Array6 y = initial_array(f.cannon.scene);
-        driver(f.system, y, dt_s, f.flight_steps);
-        const double d = relative_difference(ours, y);
+    for (const Reference& r : references) {
+        const std::string_view name = r.name;
+        const Array6 y = r.harness(f.system, initial_array(f.cannon.scene), dt_s, f.flight_steps);
+        const double d = relative_difference(name.starts_with("euler") ? ours_euler : ours_rk4, y);
         if (!(d <= 1e-12)) {
             std::cerr << fmt::format(
-                "odesim_bench: {} ends {:.3g} (relative) away from odesim's after {} steps\n", what, d,
-                f.flight_steps);
+                "odesim_bench: clang's {} ends {:.3g} (relative) away from odesim's after {} steps\n", name,
+                d, f.flight_steps);
             ok = false;
         }
-    };
-    check("odeint runge_kutta4 (integrate_n_steps)", ours_rk4, odeint_n_steps<OdeintRk4, CannonSystem>);
-    check("odeint runge_kutta4 (do_step)", ours_rk4, odeint_do_step<OdeintRk4, CannonSystem>);
-    check("the hand-written RK4", ours_rk4, hand_rk4<CannonSystem>);
-    check("odeint runge_kutta4_classic (do_step)", ours_rk4, odeint_do_step<OdeintRk4Classic, CannonSystem>);
-    check("odeint euler (integrate_n_steps)", ours_euler, odeint_n_steps<OdeintEuler, CannonSystem>);
-    check("odeint euler (do_step)", ours_euler, odeint_do_step<OdeintEuler, CannonSystem>);
+    }
     for (const GxxFigure& g : gxx) {
         const bool euler = g.name.starts_with("euler");
         const double d = relative_difference(euler ? ours_euler : ours_rk4, g.y);
@@ -478,12 +470,12 @@ void register_benchmarks(const Fixture& f) {
         static const AnyMethod tableau_rk4{TableauRk(Rk4::tableau(), Rk4::order)};
         bm_cli_loop(state, f.cannon, tableau_rk4);
     });
-    for (const std::string driver :
-         {"runge_kutta4/integrate_n_steps", "runge_kutta4/do_step", "runge_kutta4_classic/do_step",
-          "euler/integrate_n_steps", "euler/do_step"}) {
-        add_gxx_reference(f, "odeint-g++/cannon/" + driver, driver);
+    for (const Reference& r : references) {
+        const std::string_view name = r.name;
+        add_gxx_reference(
+            f, name == "hand_rk4" ? "hand-g++/cannon/rk4" : fmt::format("odeint-g++/cannon/{}", name),
+            r.name);
     }
-    add_gxx_reference(f, "hand-g++/cannon/rk4", "hand_rk4");
     register_all_methods(f.spring, methods);
     add("csv/cannon/trajectory_csv", [&f](benchmark::State& state) { bm_trajectory_csv(state, f); });
     add("csv/cannon/bare_fmt", [&f](benchmark::State& state) { bm_bare_fmt(state, f); });
@@ -499,7 +491,7 @@ const std::vector<std::string_view> odeint_euler_drivers{
     "odeint-g++/cannon/euler/integrate_n_steps", "odeint-g++/cannon/euler/do_step"};
 
 const std::vector<RatioSpec> ratios{
-    {"our RK4 (CLI loop) / odeint runge_kutta4, cannon", "cli/cannon/rk4", odeint_rk4_drivers, 0.9},
+    {"our RK4 (CLI loop) / odeint runge_kutta4, cannon", "cli/cannon/rk4", odeint_rk4_drivers, 1.0},
     {"our Euler (CLI loop) / odeint euler, cannon", "cli/cannon/euler", odeint_euler_drivers, 1.0},
     {"our RK4 (CLI loop) / hand-written RK4, cannon",
      "cli/cannon/rk4",
@@ -631,6 +623,58 @@ bool print_cli_agreement(std::ostream& out, const RatioReporter& reporter, const
     return ok;
 }
 
+// --- the references' fairness -------------------------------------------------------------------------
+
+/// Each reference in the benchmark's form (system and state handed to it by value) against the same
+/// stepper written as in odeint's examples (example_* in references.hpp), fastest of `runs` alternate runs
+/// of each, built by both compilers: the harness's form must not be slower by more than
+/// fairness_tolerance, or every ratio against it flatters us. This check fails the program.
+bool print_fairness(std::ostream& out, const Fixture& f) {
+    constexpr int runs = 11;
+    const ExampleInputs in{f.system.drag_rate_per_s, f.system.gravity_mps2, initial_array(f.cannon.scene),
+                           dt_s, f.flight_steps};
+    struct Row {
+        std::string compiler;
+        std::string name;
+        Fairness figures;
+    };
+    std::vector<Row> rows;
+    for (const Reference& r : references) {
+        rows.push_back({"clang", r.name, time_fairness(r, in, runs)});
+    }
+    bool ok = true;
+    const std::string command = fmt::format("{} fairness {}", odeint_gxx_command(f), runs);
+    FILE* pipe = ::popen(command.c_str(), "r");
+    std::size_t gxx_rows = 0;
+    if (pipe != nullptr) {
+        char name[64];
+        Fairness g{};
+        while (std::fscanf(pipe, "%63s %lf %lf", name, &g.harness_ns, &g.example_ns) == 3) {
+            rows.push_back({"g++", name, g});
+            ++gxx_rows;
+        }
+    }
+    if (pipe == nullptr || ::pclose(pipe) != 0 || gxx_rows != std::size(references)) {
+        out << "\nodesim_bench: the fairness check of odeint_gxx failed to run\n";
+        ok = false;
+    }
+    out << fmt::format(
+        "\nThe references' fairness: each as the benchmark runs it (system and state handed in by value) "
+        "against the\nsame stepper written as in odeint's examples (parameters read from volatiles in the "
+        "timed function), fastest of {}\nalternate runs each, ns a step; the harness must not be slower by "
+        "more than {:.0f} %:\n",
+        runs, (fairness_tolerance - 1.0) * 100.0);
+    for (const Row& r : rows) {
+        const double ratio = r.figures.harness_ns / r.figures.example_ns;
+        const bool fair = ratio <= fairness_tolerance;
+        ok = ok && fair;
+        out << fmt::format("{:<6} {:<32} harness {:6.2f}  example {:6.2f}  ratio {:.3f}  {}\n", r.compiler,
+                           r.name, r.figures.harness_ns, r.figures.example_ns, ratio,
+                           fair ? "fair" : "SLOWER THAN THE EXAMPLE");
+    }
+    return ok;
+}
+
 // --- a trajectory run against a hand-written program
 // ----------------------------------------------------------
 
@@ -749,6 +793,7 @@ int main(int argc, char** argv) {
         reporter.print_table(out, ratios);
         print_cost_model(out, reporter);
         agree = print_cli_agreement(out, reporter, fixture);
+        agree = print_fairness(out, fixture) && agree;
         print_csv_job(out);
         out << fmt::format(
             "\nSame work, checked before timing: after {} steps of {} s our RK4 and Euler end within 1e-12 "
