@@ -112,8 +112,12 @@ public:
         static constexpr int d = S::dim;
         Eigen::Matrix<double, 2 * d, 2 * d> g = Eigen::Matrix<double, 2 * d, 2 * d>::Zero();
         ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
+            // f = (v, a(x, v)), written through fixed-size halves: the comma initialiser assigns each part
+            // through a block of run-time size, whose vectorised path (dead for d = 1) g++ -Warray-bounds
+            // reports as a 16-byte read of the 8-byte velocity.
             Eigen::Matrix<double, 2 * d, 1> f;
-            f << s.v, scene.acceleration(s.x, s.v);
+            f.template head<d>() = s.v;
+            f.template tail<d>() = scene.acceleration(s.x, s.v);
             const Eigen::Matrix<double, 2 * d, 1> dy = g * f;
             s.x += dy.template head<d>();
             s.v += dy.template tail<d>();
