@@ -33,7 +33,7 @@ struct Linearisation {
 /// Calls f(a, b) on the components of s in pairs: within x and within v as they lie in registers, and for
 /// an odd D the last x with the last v ((x0, x1), (v0, v1), (x2, v2) for the cannon: one shuffle).
 template <int D, class F>
-void for_each_pair(const State<D>& s, F&& f) {
+[[gnu::always_inline]] inline void for_each_pair(const State<D>& s, F&& f) {
     for (int i = 0; i + 1 < D; i += 2) {
         f(s.x(i), s.x(i + 1));
         f(s.v(i), s.v(i + 1));
@@ -44,8 +44,12 @@ void for_each_pair(const State<D>& s, F&& f) {
 }
 
 /// True when every component is finite and below `limit` in magnitude.
+///
+/// Always inlined: it is called after every step, and g++ (12, -O3) keeps it out of line on its own, a
+/// call per step that costs it more than the step itself for explicit Euler on the cannon (2.4 × clang's
+/// ns_per_step). Inlined, its few vector operations schedule among the step's.
 template <int D>
-bool is_bounded(const State<D>& s, double limit) {
+[[gnu::always_inline]] inline bool is_bounded(const State<D>& s, double limit) {
     // The predicate is one comparison per component, `|c| < limit`, so that NaN fails it. The components
     // are taken in pairs, as two-lane vectors (the GCC and clang vector extension), without branches: a
     // chain of them splits the scheduling of the step around it (about 25 % of an RK4 cannon step,
