@@ -5,6 +5,7 @@ odesim_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 odesim_build="$odesim_root/build"                   # Release, clang: what users run
 odesim_build_sanitized="$odesim_root/build-sanitize" # clang, ASan + UBSan, and the libFuzzer target
 odesim_build_coverage="$odesim_root/build-coverage"  # g++ --coverage, for gcovr
+odesim_build_gxx="$odesim_root/build-gxx"            # Release, g++ (CMake's default compiler here): .ci/run
 # The libraries (headers and CMake packages) the build links or includes: Eigen, CLI11, fmt, GoogleTest,
 # Boost's headers (odeint, for the benchmark), Google Benchmark, toml++ and muParser (tableau files), and
 # clang's sanitizer and libFuzzer runtime; and python3's whole standard library (the table's python3 is
@@ -78,6 +79,12 @@ odesim_build() {
         return 0
     fi
     odesim_targets="$*" odesim_configure_and_build "$odesim_build" clang++ -DCMAKE_BUILD_TYPE=Release
+}
+
+# build-gxx/: the executable alone, Release, built by g++, the compiler a plain `cmake -B b` picks on
+# Debian: .ci/run builds it with warnings as errors and runs the behaviour corpus against it.
+odesim_build_gxx() {
+    odesim_targets="odesim" odesim_configure_and_build "$odesim_build_gxx" g++ -DCMAKE_BUILD_TYPE=Release
 }
 
 # build-sanitize/: everything under AddressSanitizer and UndefinedBehaviorSanitizer, built with clang so
