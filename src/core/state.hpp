@@ -15,10 +15,16 @@ template <int D>
 using Mat = Eigen::Matrix<double, D, D>;
 
 /// Position x (m) and velocity v (m/s) of one particle.
+///
+/// For D = 1 each half starts a 16-byte slot of its own. Side by side (x at byte 0, v at byte 8), the
+/// spring's two doubles looked to g++ (12, -O3) like one vector: it packed every step's update as
+/// (x, v) += h·(v', a), which adds a shuffle to the step's chain and unpacks v again for the next
+/// acceleration (spring, explicit Euler 5.4 ns a step against clang's 4.9, symplectic Euler 6.7 against
+/// 5.4). Apart, both compilers keep x and v in scalar registers. For D = 3 the layout is Eigen's own.
 template <int D>
 struct State {
-    Vec<D> x = Vec<D>::Zero();
-    Vec<D> v = Vec<D>::Zero();
+    alignas(D == 1 ? 16 : alignof(Vec<D>)) Vec<D> x = Vec<D>::Zero();
+    alignas(D == 1 ? 16 : alignof(Vec<D>)) Vec<D> v = Vec<D>::Zero();
 };
 
 /// The acceleration of a scene is affine in the state: a(x, v) = Ax·x + Av·v + a0.
