@@ -88,7 +88,8 @@ def methods_csv(path, method_error):
     """`odesim methods` (path) against the methods `--method` allows (the stderr of a bad --method)."""
     header, rows = read_csv(path)
     check(header == ["name", "order", "stages", "implicit", "symplectic", "kind", "stage_order", "real_axis_limit",
-                     "imag_axis_limit", "a_stable", "l_stable", "source", "description"], f"header {header}")
+                     "imag_axis_limit", "a_stable", "l_stable", "embedded_order", "embedded_real_axis_limit", "source",
+                     "description"], f"header {header}")
     names = [r[0] for r in rows]
     with open(path, newline="") as f:
         lines = f.read().split("\n")
@@ -105,22 +106,25 @@ def methods_csv(path, method_error):
     check(builtin != "" and library != "", f"no 'allowed: BUILT-INS; from the library: ...' in {err!r}")
     allowed = builtin.split(", ") + library.split(", ")
     check(names == allowed, f"method rows {names}, --method allows {allowed}")
-    check([r[11] for r in rows] == ["built-in"] * len(builtin.split(", ")) + ["library"] * len(library.split(", ")),
+    check([r[header.index("source")] for r in rows] == ["built-in"] * len(builtin.split(", ")) + ["library"] * len(library.split(", ")),
           "the built-ins first, then the library")
     for r in rows:
-        check(len(r) == 13, f"row {r} has {len(r)} cells")
-        check(r[11] in ("built-in", "library"), f"source of {r}")
+        check(len(r) == len(header), f"row {r} has {len(r)} cells")
+        check(r[13] in ("built-in", "library"), f"source of {r}")
         check(int(r[1]) >= 1 and int(r[2]) >= 1, f"order/stages of {r}")
         check(r[3] in ("true", "false") and r[4] in ("true", "false"), f"implicit/symplectic of {r}")
         check(r[5] in ("explicit", "diagonally-implicit", "implicit"), f"kind of {r}")
         check((r[5] == "explicit") == (r[3] == "false"), f"kind and implicit of {r} disagree")
         if r[4] == "true":  # partitioned: no tableau, no R(z)
-            check(r[6:11] == [""] * 5, f"a partitioned method with tableau columns: {r}")
+            check(r[6:13] == [""] * 7, f"a partitioned method with tableau columns: {r}")
         else:
             check(1 <= int(r[6]) <= int(r[1]), f"stage order of {r}")
             check(r[9] in ("true", "false") and r[10] in ("true", "false"), f"A/L-stable of {r}")
             check((r[7] == "") == (r[9] == "true"), f"{r}: a bounded real-axis interval exactly when not A-stable")
-        check(r[12] != "", f"no description in {r}")
+            # a pair's embedded order differs from its order by one; a method that is not a pair has none
+            check(r[11] == "" or abs(int(r[11]) - int(r[1])) == 1, f"embedded order of {r}")
+            check((r[11] == "") == (r[12] == "") or r[5] != "explicit", f"embedded columns of {r}")
+        check(r[14] != "", f"no description in {r}")
     by = {r[0]: r for r in rows}
     # Known properties of particular methods.
     check(by["rk4"][1] == "4" and by["euler"][1] == "1", "orders of rk4 / euler")
@@ -137,8 +141,8 @@ def check_row(path, expected):
     """`odesim methods --check FILE` (path): its header, then exactly the row `expected`."""
     with open(path, newline="") as f:
         lines = f.read().split("\n")
-    check(lines[0] == "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable",
-          f"header {lines[0]!r}")
+    check(lines[0] == "name,stages,kind,order,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,"
+                      "embedded_order,embedded_real_axis_limit", f"header {lines[0]!r}")
     check(lines[1:] == [expected, ""], f"rows {lines[1:]!r}, expected [{expected!r}]")
 
 
@@ -274,6 +278,8 @@ def summary_json_spring(path):
     check(0 <= s["energy_error_rel"] < 1e-6, f"energy_error_rel {s['energy_error_rel']}")
 
 
+# Each scene's parameter columns, written here as the tests' own statement of them; a scene with none
+# written here fails the check that uses them (a KeyError), rather than passing unchecked.
 CANNON_PARAMETERS = ["mass_kg", "powder_kg", "force_per_kg_n", "contact_time_s", "azimuth_deg", "elevation_deg",
                      "drag_kg_per_s", "gravity_mps2"]
 SPRING_PARAMETERS = ["mass_kg", "k_n_per_m", "damping_kg_per_s", "gravity_mps2", "y0_m", "v0_mps", "duration_s"]
@@ -283,7 +289,7 @@ SPRING_PARAMETERS = ["mass_kg", "k_n_per_m", "damping_kg_per_s", "gravity_mps2",
 def summary_parameters(json_path, csv_path, text_path, scene, *pairs):
     """A single run's summary says what ran: the scene's parameters, last, in all three forms, with the
     values given (pairs KEY=VALUE); the text block shows 6 significant digits, the files every digit."""
-    names = CANNON_PARAMETERS if scene == "cannon" else SPRING_PARAMETERS
+    names = {"cannon": CANNON_PARAMETERS, "spring": SPRING_PARAMETERS}[scene]
     s = load_json(json_path)
     check(list(s.keys())[-len(names):] == names, f"JSON keys end {list(s.keys())[-len(names):]}, expected {names}")
     header, rows = read_csv(csv_path)
@@ -485,6 +491,77 @@ def sweep_hits(csv_path, expected):
     check(got == expected.split(","), f"rows {got}, expected {expected.split(',')}")
     for r in rows:
         check((float(r[col["miss_m"]]) <= float(r[col["hit_radius_m"]])) == (r[col["hit"]] == "true"), f"row {r}")
+
+
+@cli_check
+def wiring_pendulum_run(csv_path, json_path):
+    """The test scene that is not affine, run by rk4 (wiring_test.sh): its own trajectory columns, its
+    closed form compared (an error of rk4's size at dt 0.01), no linear theory (its keys empty), and its
+    table's parameters last."""
+    header, rows = read_csv(csv_path)
+    check(header == ["t_s", "theta_rad", "omega_radps"], f"header {header}")
+    check(len(rows) == 1001 and float(rows[-1][0]) == 10.0, f"{len(rows)} rows, last t {rows[-1][0]}")
+    s = load_json(json_path)
+    check(s["scene"] == "pendulum" and s["method"] == "rk4" and s["status"] == "completed", "scene/method/status")
+    check(0 < s["max_abs_error_m"] < 1e-8, f"max_abs_error_m {s['max_abs_error_m']}")
+    check(s["amplification_per_step"] is None and s["stable_dt_max_s"] is None, "linear-theory keys not empty")
+    names = ["omega0_per_s", "theta0_rad", "duration_s"]
+    check(list(s.keys())[-3:] == names, f"keys end {list(s.keys())[-3:]}")
+
+
+@cli_check
+def help_lists_flags(help_path, *flags):
+    """Each flag in the --help text, as odesim's formatter writes a scene's number: its unit as the value's
+    name, then its meaning, its default and its interval (wiring_test.sh)."""
+    entries = {long: (name, text) for _, long, name, text in help_entries(open(help_path).read())}
+    for flag in flags:
+        check(flag in entries, f"{flag} is not in the help")
+        name, text = entries[flag]
+        check(name != "" and name.upper() == name, f"{flag}: value name {name!r}")
+        check("[default: " in text and "; in " in text, f"{flag}: no default and interval in {text!r}")
+
+
+@cli_check
+def adaptive_summary(csv_path, json_path, stages, rtol):
+    """An adaptive run's summary (adaptive_test.sh): dt_s empty, its own keys, a row per accepted step, the
+    evaluations of its steps tried (and the starting step's two), its steps' range, an error of the
+    tolerance's size."""
+    s = load_json(json_path)
+    check(s["dt_s"] is None and s["rtol"] == float(rtol), f"dt_s {s['dt_s']}, rtol {s['rtol']}")
+    acc, rej = s["accepted_steps"], s["rejected_steps"]
+    check(s["steps"] == acc > 10, f"steps {s['steps']}, accepted {acc}")
+    check(s["rhs_evals"] == 2 + (acc + rej) * int(stages) + (2 if s["status"] == "landed" else 0),
+          f"rhs_evals {s['rhs_evals']} for {acc} accepted and {rej} rejected steps of {stages} stages")
+    check(0 < s["dt_min_s"] <= s["dt_mean_s"] <= s["dt_max_s"], f"steps {s['dt_min_s']} {s['dt_mean_s']} {s['dt_max_s']}")
+    header, rows = read_csv(csv_path)
+    check(len(rows) == acc + 1, f"{len(rows)} rows for {acc} accepted steps")
+    check(close(float(rows[-1][0]), s["t_end_s"], 1e-12), f"last row at {rows[-1][0]}, t_end {s['t_end_s']}")
+    check(s["status"] in ("completed", "landed") and s["warning"] == "", f"status {s['status']}, {s['warning']}")
+    check(s["max_abs_error_m"] < 1e3 * float(rtol) * s["motion_scale_m"], f"max_abs_error_m {s['max_abs_error_m']}")
+
+
+@cli_check
+def adaptive_sweep(csv_path, expected):
+    """The sweep's rows are exactly `expected` (METHOD:dt=X or METHOD:rtol=X, in order): a fixed-step row has
+    dt_s and no rtol, an adaptive one rtol and no dt_s, and every row its error and cost."""
+    header, rows = read_csv(csv_path)
+    col = {k: i for i, k in enumerate(header)}
+    got = []
+    for r in rows:
+        dt, rtol = r[col["dt_s"]], r[col["rtol"]]
+        check((dt == "") != (rtol == ""), f"row {r[:4]}: exactly one of dt_s and rtol")
+        got.append(f"{r[col['method']]}:" + (f"dt={dt}" if dt else f"rtol={rtol}"))
+        check(r[col["status"]] in ("completed", "landed") and r[col["max_abs_error_m"]] != "", f"row {r[:8]}")
+        check(int(r[col["rhs_evals"]]) > 0, f"row {r[:8]}: no evaluations")
+    check(got == expected.split(), f"rows {got}, expected {expected.split()}")
+
+
+@cli_check
+def adaptive_tighter(loose_path, tight_path):
+    """A tighter rtol: more accepted steps, a smaller mean step, a smaller error."""
+    a, b = load_json(loose_path), load_json(tight_path)
+    check(b["accepted_steps"] > a["accepted_steps"] and b["dt_mean_s"] < a["dt_mean_s"], "steps")
+    check(b["max_abs_error_m"] < a["max_abs_error_m"], f"errors {a['max_abs_error_m']} {b['max_abs_error_m']}")
 
 
 # ---------------------------------------------------------------------------------------------------------
@@ -719,7 +796,7 @@ def bad_numbers_walk(odesim, run, path):
     import tempfile
     words = path.split()
     h = subprocess.run([odesim] + words + ["--help"], stdout=subprocess.PIPE, text=True, check=True).stdout
-    base = [a for a in WALK_BASE[path]]
+    base = [a for a in WALK_BASE.get(path, [])]  # a scene's run needs none
     tried = 0
     for short, long, value_name, text in help_entries(h):
         for kind, value in bad_values(value_name, text):
@@ -760,6 +837,14 @@ def cannon_default_scale():
     return max(rng, apex)
 
 
+def scene_names(odesim):
+    """The scenes of odesim, as its sweep lists them (its subcommands)."""
+    import subprocess
+    h = subprocess.run([odesim, "sweep", "--help"], stdout=subprocess.PIPE, text=True, check=True).stdout
+    section = h.split("\nSubcommands:\n", 1)[1].split("\n\n", 1)[0]
+    return [line.split()[0] for line in section.splitlines() if line.startswith("  ") and line.strip()]
+
+
 VERDICT_STEPS = [1e-4, 1e-3, 0.003, 0.01, 0.03, 0.06, 0.1, 0.3, 1.0, 1.7, 3.0]
 
 
@@ -770,8 +855,10 @@ def verdict_property(odesim, run, methods_csv):
     methods = [r[0] for r in rows]
     check(len(methods) >= 20, f"only {len(methods)} methods")
     scales = {"cannon": cannon_default_scale(), "spring": 5 * 9.81 / 15}
+    scenes = scene_names(odesim)
+    check(sorted(scenes) == sorted(scales), f"odesim's scenes {scenes}, this check's {sorted(scales)}")
     counted = {"far": 0, "close": 0}
-    for scene in ("cannon", "spring"):
+    for scene in scenes:
         for dt in VERDICT_STEPS:
             if scene == "cannon" and dt > 1.0:
                 continue  # longer than the 1.48 s flight: refused

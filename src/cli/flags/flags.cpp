@@ -47,6 +47,11 @@ void add_number(CLI::App& app, std::string_view name, double& into, const std::s
         ->capture_default_str();
 }
 
+void add_optional_number(CLI::App& app, std::string_view name, std::optional<double>& into,
+                         const std::string& help, Interval allowed) {
+    app.add_option(std::string(name), into, help)->type_name("FLOAT")->check(validator(number_in(allowed)));
+}
+
 void add_whole(CLI::App& app, std::string_view name, std::int64_t& into, const std::string& help,
                long long min, long long max) {
     app.add_option(std::string(name), into, help)
@@ -150,6 +155,24 @@ void add_warn_above(CLI::App& app, double& into) {
         app, "--warn-above", into,
         "flag a run whose error exceeds this percentage of the motion's scale (warning column, stderr)",
         between(0.0, 1e6, true));
+}
+
+void add_tolerances(CLI::App& app, std::vector<double>& into, double& atol, std::string& controller,
+                    bool& control_given) {
+    CLI::Option* list = add_parsed(app, "--rtol",
+                                   "comma-separated relative tolerances: each explicit embedded pair also "
+                                   "runs adaptive at each",
+                                   tolerance_list(into));
+    CLI::Option* range =
+        add_parsed(app, "--tol-range", "LO:HI:N, N tolerances log-spaced, as --rtol", tolerance_range(into));
+    list->excludes(range);
+    add_number(app, "--atol", atol, "with --rtol or --tol-range: the absolute tolerance (m, m/s)",
+               between(0.0, 1e6));
+    add_choice(app, "--controller", controller, "with --rtol or --tol-range: step-size controller",
+               {"i", "pi"});
+    for (const char* flag : {"--atol", "--controller"}) {
+        app.get_option(flag)->each([&control_given](const std::string&) { control_given = true; });
+    }
 }
 
 void add_jobs(CLI::App& app, std::int64_t& into) {

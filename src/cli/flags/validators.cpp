@@ -232,59 +232,51 @@ std::string methods_allowed(const std::string& names) {
     return names + "; from the library: " + library_names() + "; or a tableau file PATH.toml";
 }
 
+/// What a one-method argument accepts, and how its help describes it.
+struct OneMethod {
+    bool refuse_lists = false;             ///< "rk4,euler" refused as a list (--method beside --methods)
+    bool needs_stability_function = false; ///< only the methods with an R(z) (not the partitioned ones)
+    bool list_in_help = true;              ///< the help lists the methods ("one of: ..."), else "METHOD"
+};
+
+/// The check of every one-method argument: a method by name or file, as `rule` allows, handed to `store`.
+Check one_method(std::function<void(const AnyMethod&)> store, OneMethod rule) {
+    const std::string allowed = methods_allowed(method_names(
+        [rule](const MethodInfo& m) { return !rule.needs_stability_function || m.has_stability_function; }));
+    return method_checked(
+        [store = std::move(store), rule](std::string_view text, std::string& file_problem) -> std::string {
+            const std::optional<AnyMethod> m = find_method(text, file_problem);
+            if (!m) {
+                return rule.refuse_lists && text.find(',') != std::string_view::npos
+                           ? "is a list (--methods takes a list)"
+                           : "is not a method";
+            }
+            if (rule.needs_stability_function && !info(*m).has_stability_function) {
+                return "has no stability function R(z) (a partitioned method: its stability is a 2x2 matrix)";
+            }
+            store(*m);
+            return {};
+        },
+        allowed, rule.list_in_help ? "one of: " + allowed : "METHOD");
+}
+
 } // namespace
 
 Check method_name(AnyMethod& into) {
-    return method_checked(
-        [&into](std::string_view text, std::string& file_problem) -> std::string {
-            const std::optional<AnyMethod> m = find_method(text, file_problem);
-            if (!m) {
-                return "is not a method";
-            }
-            into = *m;
-            return {};
-        },
-        methods_allowed(method_names()), "one of: " + methods_allowed(method_names()));
+    return one_method([&into](const AnyMethod& m) { into = m; }, {});
 }
 
 Check optional_method_name(std::optional<AnyMethod>& into) {
-    return method_checked(
-        [&into](std::string_view text, std::string& file_problem) -> std::string {
-            into = find_method(text, file_problem);
-            return into ? "" : "is not a method";
-        },
-        methods_allowed(method_names()), "METHOD");
+    return one_method([&into](const AnyMethod& m) { into = m; }, {.list_in_help = false});
 }
 
 Check method_as_list(std::vector<AnyMethod>& into) {
-    return method_checked(
-        [&into](std::string_view text, std::string& file_problem) -> std::string {
-            const std::optional<AnyMethod> m = find_method(text, file_problem);
-            if (!m) {
-                return text.find(',') != std::string_view::npos ? "is a list (--methods takes a list)"
-                                                                : "is not a method";
-            }
-            into = {*m};
-            return {};
-        },
-        methods_allowed(method_names()), "one of: " + methods_allowed(method_names()));
+    return one_method([&into](const AnyMethod& m) { into = {m}; }, {.refuse_lists = true});
 }
 
 Check method_with_stability_function(std::optional<AnyMethod>& into) {
-    return method_checked(
-        [&into](std::string_view text, std::string& file_problem) -> std::string {
-            const std::optional<AnyMethod> m = find_method(text, file_problem);
-            if (!m) {
-                return "is not a method";
-            }
-            if (!info(*m).has_stability_function) {
-                return "has no stability function R(z) (a partitioned method: its stability is a 2x2 matrix)";
-            }
-            into = *m;
-            return {};
-        },
-        methods_allowed(method_names([](const MethodInfo& m) { return m.has_stability_function; })),
-        "METHOD");
+    return one_method([&into](const AnyMethod& m) { into = m; },
+                      {.needs_stability_function = true, .list_in_help = false});
 }
 
 std::optional<PointXz> parse_point_xz(std::string_view text) {
@@ -349,24 +341,79 @@ Check method_list(std::vector<AnyMethod>& into) {
         "all, or distinct names from: " + methods_allowed(method_names()), "all|NAME,NAME,...");
 }
 
-Check dt_list(std::vector<double>& into) {
+namespace {
+/// A positive quantity a list or a log-spaced range gives several of: the steps, the tolerances.
+struct Quantity {
+    const char* one;          ///< "step"
+    const char* many;         ///< "steps"
+    double lo;                ///< the smallest allowed: 0 itself excluded, any other included
+    double hi;                ///< the largest allowed
+    const char* unit;         ///< " s", or ""
+    const char* example;      ///< of a list
+    const char* range_sample; ///< of a range
+    const char* list_name;    ///< the list's value name
+};
+constexpr Quantity steps_q{"step", "steps",         0.0,           max_step_s,
+                           " s",   "0.01,0.05,0.1", "1e-4:0.1:13", "DT,DT,..."};
+constexpr Quantity tolerances_q{"tolerance", "tolerances",     min_rtol,       1.0,
+                                "",          "1e-3,1e-6,1e-9", "1e-10:1e-3:8", "R,R,..."};
+
+std::string interval_text(const Quantity& q) {
+    return q.lo == 0.0 ? fmt::format("(0, {}]{}", q.hi, q.unit)
+                       : fmt::format("[{}, {}]{}", q.lo, q.hi, q.unit);
+}
+
+Check distinct_list(std::vector<double>& into, const Quantity& q) {
     return checked(
-        [&into](std::string_view text) -> std::string {
-            std::vector<double> steps;
+        [&into, &q](std::string_view text) -> std::string {
+            std::vector<double> values;
             for (std::string_view item : split(text, ',')) {
                 const std::optional<double> v = parse_finite(item);
-                if (!v || *v <= 0.0 || *v > max_step_s) {
-                    return fmt::format("has {}, which is not a step in (0, {}] s", shown(item), max_step_s);
+                if (!v || *v <= 0.0 || *v < q.lo || *v > q.hi) {
+                    return fmt::format("has {}, which is not a {} in {}", shown(item), q.one,
+                                       interval_text(q));
                 }
-                if (std::find(steps.begin(), steps.end(), *v) != steps.end()) {
+                if (std::find(values.begin(), values.end(), *v) != values.end()) {
                     return fmt::format("lists {} twice", shown(item));
                 }
-                steps.push_back(*v);
+                values.push_back(*v);
             }
-            into = std::move(steps);
+            into = std::move(values);
             return {};
         },
-        fmt::format("distinct steps in (0, {}] s, e.g. 0.01,0.05,0.1", max_step_s), "DT,DT,...");
+        fmt::format("distinct {} in {}, e.g. {}", q.many, interval_text(q), q.example), q.list_name);
+}
+
+Check log_range(std::vector<double>& into, const Quantity& q) {
+    return checked(
+        [&into, &q](std::string_view text) -> std::string {
+            Grid g;
+            const std::string problem = grid_problem(text, max_dt_range, &g);
+            if (!problem.empty()) {
+                return problem;
+            }
+            if (g.lo <= 0.0 || g.lo < q.lo) {
+                return q.lo == 0.0 ? "needs 0 < LO" : fmt::format("needs LO >= {}", q.lo);
+            }
+            if (g.hi > q.hi) {
+                return fmt::format("needs HI <= {}{}", q.hi, q.unit);
+            }
+            into = grid_values(g, true);
+            return {};
+        },
+        fmt::format("LO:HI:N, N in [2, {}] {} log-spaced from LO to HI, {} LO < HI <= {}{}, e.g. {}",
+                    max_dt_range, q.many, q.lo == 0.0 ? "0 <" : fmt::format("{} <=", q.lo), q.hi, q.unit,
+                    q.range_sample),
+        "LO:HI:N");
+}
+} // namespace
+
+Check dt_list(std::vector<double>& into) {
+    return distinct_list(into, steps_q);
+}
+
+Check tolerance_list(std::vector<double>& into) {
+    return distinct_list(into, tolerances_q);
 }
 
 double to_12_digits(double v) {
@@ -374,26 +421,11 @@ double to_12_digits(double v) {
 }
 
 Check dt_range(std::vector<double>& into) {
-    return checked(
-        [&into](std::string_view text) -> std::string {
-            Grid g;
-            const std::string problem = grid_problem(text, max_dt_range, &g);
-            if (!problem.empty()) {
-                return problem;
-            }
-            if (g.lo <= 0.0) {
-                return "needs 0 < LO";
-            }
-            if (g.hi > max_step_s) {
-                return fmt::format("needs HI <= {} s", max_step_s);
-            }
-            into = grid_values(g, true);
-            return {};
-        },
-        fmt::format("LO:HI:N, N in [2, {}] steps log-spaced from LO to HI, 0 < LO < HI <= {} s, e.g. "
-                    "1e-4:0.1:13",
-                    max_dt_range, max_step_s),
-        "LO:HI:N");
+    return log_range(into, steps_q);
+}
+
+Check tolerance_range(std::vector<double>& into) {
+    return log_range(into, tolerances_q);
 }
 
 namespace {

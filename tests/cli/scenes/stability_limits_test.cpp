@@ -1,10 +1,10 @@
 // A method's stability limits as `odesim stability` computes them (the loops compiled in the setups): the
 // measured limit lands within 2 % above theory, and never more than the bisection's 0.1 % below, wherever
 // theory is finite, on the cannon with drag 50 and 2 kg/s and on both springs, damped too.
-#include "io/tableau_methods.hpp"
 #include "cli/scenes/cannon_setup.hpp"
 #include "cli/scenes/spring_setup.hpp"
 #include "cli/scenes/stability_limits.hpp"
+#include "io/tableau_methods.hpp"
 
 #include "support.hpp"
 
@@ -65,7 +65,9 @@ TEST(MeasuredLimitOfTableaus, LiesWithinTwoPercentAboveTheoryOnBothScenes) {
         // and butcher6's |R(iy)| exceed 1 so slightly that 20,000 steps do not show the growth: measured
         // 0.84 and 0.64 s against theory's 0.72 and 0.10 on the 10 kg spring.
     }
-    EXPECT_EQ(explicit_tableaus, 8);
+    const std::vector<TableauRk> library = library_tableaus(); // the compiled-in library: the same files
+    EXPECT_EQ(explicit_tableaus, std::count_if(library.begin(), library.end(),
+                                               [](const TableauRk& t) { return !t.implicit(); }));
 }
 
 } // namespace

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Command-line tests of odesim: adaptive runs (--rtol with an embedded pair). Their summary keys and
+# counts, rows at the accepted steps, the refusals of a method without b_hat and of the control's flags
+# without --rtol, and a step below --dt-min. (harness.sh: the helpers and the command line.)
+source "$(dirname "${BASH_SOURCE[0]}")/harness.sh" || exit 1
+
+case_adaptive_spring_summary() {
+    run spring --method dopri5 --rtol 1e-6 --damping 1 -o out.csv --summary s.json
+    assert_rc 0
+    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 7 1e-6
+}
+case_adaptive_cannon_lands() {
+    run cannon --method tsitouras5 --rtol 1e-8 --atol 1e-10 --controller i -o out.csv --summary s.json
+    assert_rc 0
+    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 7 1e-8
+}
+case_adaptive_tighter_takes_more_steps() {
+    run spring --method bogacki-shampine --rtol 1e-4 -q -o /dev/null --summary a.json
+    assert_rc 0
+    run spring --method bogacki-shampine --rtol 1e-7 -q -o /dev/null --summary b.json
+    assert_rc 0
+    py adaptive_tighter "$RUN/a.json" "$RUN/b.json"
+}
+case_adaptive_refuses_a_method_without_b_hat() {
+    expect_usage_error "--rtol: 'rk4' has no embedded weights" "dopri5" -- cannon --method rk4 --rtol 1e-6 "${OUTS[@]}"
+    expect_usage_error "--rtol: 'tr-bdf2' is an implicit pair" -- spring --method tr-bdf2 --rtol 1e-6 "${OUTS[@]}"
+}
+case_adaptive_flags_need_rtol() {
+    local flag
+    for flag in "--atol 1e-6" "--controller i" "--dt-min 1e-3" "--dt-max 0.1"; do
+        # shellcheck disable=SC2086 # the flag and its value
+        expect_usage_error "${flag%% *} requires --rtol" -- spring --method dopri5 $flag "${OUTS[@]}"
+    done
+}
+case_adaptive_step_below_dt_min() {
+    run spring --method heun-euler --rtol 1e-10 --dt-min 1e-3 -o out.csv --summary s.json
+    assert_rc 3
+    assert_contains "$OUT/stderr" "odesim: diverged: the step fell below --dt-min 0.001 s"
+}
+
+
+# A sweep with both kinds of rows: the same columns, dt_s on fixed-step rows, rtol on adaptive ones.
+case_adaptive_sweep_both_kinds() {
+    run sweep spring --methods rk4,dopri5 --dt 0.1,0.01 --rtol 1e-4,1e-8 --no-timing
+    assert_rc 0
+    py adaptive_sweep "$OUT/stdout" "rk4:dt=0.1 rk4:dt=0.01 dopri5:dt=0.1 dopri5:dt=0.01 dopri5:rtol=0.0001 dopri5:rtol=1e-08"
+}
+# --methods all with tolerances only: every explicit pair of the library, at each tolerance.
+case_adaptive_sweep_all_pairs() {
+    run sweep cannon --tol-range 1e-8:1e-4:3 --no-timing
+    assert_rc 0
+    local expected="" m r
+    for m in bogacki-shampine cash-karp dopri5 fehlberg45 heun-euler tsitouras5; do
+        for r in 1e-08 1e-06 0.0001; do expected+="$m:rtol=$r "; done
+    done
+    py adaptive_sweep "$OUT/stdout" "$expected"
+}
+case_adaptive_sweep_refusals() {
+    expect_usage_error "--methods: 'rk4' is not an explicit embedded pair" -- sweep spring --methods rk4,dopri5 --rtol 1e-6 -o out.csv
+    expect_usage_error "--rtol: none of the methods is an explicit embedded pair" -- \
+        sweep spring --methods euler,rk4 --dt 0.01 --rtol 1e-6 -o out.csv
+    expect_usage_error "--atol, --controller" "with --rtol or --tol-range" -- sweep spring --atol 1e-6 -o out.csv
+    expect_usage_error "--rtol: '0' has '0', which is not a tolerance in [1e-14, 1]" -- sweep spring --rtol 0 -o out.csv
+}
+
+harness_main "$@"
