@@ -247,7 +247,7 @@ private:
 
     /// One flag, with its value attached or next: refused when unknown, without its value, or given twice.
     /// False at a help or version flag.
-    bool take(std::string_view name, std::optional<std::string_view> attached) {
+    bool take(std::string_view name, const std::optional<std::string_view>& attached) {
         const CLI::Option* opt = find_option(*app_, name);
         if (opt == nullptr) {
             const std::vector<std::string> flags = flag_spellings(*app_);
