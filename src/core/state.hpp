@@ -15,10 +15,16 @@ template <int D>
 using Mat = Eigen::Matrix<double, D, D>;
 
 /// Position x (m) and velocity v (m/s) of one particle.
+///
+/// For D = 1 each half starts a 16-byte slot of its own. Side by side (x at byte 0, v at byte 8), the
+/// spring's two doubles looked to g++ (12, -O3) like one vector: it packed every step's update as
+/// (x, v) += h·(v', a), which adds a shuffle to the step's chain and unpacks v again for the next
+/// acceleration (spring, explicit Euler 5.4 ns a step against clang's 4.9, symplectic Euler 6.7 against
+/// 5.4). Apart, both compilers keep x and v in scalar registers. For D = 3 the layout is Eigen's own.
 template <int D>
 struct State {
-    Vec<D> x = Vec<D>::Zero();
-    Vec<D> v = Vec<D>::Zero();
+    alignas(D == 1 ? 16 : alignof(Vec<D>)) Vec<D> x = Vec<D>::Zero();
+    alignas(D == 1 ? 16 : alignof(Vec<D>)) Vec<D> v = Vec<D>::Zero();
 };
 
 /// The acceleration of a scene is affine in the state: a(x, v) = Ax·x + Av·v + a0.
@@ -33,7 +39,7 @@ struct Linearisation {
 /// Calls f(a, b) on the components of s in pairs: within x and within v as they lie in registers, and for
 /// an odd D the last x with the last v ((x0, x1), (v0, v1), (x2, v2) for the cannon: one shuffle).
 template <int D, class F>
-void for_each_pair(const State<D>& s, F&& f) {
+[[gnu::always_inline]] inline void for_each_pair(const State<D>& s, F&& f) {
     for (int i = 0; i + 1 < D; i += 2) {
         f(s.x(i), s.x(i + 1));
         f(s.v(i), s.v(i + 1));
@@ -44,8 +50,12 @@ void for_each_pair(const State<D>& s, F&& f) {
 }
 
 /// True when every component is finite and below `limit` in magnitude.
+///
+/// Always inlined: it is called after every step, and g++ (12, -O3) keeps it out of line on its own, a
+/// call per step that costs it more than the step itself for explicit Euler on the cannon (2.4 × clang's
+/// ns_per_step). Inlined, its few vector operations schedule among the step's.
 template <int D>
-bool is_bounded(const State<D>& s, double limit) {
+[[gnu::always_inline]] inline bool is_bounded(const State<D>& s, double limit) {
     // The predicate is one comparison per component, `|c| < limit`, so that NaN fails it. The components
     // are taken in pairs, as two-lane vectors (the GCC and clang vector extension), without branches: a
     // chain of them splits the scheduling of the step around it (about 25 % of an RK4 cannon step,

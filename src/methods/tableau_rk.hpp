@@ -153,8 +153,12 @@ public:
         Eigen::Matrix<double, 2 * d, 2 * d> g = Eigen::Matrix<double, 2 * d, 2 * d>::Zero();
         [[no_unique_address]] IncrementSum<typename S::StateType, Compensated> sum;
         ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
+            // f = (v, a(x, v)), written through fixed-size halves: the comma initialiser assigns each part
+            // through a block of run-time size, whose vectorised path (dead for d = 1) g++ -Warray-bounds
+            // reports as a 16-byte read of the 8-byte velocity.
             Eigen::Matrix<double, 2 * d, 1> f;
-            f << s.v, scene.acceleration(s.x, s.v);
+            f.template head<d>() = s.v;
+            f.template tail<d>() = scene.acceleration(s.x, s.v);
             const Eigen::Matrix<double, 2 * d, 1> dy = g * f;
             sum.add(s, Vec<d>(dy.template head<d>()), Vec<d>(dy.template tail<d>()));
         }
