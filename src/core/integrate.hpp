@@ -10,6 +10,15 @@
 #include <cstdint>
 #include <limits>
 
+/// Unrolls the loop that follows twice, with either compiler (integrate_with's step loop).
+#if defined(__clang__)
+#define ODESIM_UNROLL_2 _Pragma("clang loop unroll_count(2)")
+#elif defined(__GNUC__)
+#define ODESIM_UNROLL_2 _Pragma("GCC unroll 2")
+#else
+#define ODESIM_UNROLL_2
+#endif
+
 namespace odesim {
 
 enum class Status { completed, landed, diverged };
@@ -103,6 +112,13 @@ struct NoEvent {
 /// twice: the state's registers then alternate between the two copies of the step instead of being moved
 /// back at the end of each, and the loop's count and branch are shared by two steps (the same arithmetic
 /// in the same order).
+///
+/// t_n is the double nearest the decimal n·dt; the time at the end of step n (0-based) is t_{n+1}, or t_end
+/// itself for a closed horizon's last step, computed only where it is used (an observer that ignores it, a
+/// timing run's, costs no division). At the end: the time of the last state (the event's, or the end of
+/// the last step taken) and of the last state the observer saw (for a diverged run, the one before); a run
+/// out of steps is diverged. (This bookkeeping moved to a helper cost the timed loops 1 to 8 % more
+/// instructions a step, inlined or not: it stays here.)
 template <Scene S, class MakeStepper, class Event, class Observer>
 [[gnu::noinline]] Outcome integrate_with(const S& scene, const MakeStepper& make_stepper, int stages,
                                          double dt_s, const Horizon& horizon, const Event& event,
@@ -112,16 +128,12 @@ template <Scene S, class MakeStepper, class Event, class Observer>
     St shown = s;
     observer(std::int64_t{0}, 0.0, shown);
     Outcome out;
-
     const StepPlan plan = plan_steps(horizon, dt_s);
     const bool closed = std::isfinite(horizon.t_end_s);
     const double limit = horizon.divergence_limit;
     const std::int64_t total = plan.full_steps + (plan.last_step_s > 0.0 ? 1 : 0);
     const auto full = make_stepper(dt_s);
     const auto last = plan.last_step_s > 0.0 ? make_stepper(plan.last_step_s) : full;
-    // t_n, the double nearest the decimal n·dt; the time at the end of step n (0-based) is t_{n+1}, or t_end
-    // itself for a closed horizon's last step. Computed only where it is used: an observer that ignores it
-    // (a timing run's) costs no division.
     const StepTimes times(dt_s);
     auto end_of_step = [&](std::int64_t n) {
         return closed && n + 1 == total ? horizon.t_end_s : times(n + 1);
@@ -133,11 +145,7 @@ template <Scene S, class MakeStepper, class Event, class Observer>
         const auto& stepper = pass == 0 ? full : last;
         const double h = pass == 0 ? dt_s : plan.last_step_s;
         const std::int64_t pass_end = pass == 0 ? plan.full_steps : total;
-#if defined(__clang__)
-#pragma clang loop unroll_count(2)
-#elif defined(__GNUC__)
-#pragma GCC unroll 2
-#endif
+        ODESIM_UNROLL_2
         for (std::int64_t n = steps; n < pass_end; ++n) {
             const St before = s;
             stepper.step(scene, s);
@@ -163,8 +171,6 @@ template <Scene S, class MakeStepper, class Event, class Observer>
             observer(steps, end_of_step(n), shown);
         }
     }
-    // The end: the time of the last state (the event's, or the end of the last step taken) and of the last
-    // state the observer saw (for a diverged run, the one before); a run out of steps is diverged.
     out.steps = steps;
     out.t_end_s = out.status == Status::landed ? t_event : out.steps > 0 ? end_of_step(out.steps - 1) : 0.0;
     const bool unbounded = out.status == Status::diverged; // (a run out of steps is marked below)

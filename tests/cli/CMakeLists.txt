@@ -81,7 +81,7 @@ foreach(cli_file IN LISTS cli_topic_files)
     set_tests_properties(cli.${cli_case} PROPERTIES
                          LABELS "${cli_labels}"
                          TIMEOUT ${cli_timeout_s}
-                         ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION};ODESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};${cli_sanitizer_env}")
+                         ENVIRONMENT "PYTHON=${cli_python};ODESIM_VERSION_EXPECTED=${PROJECT_VERSION};ODESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};ODESIM_MAIN=$<TARGET_FILE:odesim>;${cli_sanitizer_env}")
     # The threaded cases again, against odesim_tsan (tests/CMakeLists.txt): any race ThreadSanitizer
     # reports ends the run with exit code 66, and fails the case.
     if(cli_labels MATCHES "threads" AND TARGET odesim_tsan)

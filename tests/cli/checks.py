@@ -24,6 +24,12 @@ def check(cond, what):
         sys.exit(1)
 
 
+def read_csv_text(text):
+    """(header, rows) of CSV text."""
+    rows = list(csv.reader(text.splitlines()))
+    return rows[0], rows[1:]
+
+
 def read_csv(path):
     """(header, rows) with rows as lists of strings."""
     with open(path, newline="") as f:
@@ -512,6 +518,43 @@ def wiring_pendulum_run(csv_path, json_path):
     check(s["amplification_per_step"] is None and s["stable_dt_max_s"] is None, "linear-theory keys not empty")
     names = ["omega0_per_s", "theta0_rad", "duration_s"]
     check(list(s.keys())[-3:] == names, f"keys end {list(s.keys())[-3:]}")
+
+
+@cli_check
+def wiring_convergence(pendulum_cli, odesim, run):
+    """Each explicit method `odesim methods` lists runs the test pendulum through pendulum_cli (or is one it
+    refuses, outside the list its refusal names) and converges at its declared order: log2 of the errors
+    at dt and dt/2 within 0.35 of it, dt where truncation, not round-off, sets the error."""
+    import json
+    import subprocess
+    listing = subprocess.run([odesim, "methods"], stdout=subprocess.PIPE, text=True, check=True).stdout
+    header, rows = read_csv_text(listing)
+    col = {k: i for i, k in enumerate(header)}
+
+    def error(method, dt):
+        p = subprocess.run([pendulum_cli, "pendulum", "--method", method, "--dt", repr(dt), "--no-timing", "-q",
+                            "-o", "/dev/null", "--summary", "-"], cwd=run, stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, text=True)
+        return p.returncode, (json.loads(p.stdout)["max_abs_error_m"] if p.returncode == 0 else p.stderr)
+
+    ran = 0
+    for r in rows:
+        name, order = r[0], int(r[col["order"]])
+        if r[col["implicit"]] == "true":
+            continue
+        dt = 0.05 if order >= 5 else 0.02 if order >= 3 else 0.005 if order == 2 else 0.001
+        rc, coarse = error(name, dt)
+        if rc == 2:
+            allowed = coarse.partition("allowed: ")[2]
+            check("not affine" in coarse and f"{name}," not in allowed, f"{name} refused: {coarse}")
+            continue
+        check(rc == 0, f"{name} at dt {dt}: exit {rc}")
+        rc, fine = error(name, dt / 2)
+        measured = math.log2(coarse / fine)
+        check(abs(measured - order) <= 0.35, f"{name}: order {measured:.3f} from {coarse}, {fine}, declared {order}")
+        ran += 1
+    check(ran >= 10, f"only {ran} explicit methods ran the pendulum")
+    print(f"ok: {ran} explicit methods converge on the pendulum at their order")
 
 
 @cli_check

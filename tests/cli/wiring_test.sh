@@ -13,6 +13,9 @@ case_wiring_runs_explicit_methods() {
     assert_rc 0
     py wiring_pendulum_run "$RUN/out.csv" "$RUN/s.json"
 }
+# Every explicit method of odesim's (built-in and library) that the scene allows converges to the
+# pendulum's closed form at its order (two steps, dt and dt/2, where truncation sets the error).
+case_wiring_explicit_methods_converge() { py wiring_convergence "$ODESIM" "$ODESIM_MAIN" "$RUN"; }
 case_wiring_refuses_the_linearised_methods() {
     local m
     for m in backward-euler trapezoid verlet; do

@@ -4,6 +4,7 @@
 // its table alone, reach --help, the man page, the completion and the bad-number walk.
 #include "cli/app.hpp"
 #include "cli/commands/run_command.hpp"
+#include "cli/scenes/measure_loops.hpp"
 #include "cli/scenes/pendulum_setup.hpp"
 
 #include <array>

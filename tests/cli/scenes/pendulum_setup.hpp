@@ -4,7 +4,7 @@
 // columns, the refusal of bad numbers) must show its flags with no other edit. Not shipped.
 #pragma once
 
-#include "cli/scenes/measure_loops.hpp"
+#include "analysis/comparison.hpp"
 #include "cli/scenes/scene_setup.hpp"
 #include "scenes/pendulum.hpp"
 

@@ -1,6 +1,7 @@
-// A scene that is not affine, wired as a scene (tests/cli/scenes/pendulum_setup.hpp): the explicit methods
-// run it through the commands' own measurement and converge to its closed form at their order; the
-// methods that solve with the linearisation are refused, by name; its flag table gives its summary columns.
+// A scene that is not affine, wired as a scene (tests/cli/scenes/pendulum_setup.hpp): the methods that solve
+// with the linearisation are refused, by name; its flag table gives its summary columns. (That the explicit
+// methods run it and converge at their order through the commands' own measurement: cli.wiring_*, against
+// pendulum_cli, which compiles those loops.)
 #include "cli/scenes/pendulum_setup.hpp"
 
 #include "cli/base/errors.hpp"
@@ -10,7 +11,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -23,37 +23,6 @@ std::vector<AnyMethod> every_method() {
         all.emplace_back(std::move(t));
     }
     return all;
-}
-
-/// The run's largest error against the closed form, measured as `odesim pendulum` measures it.
-double max_error(const AnyMethod& method, double dt_s) {
-    const PendulumSetup setup(PendulumSetup::Flags{});
-    Comparison<Pendulum> comparison(setup.scene);
-    cli::RunOutput<Pendulum> none;
-    const cli::Measured m = cli::measure(setup, method, dt_s, 1'000'000, comparison, none, 0.0, 10.0);
-    EXPECT_EQ(m.outcome.status, Status::completed) << info(method).name;
-    EXPECT_FALSE(m.modes.known); // no linear theory on this scene
-    return comparison.max_error_m();
-}
-
-TEST(PendulumScene, ExplicitMethodsConvergeAtTheirOrder) {
-    int ran = 0;
-    for (const AnyMethod& method : every_method()) {
-        if (!runs_on<Pendulum>(method)) {
-            continue;
-        }
-        const MethodInfo m = info(method);
-        EXPECT_FALSE(m.implicit) << m.name;
-        // Steps where truncation, not round-off, sets the error: larger for a higher order.
-        const double dt = m.order >= 5 ? 0.05 : m.order >= 3 ? 0.02 : m.order == 2 ? 0.005 : 0.001;
-        const double coarse = max_error(method, dt);
-        const double fine = max_error(method, dt / 2.0);
-        const double order = std::log2(coarse / fine);
-        EXPECT_NEAR(order, m.order, 0.35) << m.name << ": errors " << coarse << ", " << fine;
-        EXPECT_LT(fine, 1e-2) << m.name;
-        ++ran;
-    }
-    EXPECT_GE(ran, 10); // euler, symplectic-euler, midpoint, heun, rk4 and the library's explicit tableaus
 }
 
 TEST(PendulumScene, MethodsThatNeedTheLinearisationAreRefusedByName) {
