@@ -81,10 +81,11 @@ odesim_build() {
     odesim_targets="$*" odesim_configure_and_build "$odesim_build" clang++ -DCMAKE_BUILD_TYPE=Release
 }
 
-# build-gxx/: the executable alone, Release, built by g++, the compiler a plain `cmake -B b` picks on
-# Debian: .ci/run builds it with warnings as errors and runs the behaviour corpus against it.
+# build-gxx/ [TARGET...]: the targets (default: the executable alone), Release, built by g++, the compiler a
+# plain `cmake -B b` picks on Debian: .ci/run builds odesim and the benchmark there with warnings as errors
+# and runs the behaviour corpus against that odesim.
 odesim_build_gxx() {
-    odesim_targets="odesim" odesim_configure_and_build "$odesim_build_gxx" g++ -DCMAKE_BUILD_TYPE=Release
+    odesim_targets="${*:-odesim}" odesim_configure_and_build "$odesim_build_gxx" g++ -DCMAKE_BUILD_TYPE=Release
 }
 
 # build-sanitize/: everything under AddressSanitizer and UndefinedBehaviorSanitizer, built with clang so

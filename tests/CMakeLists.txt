@@ -78,7 +78,9 @@ if(NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE)
   add_executable(pendulum_cli cli/scenes/pendulum_cli.cpp)
   target_include_directories(pendulum_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(pendulum_cli PRIVATE odesim_core odesim_warnings)
-  target_precompile_headers(pendulum_cli PRIVATE ${ODESIM_HEAVY_HEADERS})
+  # Unoptimised: it compiles every method's loop for the pendulum, a third of the Release build's time at
+  # -O3, for runs of a few thousand steps.
+  set_source_files_properties(cli/scenes/pendulum_cli.cpp PROPERTIES COMPILE_OPTIONS -O0)
 endif()
 target_compile_definitions(odesim_tests PRIVATE ODESIM_TABLEAU_LIBRARY="${PROJECT_SOURCE_DIR}/src/methods/tableaus"
                            ODESIM_TEST_TABLEAUS="${CMAKE_CURRENT_SOURCE_DIR}/methods/tableaus")

@@ -114,6 +114,120 @@ struct AdaptiveStats {
     double dt_mean_s() const { return accepted > 0 ? dt_sum_s / static_cast<double>(accepted) : 0.0; }
 };
 
+/// The adaptive time loop's state between steps (integrate_adaptive): the state and its time, the next
+/// step to try, the controller's memory, and what the run has counted.
+template <Scene S, class Stepper, class Event, class Observer>
+class AdaptiveRun {
+public:
+    using St = typename S::StateType;
+
+    AdaptiveRun(const S& scene, const Stepper& stepper, const AdaptivePlan& plan, const Horizon& horizon,
+                const Event& event, Observer& observer, AdaptiveStats& stats)
+        : scene_(scene), stepper_(stepper), plan_(plan), horizon_(horizon), event_(event),
+          observer_(observer), stats_(stats), s_(scene.initial_state()) {
+        shown_ = s_;
+        observer_(std::int64_t{0}, 0.0, shown_);
+        h_ = plan.dt0_s > 0.0 ? plan.dt0_s : starting_step(scene, s_, plan.order, plan.tol);
+        out_.rhs_evals += plan.dt0_s > 0.0 ? 0 : 2;
+        h_ = std::min(h_, plan.dt_max_s);
+    }
+
+    /// Tries one step; false once the run has ended (the horizon, the event, divergence, a step too small).
+    bool attempt() {
+        if (h_ < plan_.dt_min_s || !(h_ > 0.0)) {
+            stats_.step_too_small = true;
+            out_.status = Status::diverged;
+            return false;
+        }
+        const bool last = closed() && t_ + h_ >= horizon_.t_end_s * (1.0 - 1e-12);
+        const double step = last ? horizon_.t_end_s - t_ : h_;
+        St next = s_;
+        St err;
+        stepper_.step(scene_, step, next, err);
+        ++evaluations_;
+        const double e = error_norm(err, s_, next, plan_.tol);
+        if (!(e <= 1.0)) { // rejected (a NaN norm too): a smaller step
+            ++stats_.rejected;
+            h_ = step * (std::isfinite(e) ? plan_.controller.factor(e, err_prev_, true)
+                                          : plan_.controller.shrink_min);
+            after_rejection_ = true;
+            return true;
+        }
+        if (!is_bounded(next, horizon_.divergence_limit)) [[unlikely]] {
+            out_.status = Status::diverged;
+            t_unbounded_ = t_ + step;
+            return false;
+        }
+        return accept(next, step, e, last);
+    }
+
+    /// As the fixed-step loop reports it: a diverged run's steps and time are its first unbounded state's,
+    /// which no observer sees; a run out of steps is diverged.
+    Outcome finish(int stages) {
+        const bool unbounded = t_unbounded_ >= 0.0;
+        out_.steps = stats_.accepted + (unbounded ? 1 : 0);
+        out_.t_end_s = unbounded ? t_unbounded_ : t_;
+        out_.rhs_evals += evaluations_ * stages;
+        if (!ended_ && out_.status != Status::diverged) {
+            out_.status = Status::diverged;
+            out_.out_of_steps = true;
+        }
+        shown_ = s_;
+        observer_.finish(stats_.accepted, t_, shown_);
+        return out_;
+    }
+
+private:
+    bool closed() const { return std::isfinite(horizon_.t_end_s); }
+
+    /// An accepted step to `next`: counted, the event located inside it if it crossed, observed, and the
+    /// next step chosen. False when it ended the run.
+    bool accept(const St& next, double step, double e, bool last) {
+        ++stats_.accepted;
+        stats_.dt_min_s = std::min(stats_.dt_min_s, step);
+        stats_.dt_max_s = std::max(stats_.dt_max_s, step);
+        stats_.dt_sum_s += step;
+        if (event_.crossed(s_, next)) [[unlikely]] {
+            const St start = s_;
+            shown_ = next;
+            double t_event = 0.0;
+            s_ = event_.locate(scene_, start, shown_, t_, step, t_event);
+            out_.rhs_evals += Event::evaluations;
+            out_.status = Status::landed;
+            t_ = t_event;
+            ended_ = true;
+        } else {
+            s_ = next;
+            t_ = last ? horizon_.t_end_s : t_ + step;
+            ended_ = last;
+        }
+        shown_ = s_;
+        observer_(stats_.accepted, t_, shown_);
+        h_ = std::min(step * plan_.controller.factor(e, err_prev_, after_rejection_), plan_.dt_max_s);
+        err_prev_ = e;
+        after_rejection_ = false;
+        return !ended_ && stats_.accepted < horizon_.max_steps;
+    }
+
+    const S& scene_;
+    const Stepper& stepper_;
+    const AdaptivePlan& plan_;
+    const Horizon& horizon_;
+    const Event& event_;
+    Observer& observer_;
+    AdaptiveStats& stats_;
+    St s_;
+    St shown_; ///< what the observer is handed: a copy, as in the fixed-step loop
+    Outcome out_;
+    double t_ = 0.0;
+    double h_ = 0.0;
+    double err_prev_ = 1.0;
+    bool after_rejection_ = false;
+    bool ended_ = false;
+    double t_unbounded_ = -1.0; ///< the time of the first unbounded state, when there is one
+    std::int64_t evaluations_ = 0;
+};
+
 /// The adaptive time loop: steps of the pair's `stepper` (step(scene, h, y, err): y advanced by the
 /// stepped weights, err its embedded estimate), each accepted when its error norm is at most 1, the next
 /// step from the controller. The observer sees every accepted state at its time (t the sum of the
@@ -123,85 +237,12 @@ template <Scene S, class Stepper, class Event, class Observer>
 [[gnu::noinline]] Outcome integrate_adaptive(const S& scene, const Stepper& stepper, int stages,
                                              const AdaptivePlan& plan, const Horizon& horizon,
                                              const Event& event, Observer& observer, AdaptiveStats& stats) {
-    using St = typename S::StateType;
-    St s = scene.initial_state();
-    St shown = s;
-    observer(std::int64_t{0}, 0.0, shown);
-    Outcome out;
-    const bool closed = std::isfinite(horizon.t_end_s);
-    double h = plan.dt0_s > 0.0 ? plan.dt0_s : starting_step(scene, s, plan.order, plan.tol);
-    out.rhs_evals += plan.dt0_s > 0.0 ? 0 : 2;
-    h = std::min(h, plan.dt_max_s);
-    double t = 0.0;
-    double err_prev = 1.0;
-    bool after_rejection = false;
-    bool ended = false;
-    double t_unbounded = -1.0; // the time of the first unbounded state, when there is one
-    std::int64_t evaluations = 0;
-    while (!ended && stats.accepted < horizon.max_steps) {
-        if (h < plan.dt_min_s || !(h > 0.0)) {
-            stats.step_too_small = true;
-            out.status = Status::diverged;
-            break;
+    AdaptiveRun<S, Stepper, Event, Observer> run(scene, stepper, plan, horizon, event, observer, stats);
+    if (horizon.max_steps > 0) {
+        while (run.attempt()) {
         }
-        const bool last = closed && t + h >= horizon.t_end_s * (1.0 - 1e-12);
-        const double step = last ? horizon.t_end_s - t : h;
-        St next = s;
-        St err;
-        stepper.step(scene, step, next, err);
-        ++evaluations;
-        const double e = error_norm(err, s, next, plan.tol);
-        if (!(e <= 1.0)) { // rejected (a NaN norm too): a smaller step
-            ++stats.rejected;
-            h = step *
-                (std::isfinite(e) ? plan.controller.factor(e, err_prev, true) : plan.controller.shrink_min);
-            after_rejection = true;
-            continue;
-        }
-        if (!is_bounded(next, horizon.divergence_limit)) [[unlikely]] {
-            out.status = Status::diverged;
-            t_unbounded = t + step;
-            break;
-        }
-        ++stats.accepted;
-        stats.dt_min_s = std::min(stats.dt_min_s, step);
-        stats.dt_max_s = std::max(stats.dt_max_s, step);
-        stats.dt_sum_s += step;
-        if (event.crossed(s, next)) [[unlikely]] {
-            const St start = s;
-            shown = next;
-            double t_event = 0.0;
-            s = event.locate(scene, start, shown, t, step, t_event);
-            out.rhs_evals += Event::evaluations;
-            out.status = Status::landed;
-            t = t_event;
-            shown = s;
-            observer(stats.accepted, t, shown);
-            ended = true;
-            break;
-        }
-        s = next;
-        t = last ? horizon.t_end_s : t + step;
-        shown = s;
-        observer(stats.accepted, t, shown);
-        ended = last;
-        h = std::min(step * plan.controller.factor(e, err_prev, after_rejection), plan.dt_max_s);
-        err_prev = e;
-        after_rejection = false;
     }
-    // As the fixed-step loop reports them: a diverged run's steps and time are its first unbounded
-    // state's, which no observer sees; a run out of steps is diverged.
-    const bool unbounded = t_unbounded >= 0.0;
-    out.steps = stats.accepted + (unbounded ? 1 : 0);
-    out.t_end_s = unbounded ? t_unbounded : t;
-    out.rhs_evals += evaluations * stages;
-    if (!ended && out.status != Status::diverged) {
-        out.status = Status::diverged;
-        out.out_of_steps = true;
-    }
-    shown = s;
-    observer.finish(stats.accepted, t, shown);
-    return out;
+    return run.finish(stages);
 }
 
 } // namespace odesim

@@ -633,12 +633,12 @@ bool print_fairness(std::ostream& out, const Fixture& f) {
     constexpr int runs = 11;
     const ExampleInputs in{f.system.drag_rate_per_s, f.system.gravity_mps2, initial_array(f.cannon.scene),
                            dt_s, f.flight_steps};
-    struct Row {
+    struct FairnessRow {
         std::string compiler;
         std::string name;
         Fairness figures;
     };
-    std::vector<Row> rows;
+    std::vector<FairnessRow> rows;
     for (const Reference& r : references) {
         rows.push_back({"clang", r.name, time_fairness(r, in, runs)});
     }
@@ -664,7 +664,7 @@ bool print_fairness(std::ostream& out, const Fixture& f) {
         "timed function), fastest of {}\nalternate runs each, ns a step; the harness must not be slower by "
         "more than {:.0f} %:\n",
         runs, (fairness_tolerance - 1.0) * 100.0);
-    for (const Row& r : rows) {
+    for (const FairnessRow& r : rows) {
         const double ratio = r.figures.harness_ns / r.figures.example_ns;
         const bool fair = ratio <= fairness_tolerance;
         ok = ok && fair;
