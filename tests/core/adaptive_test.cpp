@@ -5,7 +5,7 @@
 #include "analysis/comparison.hpp"
 #include "analysis/tableau.hpp"
 #include "core/ground_impact.hpp"
-#include "io/tableau_methods.hpp"
+#include "analysis/tableau_methods.hpp"
 #include "scenes/cannon.hpp"
 #include "scenes/spring.hpp"
 

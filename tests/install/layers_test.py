@@ -3,8 +3,9 @@
 
     python3 tests/install/layers_test.py [SOURCE]
 
-Dependencies point one way. Below the command line: core; methods and scenes on core; analysis on those;
-io (files, tables, and methods read from tableau files) on all of them. The command line, src/cli/, in layers of its own: base (its errors and command types), flags
+Dependencies point one way. Below the command line: core; io (files, tables, the tableau file's format)
+and methods and scenes on core; analysis (and methods read from tableau files, checked against their
+order conditions) on all of them. The command line, src/cli/, in layers of its own: base (its errors and command types), flags
 (CLI11's adapters: the kinds of flag, their validators, the words of a command line, method names),
 scenes (the scene list and each scene's wiring, its run loops and their theory), commands (one file per
 subcommand, and what the studies share), and at the top src/cli/ itself (the application, the table of
@@ -15,8 +16,8 @@ import os
 import re
 import sys
 
-BELOW = {"core": set(), "methods": {"core"}, "scenes": {"core"}, "analysis": {"core", "methods", "scenes"},
-         "io": {"core", "methods", "scenes", "analysis"}}
+BELOW = {"core": set(), "io": {"core"}, "methods": {"core"}, "scenes": {"core"},
+         "analysis": {"core", "io", "methods", "scenes"}}
 DOMAIN = {"core", "methods", "scenes", "analysis", "io"}
 CLI = {"cli/base": set(), "cli/flags": {"cli/base"}, "cli/scenes": {"cli/base", "cli/flags"},
        "cli/commands": {"cli/base", "cli/flags", "cli/scenes"},

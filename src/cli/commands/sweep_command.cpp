@@ -2,6 +2,7 @@
 // a list or a range, times the methods, times the steps — with error, cost and the scene's parameters: the
 // data of a work-precision diagram, or of a parameter study. The points run on a pool of threads; the rows
 // are written in grid order as they finish, through a window of bounded size.
+#include "analysis/tableau_methods.hpp"
 #include "cli/base/command.hpp"
 #include "cli/commands/study.hpp"
 #include "cli/flags/flags.hpp"
@@ -10,7 +11,6 @@
 #include "io/ordered_rows.hpp"
 #include "io/output_file.hpp"
 #include "io/progress.hpp"
-#include "io/tableau_methods.hpp"
 
 #include <algorithm>
 #include <array>
@@ -103,16 +103,10 @@ struct SweepFlags {
     std::int64_t jobs = 0;                   ///< 0: one per core
     std::array<std::int64_t, 2> chunk{1, 1}; ///< --chunk K/N
     std::vector<double> tolerances;          ///< --rtol, --tol-range: the pairs' rows
-    double atol = 1e-9;                      ///< --atol
+    double atol = default_atol;              ///< --atol
     std::string controller = "pi";           ///< --controller
     bool control_given = false;              ///< --atol or --controller given
 };
-
-/// Whether `m` is an explicit embedded pair, which --rtol can step.
-bool is_explicit_pair(const AnyMethod& m) {
-    const auto* t = std::get_if<TableauRk>(&m);
-    return t != nullptr && t->tableau().is_pair() && !t->implicit();
-}
 
 /// The runs of every scene point, in the rows' order: each method at each step (the steps given, or the
 /// seed's when no tolerance is), then each explicit pair at each tolerance. `all`: the methods are every

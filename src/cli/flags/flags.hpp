@@ -39,6 +39,8 @@ inline constexpr double max_step_s = 1e6;
 inline constexpr Interval step_s = between(0.0, max_step_s, true);
 /// The smallest relative tolerance a step-size control is given: near the round-off of a double.
 inline constexpr double min_rtol = 1e-14;
+/// The absolute tolerance of a step-size control when --atol is not given (m, m/s).
+inline constexpr double default_atol = 1e-9;
 
 /// A point X,Z on the ground (m), each coordinate of magnitude at most max_point_m.
 using PointXz = std::array<double, 2>;

@@ -2,7 +2,7 @@
 #include "cli/scenes/run_options.hpp"
 
 #include "analysis/tableau.hpp"
-#include "io/tableau_methods.hpp"
+#include "analysis/tableau_methods.hpp"
 
 #include <fmt/format.h>
 
@@ -67,7 +67,7 @@ namespace {
 std::string explicit_pairs() {
     std::string names;
     for (const TableauRk& t : library_tableaus()) {
-        if (t.tableau().is_pair() && !t.implicit()) {
+        if (is_explicit_pair(t)) {
             names += fmt::format("{}{}", names.empty() ? "" : ", ", t.name());
         }
     }
@@ -75,9 +75,14 @@ std::string explicit_pairs() {
 }
 } // namespace
 
+bool is_explicit_pair(const AnyMethod& m) {
+    const auto* t = std::get_if<TableauRk>(&m);
+    return t != nullptr && t->tableau().is_pair() && !t->implicit();
+}
+
 const TableauRk& adaptive_pair(const AnyMethod& method) {
     const auto* tableau = std::get_if<TableauRk>(&method);
-    if (tableau == nullptr || !tableau->tableau().is_pair() || tableau->implicit()) {
+    if (!is_explicit_pair(method)) {
         throw UsageError(
             fmt::format("--rtol: '{}' {}; allowed: an explicit embedded pair ({}, or a tableau file "
                         "with b_hat)",

@@ -30,7 +30,7 @@ struct RunOptions {
     double warn_above_pct = default_warn_above_pct; ///< --warn-above: the verdict's threshold
     // Step-size control (an embedded pair): on when --rtol is given.
     std::optional<double> rtol;
-    double atol = 1e-9;
+    double atol = default_atol;
     std::string controller = "pi";
     double dt_min_s = 0.0;
     std::optional<double> dt_max_s;
@@ -46,6 +46,9 @@ void add_run_options(CLI::App& app, RunOptions& opt);
 /// run: whether its step fell below --dt-min).
 int report_divergence(const Outcome& outcome, std::int64_t max_steps, const AdaptiveStats& stats = {},
                       double dt_min_s = 0.0);
+
+/// Whether `m` is an explicit embedded pair, which --rtol can step.
+bool is_explicit_pair(const AnyMethod& m);
 
 /// The method --rtol steps with: an explicit pair, or refused naming the pairs there are.
 const TableauRk& adaptive_pair(const AnyMethod& method);

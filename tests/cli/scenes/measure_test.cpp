@@ -3,7 +3,7 @@
 #include "cli/scenes/cannon_setup.hpp"
 #include "cli/scenes/measure_loops.hpp"
 #include "cli/scenes/spring_setup.hpp"
-#include "io/tableau_methods.hpp"
+#include "analysis/tableau_methods.hpp"
 
 #include <gtest/gtest.h>
 

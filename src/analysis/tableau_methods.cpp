@@ -1,4 +1,4 @@
-#include "io/tableau_methods.hpp"
+#include "analysis/tableau_methods.hpp"
 
 #include "methods/registry.hpp"
 #include "methods/tableau_library.hpp"
