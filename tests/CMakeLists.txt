@@ -7,6 +7,7 @@ add_executable(odesim_tests
   analysis/drift_test.cpp
   analysis/error_coefficient_test.cpp
   analysis/fire_control_test.cpp
+  analysis/exact_path_test.cpp
   analysis/prediction_test.cpp
   analysis/stability_map_test.cpp
   analysis/stability_test.cpp

@@ -4,6 +4,8 @@
 // and their distances from the closed form the errors, at every step, without running the method.
 #pragma once
 
+#include "analysis/affine_step.hpp"
+#include "analysis/exact_path.hpp"
 #include "core/integrate.hpp"
 #include "core/method.hpp"
 #include "core/scene.hpp"
@@ -18,18 +20,6 @@
 #include <optional>
 
 namespace odesim {
-
-/// One step of h on one axis of an isotropic affine scene, x'' = −ω²·x − γ·x' + a0, as an affine map of
-/// w = (x, v): w ↦ w + k·w + d·a0, its increment kept apart from the identity (k = M − I) so that the
-/// states can be summed as a run sums them, without the digits of I + k that k would lose.
-struct AffineStep {
-    Eigen::Matrix2d k;
-    Eigen::Vector2d d;
-};
-
-/// The augmented system ŵ = (x, v, 1), ŵ' = Ĵ·ŵ with Ĵ = [[0, 1, 0], [−ω², −γ, 1], [0, 0, 0]] (a0 = 1):
-/// homogeneous, so that a Runge–Kutta step is exactly ŵ ↦ R(h·Ĵ)·ŵ, the forcing included.
-Eigen::Matrix3d augmented_generator(double omega2, double gamma);
 
 /// A Runge–Kutta method's step from its tableau: R(Z) at the matrix Z = h·Ĵ (its increment R(Z) − I),
 ///   R(Z) = I + (bᵀ⊗I)·(I − A⊗Z)⁻¹·(1⊗Z),
@@ -53,46 +43,25 @@ struct Prediction {
     std::int64_t compared = 0; ///< states n ≥ 1 predicted (as Comparison::count)
     Status status = Status::completed;
 
-    void observe(double error_m) {
+    /// A state's squared error: the largest and the last are kept squared, their roots taken once at the end
+    /// (the same numbers: the square root is monotonic and correctly rounded), so that no root waits in the
+    /// loop.
+    void observe_squared(double error2_m2) {
         ++compared;
-        max_abs_error_m = std::max(max_abs_error_m, error_m);
-        final_error_m = error_m;
+        max_error2_m2_ = std::max(max_error2_m2_, error2_m2);
+        final_error2_m2_ = error2_m2;
     }
+    Prediction& finished(Status s) {
+        status = s;
+        max_abs_error_m = std::sqrt(max_error2_m2_);
+        final_error_m = std::sqrt(final_error2_m2_);
+        return *this;
+    }
+
+private:
+    double max_error2_m2_ = 0.0;
+    double final_error2_m2_ = 0.0;
 };
-
-/// The rates (ω², γ) of an isotropic linearisation, Ax = −ω²·I and Av = −γ·I, as both scenes' are; nothing
-/// for another.
-template <int D>
-std::optional<Eigen::Vector2d> isotropic_rates(const Linearisation<D>& lin) {
-    const bool isotropic =
-        lin.dadx == lin.dadx(0, 0) * Mat<D>::Identity() && lin.dadv == lin.dadv(0, 0) * Mat<D>::Identity();
-    return isotropic ? std::optional<Eigen::Vector2d>({-lin.dadx(0, 0), -lin.dadv(0, 0)}) : std::nullopt;
-}
-
-namespace detail {
-/// The predicted numerical state, one column (x_i, v_i) per axis, advanced by an AffineStep: its increment
-/// added with Kahan's compensated summation (c the part rounded away, carried to the next step), so that
-/// the prediction's own round-off does not grow with the steps and stays below a run's.
-template <int D>
-struct AxisStates {
-    Eigen::Matrix<double, 2, D> w;
-    Eigen::Matrix<double, 1, D> a0;
-    Eigen::Matrix<double, 2, D> c = Eigen::Matrix<double, 2, D>::Zero();
-
-    void advance(const AffineStep& step) {
-        const Eigen::Matrix<double, 2, D> y = step.k * w + step.d * a0 - c;
-        const Eigen::Matrix<double, 2, D> t = w + y;
-        c = (t - w) - y;
-        w = t;
-    }
-    State<D> state() const {
-        State<D> s;
-        s.x = w.row(0).transpose();
-        s.v = w.row(1).transpose();
-        return s;
-    }
-};
-} // namespace detail
 
 /// The run predicted: `step_of(h, ω², γ)` gives the method's AffineStep for steps of h (or nothing); the
 /// horizon, the event and the divergence bound are the run's, and so are its times (t_end for a closed
@@ -121,30 +90,27 @@ std::optional<Prediction> predict_run(const S& scene, double dt_s, const Horizon
     const bool closed = std::isfinite(horizon.t_end_s);
     const std::int64_t total = plan.full_steps + (shortened ? 1 : 0);
     const StepTimes times(dt_s);
+    ExactPath<S> exact(scene, dt_s); // the closed form along the run, as the comparison takes it
+    exact.at(0, 0.0);
     for (std::int64_t n = 0; n < total; ++n) {
         const bool is_last = shortened && n + 1 == total;
         const St before = num.state();
         num.advance(is_last ? *last : *full);
         const St after = num.state();
         if (!is_bounded(after, horizon.divergence_limit)) {
-            p.status = Status::diverged;
-            return p;
+            return p.finished(Status::diverged);
         }
         if (event.crossed(before, after)) {
             double t_event = 0.0;
             const St impact =
                 event.locate(scene, before, after, times(n), is_last ? plan.last_step_s : dt_s, t_event);
-            p.observe((impact.x - scene.exact(t_event).x).norm());
-            p.status = Status::landed;
-            return p;
+            p.observe_squared((impact.x - scene.exact(t_event).x).squaredNorm());
+            return p.finished(Status::landed);
         }
         const double t_s = closed && n + 1 == total ? horizon.t_end_s : times(n + 1);
-        p.observe((after.x - scene.exact(t_s).x).norm());
+        p.observe_squared((after.x - exact.at(n + 1, t_s).x).squaredNorm());
     }
-    if (!closed) {
-        p.status = Status::diverged; // out of steps before the event
-    }
-    return p;
+    return p.finished(closed ? Status::completed : Status::diverged); // open: out of steps before the event
 }
 
 /// The AffineStep of method M (a Runge–Kutta method with a tableau, or a partitioned one), for steps of h.

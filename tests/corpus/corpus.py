@@ -12,6 +12,11 @@ What it is
 
 Usage
     python3 tests/corpus/corpus.py check  BUILD/odesim   # compare; exit 1 listing every mismatch
+    python3 tests/corpus/corpus.py compare OLD/odesim NEW/odesim [--within 1e-13]
+        # after an intended numerical change: runs every case with both binaries; their outputs must have
+        # the same text and every number within WITHIN of max(|old|, |new|, S): S is 100 for a percentage,
+        # 1 for a relative error, the case's motion scale for the rest (its largest motion_scale_m, 1 where it
+        # has none); the order study's fits (estimated order, r², fitted coefficient) are reported, not judged
     python3 tests/corpus/corpus.py record BUILD/odesim   # (re)write tests/corpus/expected.txt; runs the
                                                          # corpus twice and refuses if they differ
     options: -k TEXT (only the cases whose command line contains TEXT), -j N (parallel runs),
@@ -385,11 +390,123 @@ def check(binary, args):
     return 0
 
 
+SCALE_RE = re.compile(r'motion_scale_m"?\s*[:\s]\s*(%s)' % NUMBER)
+TOKEN_RE = re.compile(r"(%s)" % NUMBER)
+
+
+def motion_scale(outputs):
+    """The case's motion scale: the largest motion_scale_m in its text outputs (summary text, JSON) or in
+    a CSV column of that name; 1 when it has none."""
+    scales = []
+    for _, data in outputs:
+        text = data.decode("utf-8", "replace")
+        scales += [abs(float(m.group(1))) for m in SCALE_RE.finditer(text)]
+        lines = text.splitlines()
+        if lines and "motion_scale_m" in split_csv_fields(lines[0]):
+            col = split_csv_fields(lines[0]).index("motion_scale_m")
+            for line in lines[1:]:
+                fields = split_csv_fields(line)
+                try:
+                    scales.append(abs(float(fields[col])))
+                except (IndexError, ValueError):
+                    pass
+    return max(scales) if scales else 1.0
+
+
+KEYED_RE = re.compile(r'"?([A-Za-z_]\w*)"?\s*[:\s]\s*$')
+DERIVED = ("estimated_order", "r2", "fitted_error_coefficient", "slope")
+
+
+def named_numbers(text):
+    """(name, token) for every number in text: a CSV field's column name under a header line, a summary's or
+    JSON's key before it; '' when it has none."""
+    lines = text.splitlines()
+    header = split_csv_fields(lines[0]) if lines and "," in lines[0] and not NUMBER_RE.match(lines[0]) else None
+    for line in lines:
+        if header and "," in line and line != lines[0]:
+            for name, field in zip(header, split_csv_fields(line)):
+                for token in TOKEN_RE.findall(field):
+                    yield name, token
+            continue
+        pos = 0
+        for m in TOKEN_RE.finditer(line):
+            key = KEYED_RE.search(line[pos:m.start()])
+            yield (key.group(1) if key else ""), m.group(1)
+            pos = m.end()
+
+
+def value_scale(name, motion):
+    """What a number is measured against: percentages 100, relative errors 1, others their motion scale."""
+    if name.endswith("_pct"):
+        return 100.0
+    if name.endswith("_rel") or name.endswith("relative_error"):
+        return 1.0
+    return motion
+
+
+def numeric_difference(old, new, motion):
+    """{name: largest |a − b|/max(|a|, |b|, scale)} over the numbers that differ, or None when the texts around
+    the numbers differ (or their count)."""
+    a, b = TOKEN_RE.split(old), TOKEN_RE.split(new)
+    if len(a) != len(b) or a[0::2] != b[0::2]:
+        return None
+    worst = {}
+    for (name, x), (_, y) in zip(named_numbers(old), named_numbers(new)):
+        if x != y:
+            fx, fy = float(x), float(y)
+            d = abs(fx - fy) / max(abs(fx), abs(fy), value_scale(name, motion))
+            worst[name] = max(worst.get(name, 0.0), d)
+    return worst
+
+
+def compare(old, new, args):
+    cases = select(load_invocations(), args.k)
+    results = zip(cases, run_all(old, cases, args.j), run_all(new, cases, args.j))
+    failed, changed, worst_all, derived_all = 0, 0, 0.0, 0.0
+    for case, (a, _), (b, _) in results:
+        motion = motion_scale(a)
+        if [n for n, _ in a] != [n for n, _ in b]:
+            print("FAIL %s: outputs %s against %s" % (case.key, [n for n, _ in a], [n for n, _ in b]))
+            failed += 1
+            continue
+        worst, bad_text = {}, None
+        for (name, x), (_, y) in zip(a, b):
+            if x != y:
+                d = numeric_difference(mask(x.decode("utf-8", "replace")), mask(y.decode("utf-8", "replace")),
+                                       motion)
+                if d is None:
+                    bad_text = name
+                    break
+                for key, value in d.items():
+                    worst[key] = max(worst.get(key, 0.0), value)
+        if bad_text:
+            print("FAIL %s: %s differs in its text, not only its numbers" % (case.key, bad_text))
+            failed += 1
+            continue
+        if not worst:
+            continue
+        changed += 1
+        measured = max([v for k, v in worst.items() if k not in DERIVED] or [0.0])
+        derived = max([v for k, v in worst.items() if k in DERIVED] or [0.0])
+        worst_all, derived_all = max(worst_all, measured), max(derived_all, derived)
+        verdict = "ok" if measured <= args.within else "FAIL"
+        failed += verdict == "FAIL"
+        print("%-4s %.1e (%s)%s: %s" % (verdict, measured, ", ".join(sorted(k for k in worst if k not in DERIVED)),
+                                        "; fits %.1e (%s)" % (derived, ", ".join(sorted(k for k in worst if k in DERIVED)))
+                                        if derived else "", case.key))
+    print("corpus compare: %d cases, %d with numbers changed; largest difference %.1e of the value or its scale "
+          "(allowed %.0e), of the order study's fits %.1e (reported); %d failed"
+          % (len(cases), changed, worst_all, args.within, derived_all, failed))
+    return 1 if failed else 0
+
+
 def main(argv):
     import argparse
     parser = argparse.ArgumentParser(description="odesim behaviour corpus (see the top of this file)")
-    parser.add_argument("mode", choices=("record", "check"))
-    parser.add_argument("binary", help="the odesim executable")
+    parser.add_argument("mode", choices=("record", "check", "compare"))
+    parser.add_argument("binary", help="the odesim executable (compare: the old one)")
+    parser.add_argument("new", nargs="?", help="compare: the new odesim executable")
+    parser.add_argument("--within", type=float, default=1e-13, help="compare: allowed relative difference")
     parser.add_argument("-k", metavar="TEXT", help="only cases whose command line contains TEXT (check)")
     parser.add_argument("-j", type=int, default=min(4, os.cpu_count() or 1), help="parallel runs")
     parser.add_argument("--expected", default=EXPECTED, help="manifest file (default: %(default)s)")
@@ -399,6 +516,10 @@ def main(argv):
     if not (os.path.isfile(binary) and os.access(binary, os.X_OK)):
         sys.exit("corpus: %s is not an executable file" % binary)
     args.j = max(1, args.j)
+    if args.mode == "compare":
+        if not args.new:
+            sys.exit("corpus: compare needs OLD and NEW executables")
+        return compare(binary, os.path.abspath(args.new), args)
     return record(binary, args) if args.mode == "record" else check(binary, args)
 
 

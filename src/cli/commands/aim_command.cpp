@@ -60,7 +60,7 @@ Verdict judge_shot(const AimOptions& opt, const CannonParams& p, std::string_vie
     Comparison<Cannon> comparison(setup.scene);
     RunOutput<Cannon> none;
     const Measured m =
-        measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, none, 0.0, opt.warn_above_pct);
+        measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, none, 0.0, opt.warn_above_pct, Predict::no);
     const std::string warning =
         verdict_warning(info(opt.method), opt.dt_s, m,
                         stable_steps_text(step_stability(setup, opt.method, opt.dt_s).theory),

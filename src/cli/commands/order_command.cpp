@@ -125,7 +125,7 @@ Series measure_series(const Setup& setup, const AnyMethod& method, const std::ve
         // the same errors a run's summary reports, untimed
         Comparison<S> c(setup.scene);
         RunOutput<S> none;
-        const Measured m = measure(setup, method, dt, opt.max_steps, c, none, 0.0, opt.warn_above_pct);
+        const Measured m = measure(setup, method, dt, opt.max_steps, c, none, 0.0, opt.warn_above_pct, Predict::yes);
         r.verdicts.add(dt, m.verdict);
         const bool ok = m.outcome.status != Status::diverged;
         r.max_abs.push_back(ok ? number(m.summary, "max_abs_error_m") : NAN);

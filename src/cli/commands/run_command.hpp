@@ -91,7 +91,7 @@ int run_scene(const Setup& setup, const RunOptions& given) {
                      ? measure_adaptive(setup, adaptive_pair(opt.method), adaptive_plan(opt), opt.max_steps,
                                         comparison, output, timing_s, opt.warn_above_pct, stats)
                      : measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, output, timing_s,
-                               opt.warn_above_pct);
+                               opt.warn_above_pct, wanted ? Predict::yes : Predict::no);
     if (opt.rtol) {
         add_adaptive_fields(m.summary, opt, stats);
     }

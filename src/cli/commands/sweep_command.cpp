@@ -226,7 +226,7 @@ private:
         const double timing_s = opt_.no_timing ? 0.0 : sweep_timing_s;
         if (!run.adaptive) {
             return measure(setup, run.method, run.value, opt_.max_steps, comparison, none, timing_s,
-                           opt_.warn_above_pct);
+                           opt_.warn_above_pct, Predict::yes);
         }
         RunOptions adaptive;
         adaptive.method = run.method;

@@ -111,7 +111,7 @@ std::optional<ExtraNorm> CannonSetup::extra_norm() const {
 template Measured measure_adaptive(const CannonSetup&, const TableauRk&, const AdaptivePlan&, std::int64_t,
                                    Comparison<Cannon>&, RunOutput<Cannon>&, double, double, AdaptiveStats&);
 template Measured measure(const CannonSetup&, const AnyMethod&, double, std::int64_t, Comparison<Cannon>&,
-                          RunOutput<Cannon>&, double, double);
+                          RunOutput<Cannon>&, double, double, Predict);
 template StepModes step_modes(const CannonSetup&, const AnyMethod&, double);
 template std::optional<Prediction> predicted_errors(const CannonSetup&, const AnyMethod&, double,
                                                     const Horizon&);

@@ -52,15 +52,21 @@ struct Measured {
     std::optional<Prediction> prediction;
 };
 
+/// Whether a run's errors are predicted (Measured::prediction): only where its summary is read, since the
+/// prediction steps the method's map once more over the whole run.
+enum class Predict { no, yes };
+
 /// Runs `method` on the setup's scene at dt_s. `comparison` (of the setup's scene) observes the run, then
 /// `output` (which may read the comparison's exact state). With timing_s > 0, the integration alone is then
 /// timed for at least that long (median ns per step); a diverged run is not timed. The run is judged against
-/// the closed form, flagged when its error exceeds warn_above_pct percent of the motion's scale. The summary
-/// holds the common keys in their documented order, the verdict's, then the setup's scene fields.
+/// the closed form, flagged when its error exceeds warn_above_pct percent of the motion's scale; its errors
+/// are predicted if asked. The summary holds the common keys in their documented order, the verdict's, then
+/// the setup's scene fields.
 template <class Setup>
 Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
                  Comparison<typename Setup::SceneType>& comparison,
-                 RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct);
+                 RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct,
+                 Predict predict);
 
 /// The adaptive run of an explicit pair (core/adaptive.hpp), measured and judged as measure()'s (dt_s
 /// empty; its modes those of its mean step), `stats` how it stepped; ns_per_step per accepted step.

@@ -55,10 +55,12 @@ Outcome timed_loop(const Setup& setup, const AnyMethod& method, double dt_s, con
 template <class Setup>
 Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
                  Comparison<typename Setup::SceneType>& comparison,
-                 RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct) {
+                 RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct,
+                 Predict predict) {
     using S = typename Setup::SceneType;
     const Horizon horizon = setup.horizon(max_steps);
     Observed<S> observers{comparison, output};
+    comparison.follow_steps(dt_s);
     Measured m;
     m.outcome = integrate(method, setup.scene, dt_s, horizon, setup.event(), observers);
     const Outcome& out = m.outcome;
@@ -79,7 +81,9 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
     } else {
         m.modes.known = false; // a scene that is not affine has no linear theory
     }
-    m.prediction = predicted_errors(setup, method, dt_s, horizon);
+    if (predict == Predict::yes) {
+        m.prediction = predicted_errors(setup, method, dt_s, horizon);
+    }
     summarize(setup, method, dt_s, comparison, ns_per_step, warn_above_pct, m);
     return m;
 }

@@ -59,7 +59,7 @@ void SpringSetup::add_fields(Summary& s, const Outcome& /*outcome*/, const Compa
 template Measured measure_adaptive(const SpringSetup&, const TableauRk&, const AdaptivePlan&, std::int64_t,
                                    Comparison<Spring>&, RunOutput<Spring>&, double, double, AdaptiveStats&);
 template Measured measure(const SpringSetup&, const AnyMethod&, double, std::int64_t, Comparison<Spring>&,
-                          RunOutput<Spring>&, double, double);
+                          RunOutput<Spring>&, double, double, Predict);
 template StepModes step_modes(const SpringSetup&, const AnyMethod&, double);
 template std::optional<Prediction> predicted_errors(const SpringSetup&, const AnyMethod&, double,
                                                     const Horizon&);

@@ -66,7 +66,7 @@ void expect_predicted_as_measured(const Setup& setup, const std::vector<double>&
         for (double dt : steps) {
             Comparison<S> c(setup.scene);
             RunOutput<S> none;
-            const Measured m = measure(setup, method, dt, 1'000'000'000, c, none, 0.0, 10.0);
+            const Measured m = measure(setup, method, dt, 1'000'000'000, c, none, 0.0, 10.0, Predict::yes);
             SCOPED_TRACE(std::string(info(method).name) + " at dt " + std::to_string(dt));
             ASSERT_TRUE(m.prediction.has_value());
             const Prediction& p = *m.prediction;
