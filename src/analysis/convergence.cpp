@@ -77,4 +77,23 @@ OrderEstimate estimate_order(std::span<const double> dt_s, std::span<const doubl
     return est;
 }
 
+std::optional<ErrorFloor> error_floor(std::span<const double> dt_s, std::span<const double> error) {
+    std::optional<std::size_t> best; // the smallest error; of equal ones, the largest step's
+    for (std::size_t i = 0; i < dt_s.size(); ++i) {
+        if (std::isfinite(error[i]) &&
+            (!best || error[i] < error[*best] || (error[i] == error[*best] && dt_s[i] > dt_s[*best]))) {
+            best = i;
+        }
+    }
+    if (!best) {
+        return std::nullopt;
+    }
+    for (std::size_t i = 0; i < dt_s.size(); ++i) {
+        if (dt_s[i] < dt_s[*best] && std::isfinite(error[i])) {
+            return ErrorFloor{dt_s[*best], error[*best]};
+        }
+    }
+    return std::nullopt; // still falling at the smallest step
+}
+
 } // namespace odesim

@@ -24,4 +24,17 @@ struct OrderEstimate {
 OrderEstimate estimate_order(std::span<const double> dt_s, std::span<const double> error, double floor,
                              double ceiling);
 
+/// Where the error stops falling as the step shrinks: the step of the smallest error and that error.
+struct ErrorFloor {
+    double dt_s = 0.0;
+    double error = 0.0;
+};
+
+/// Steps dt (any order) and their errors e: the floor is the step of the smallest finite error when a
+/// smaller step has a larger one — below it the error rises again or stays level, round-off having taken
+/// over from truncation (a plain sum's round-off grows as the steps' count, ε·|y|·n; a compensated one's
+/// stays near ε·|y|). Nothing when the error still falls at the smallest step (the floor lies below the
+/// range) or no error is finite.
+std::optional<ErrorFloor> error_floor(std::span<const double> dt_s, std::span<const double> error);
+
 } // namespace odesim

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -73,6 +74,34 @@ TEST(EstimateOrder, RefusesWithoutAnAsymptoticRange) {
     }
     const OrderEstimate noisy = estimate_order(dt, zigzag, 1e-12, 1.0);
     EXPECT_FALSE(noisy.order.has_value());
+}
+
+// Truncation C·dt⁴ meeting round-off that grows as the steps' count, ε·n: the floor is the step of the
+// smallest error, in any order of the steps; a range still falling at its smallest step has none.
+TEST(ErrorFloor, IsWhereTheErrorStopsFalling) {
+    std::vector<double> dt = halvings(0.1, 14);
+    std::vector<double> err;
+    for (double h : dt) {
+        err.push_back(8.0 * std::pow(h, 4.0) + 1e-16 * 20.0 / h);
+    }
+    const auto smallest = std::min_element(err.begin(), err.end()) - err.begin();
+    ASSERT_GT(smallest, 0);
+    ASSERT_LT(smallest, 13); // the minimum inside the range: falling before it, rising after
+    std::reverse(dt.begin(), dt.end());
+    std::reverse(err.begin(), err.end());
+    const std::optional<ErrorFloor> f = error_floor(dt, err);
+    ASSERT_TRUE(f.has_value());
+    EXPECT_EQ(f->dt_s, dt[static_cast<std::size_t>(13 - smallest)]);
+    EXPECT_EQ(f->error, err[static_cast<std::size_t>(13 - smallest)]);
+
+    std::vector<double> falling;
+    for (double h : dt) {
+        falling.push_back(h * h);
+    }
+    falling.back() = std::numeric_limits<double>::quiet_NaN(); // a diverged run at the largest step
+    EXPECT_FALSE(error_floor(dt, falling).has_value());
+    const std::vector<double> level(dt.size(), 1e-16); // level from the start: the largest step
+    EXPECT_EQ(error_floor(dt, level)->dt_s, 0.1);
 }
 
 } // namespace

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <vector>
 
 namespace odesim {
@@ -67,36 +68,86 @@ double max_error(const AnyMethod& method, const S& scene, double dt_s, double t_
     return c.max_error_m();
 }
 
-// The envelope of the error grows linearly to A·ω·T·|c|·ωᵖ·dtᵖ; the largest error over the run lies on
-// it within the last half period (P = 3.63 s of T = 20 s): between 1 − P/(2T) = 0.91 of it and it, to
-// the next order's few percent.
-TEST(ErrorCoefficient, UndampedSpringIsTheEnvelopeOfTheMeasuredError) {
-    const Spring spring{SpringParams{}};
+// The error's leading term c·dtᵖ·t·u^(p+1)(t), largest over the run: on the undamped spring within the
+// last half period, below the envelope A·ω·T·|c|·ωᵖ; damped (peak at t = 1/(ζω) = 10 s inside the run),
+// critically damped and over-damped (modes −0.39 and −7.6 1/s, the fast one's share of u^(p+1) the larger
+// from p = 1 on). The next order's share is taken on the fastest mode (z = h·λ, |λ| = ω but over-damped),
+// at a step halved until it is at most 2 % and |z| ≤ 0.1 (the terms after it), as long as the error stays
+// 10⁻¹⁰ m above round-off and the steps at most 10⁶: within 3 % for every Runge–Kutta method.
+TEST(ErrorCoefficient, SpringIsTheLeadingTermOfTheMeasuredError) {
     const double t_end = 20.0;
     int not_asymptotic = 0;
-    for (const AnyMethod& m : runge_kutta_methods()) {
-        SCOPED_TRACE(std::string(info(m).name));
-        const int p = order(*tableau_of(m));
-        const std::optional<double> c =
-            spring_error_coefficient(spring, t_end, error_constant(*tableau_of(m), p), p);
-        ASSERT_TRUE(c.has_value());
-        const double omega = std::sqrt(SpringParams{}.k_n_per_m / SpringParams{}.mass_kg);
-        const double dt = step_for(*c, p, t_end);
-        const double two_terms = next_term_factor(*tableau_of(m), p, {0.0, omega * dt});
-        if (std::abs(two_terms - 1.0) > 0.1) {
-            // The leading term is not the error at any step above round-off (Tsitouras's pair): theory's
-            // coefficient is the asymptote only, which the order study's fit approaches from above.
-            ++not_asymptotic;
-            continue;
+    int judged = 0;
+    for (const double damping : {0.0, 1.0, 2.0 * std::sqrt(75.0), 40.0}) {
+        SpringParams params;
+        params.damping_kg_per_s = damping;
+        const Spring spring(params);
+        const double omega2 = params.k_n_per_m / params.mass_kg;
+        const double alpha = damping / (2.0 * params.mass_kg);
+        const std::complex<double> lambda =
+            -alpha - std::sqrt(std::complex<double>(alpha * alpha - omega2, 0.0)); // the fastest mode
+        for (const AnyMethod& m : runge_kutta_methods()) {
+            SCOPED_TRACE(std::string(info(m).name) + " with damping " + std::to_string(damping));
+            const int p = order(*tableau_of(m));
+            const std::optional<double> c =
+                spring_error_coefficient(spring, t_end, error_constant(*tableau_of(m), p), p);
+            ASSERT_TRUE(c.has_value());
+            EXPECT_EQ(c, spring_error_coefficient(spring, t_end, m)); // the method's own, the same
+            double dt = step_for(*c, p, t_end);
+            double two_terms = next_term_factor(*tableau_of(m), p, dt * lambda);
+            while ((std::abs(two_terms - 1.0) > 0.02 || std::abs(dt * lambda) > 0.1) && dt / 2 >= t_end / 1e6 &&
+                   *c * std::pow(dt / 2, p) > 1e-10) {
+                dt /= 2;
+                two_terms = next_term_factor(*tableau_of(m), p, dt * lambda);
+            }
+            if (std::abs(two_terms - 1.0) > 0.1) {
+                // The leading term is not the error at any step above round-off: theory's coefficient is the
+                // asymptote only (tsitouras5, whose leading term is made small; dopri5 and butcher6 on the
+                // critically and over-damped springs, where 10⁻¹⁰ m comes first).
+                EXPECT_GE(p, 5);
+                ++not_asymptotic;
+                continue;
+            }
+            EXPECT_NEAR(max_error(m, spring, dt, t_end) / (*c * std::pow(dt, p) * two_terms), 1.0, 0.03);
+            ++judged;
         }
-        const double ratio = max_error(m, spring, dt, t_end) / (*c * std::pow(dt, p) * two_terms);
-        EXPECT_GT(ratio, 0.9);
-        EXPECT_LT(ratio, 1.03);
     }
-    EXPECT_LE(not_asymptotic, 1) << "methods whose next term is over 10 % of the leading one";
+    EXPECT_LE(not_asymptotic, 5) << "methods whose next term is over 10 % of the leading one";
+    EXPECT_GE(judged, 100); // of 4 × 27
+}
+
+// The partitioned methods on the undamped spring, from M(h): Verlet's phase error ω·(ωh)²/24 a unit of time
+// is its error (within 3 %: from rest, no bounded amplitude error beside it); symplectic Euler's
+// first-order error −(ωh/2)·u0·sin(ωt) does not grow, and at dt 10⁻⁴ s its second-order phase error is
+// 5·10⁻⁴ of it (within 1 %). Released from the equilibrium with a velocity (u0 = 0) symplectic Euler has no
+// first-order error in position: C = 0, its measured error of second order. Damped, theory has none.
+TEST(ErrorCoefficient, PartitionedMethodsOnTheUndampedSpring) {
+    const double t_end = 20.0;
+    const Spring spring{SpringParams{}};
+    const std::optional<double> verlet = spring_error_coefficient(spring, t_end, AnyMethod(Verlet{}));
+    ASSERT_TRUE(verlet.has_value());
+    const double dt_verlet = std::sqrt(1e-6 / *verlet);
+    EXPECT_NEAR(max_error(Verlet{}, spring, dt_verlet, t_end) / (*verlet * dt_verlet * dt_verlet), 1.0, 0.03);
+    const std::optional<double> euler = spring_error_coefficient(spring, t_end, AnyMethod(SymplecticEuler{}));
+    ASSERT_TRUE(euler.has_value());
+    EXPECT_NEAR(max_error(SymplecticEuler{}, spring, 1e-4, t_end) / (*euler * 1e-4), 1.0, 0.01);
+
+    SpringParams at_equilibrium;
+    at_equilibrium.y0_m = -at_equilibrium.mass_kg * at_equilibrium.gravity_mps2 / at_equilibrium.k_n_per_m;
+    at_equilibrium.v0_mps = 2.0;
+    const Spring moving(at_equilibrium);
+    EXPECT_NEAR(*spring_error_coefficient(moving, t_end, AnyMethod(SymplecticEuler{})), 0.0, 1e-15);
+    const double halved = max_error(SymplecticEuler{}, moving, 1e-3, t_end) /
+                          max_error(SymplecticEuler{}, moving, 5e-4, t_end); // 2ᵖ, p = 2
+    EXPECT_GT(halved, 3.8);
+    EXPECT_LT(halved, 4.2);
+
     SpringParams damped;
     damped.damping_kg_per_s = 1.0;
-    EXPECT_FALSE(spring_error_coefficient(Spring(damped), t_end, -0.5, 1).has_value());
+    for (const AnyMethod& m : {AnyMethod(Verlet{}), AnyMethod(SymplecticEuler{})}) {
+        EXPECT_FALSE(spring_error_coefficient(Spring(damped), t_end, m).has_value()) << info(m).name;
+        EXPECT_FALSE(cannon_error_coefficient(Cannon(CannonParams{}), m).has_value()) << info(m).name;
+    }
 }
 
 // On the cannon the leading term is the whole error's, to the next order's k·dt·(a few): within 3 % at

@@ -15,6 +15,10 @@ case_bad_method_case() { expect_usage_error --method RK4 -- spring --method RK4 
 case_bad_aim_method_unknown() { expect_usage_error --method foo -- aim --target 100,0 --method foo -o out.csv; }
 # --compensated needs a tableau whose increments it sums: the partitioned methods are refused, named.
 case_bad_compensated_partitioned() { expect_usage_error "--compensated: --method verlet is partitioned" -- spring --method verlet --compensated "${OUTS[@]}"; }
+case_bad_compensated_partitioned_study() { expect_usage_error "--compensated: --methods symplectic-euler, verlet are partitioned" -- order spring --compensated -o out.csv; }
+# ... and the adaptive steps sum their increments plainly: --compensated with --rtol is refused.
+case_bad_compensated_adaptive() { expect_usage_error "--compensated: the adaptive steps of --rtol" -- spring --method dopri5 --rtol 1e-6 --compensated "${OUTS[@]}"; }
+case_bad_compensated_adaptive_sweep() { expect_usage_error "--compensated: the adaptive steps of --rtol" -- sweep spring --methods dopri5 --rtol 1e-6 --compensated -o out.csv; }
 case_bad_flag_unknown() { expect_usage_error --bogus -- cannon --bogus "${OUTS[@]}"; }
 case_bad_flag_unknown_study() { expect_usage_error --bogus -- sweep spring --bogus -o out.csv; }
 case_bad_flag_of_other_scene() { expect_usage_error --k -- cannon --k 3 "${OUTS[@]}"; }

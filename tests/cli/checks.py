@@ -1170,9 +1170,9 @@ def order_study(path, methods_csv):
     """The order study recovers every method's declared order (max_abs norm)."""
     names = list(method_rows(methods_csv))
     h, rows = read_csv(path)
-    check(",".join(h[:15]) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,"
+    check(",".join(h[:17]) == "scene,method,norm,declared_order,estimated_order,dt_lo_s,dt_hi_s,r2,points,"
           "predicted_max_abs_error_m,predicted_final_error_m,fitted_error_coefficient,theory_error_coefficient,"
-          "note,warning" and h[15] == "mass_kg", f"header {h}: then the scene's parameters")
+          "floor_dt_s,floor_error_m,note,warning" and h[17] == "mass_kg", f"header {h}: then the scene's parameters")
     col = {k: i for i, k in enumerate(h)}
     import re
     for r in rows:
@@ -1190,6 +1190,26 @@ def order_study(path, methods_csv):
     for r in rows:
         # a refusal has no estimate and says why
         check((r[col["estimated_order"]] == "") == (r[col["note"]] != ""), f"estimate and note: {r}")
+
+
+@cli_check
+def order_floors(plain, kahan):
+    """Two order studies of one method over the same steps, plainly and --compensated: the same truncation
+    (the estimated order to 0.01), and round-off taking over at a step at least 4 x smaller with
+    compensation, at a lower error."""
+    rows = []
+    for path in (plain, kahan):
+        h, r = read_csv(path)
+        check(len(r) == 1, f"{path}: {len(r)} rows")
+        rows.append(dict(zip(h, r[0])))
+    p, k = rows
+    check(abs(float(p["estimated_order"]) - float(k["estimated_order"])) <= 0.01,
+          f"orders {p['estimated_order']} plain, {k['estimated_order']} compensated")
+    check(p["floor_dt_s"] != "" and k["floor_dt_s"] != "", f"no floor: {p['floor_dt_s']!r}, {k['floor_dt_s']!r}")
+    check(float(k["floor_dt_s"]) * 4 <= float(p["floor_dt_s"]),
+          f"floor at dt {p['floor_dt_s']} s plain, {k['floor_dt_s']} s compensated")
+    check(float(k["floor_error_m"]) < float(p["floor_error_m"]),
+          f"floor error {p['floor_error_m']} m plain, {k['floor_error_m']} m compensated")
 
 
 @cli_check

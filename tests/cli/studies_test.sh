@@ -55,7 +55,19 @@ case_order_refuses_exact_methods() {
     # drag-free, RK4 is exact: only round-off is left, and the study says so instead of fitting it
     run order cannon --drag 0 --methods rk4
     assert_rc 0
-    assert_contains "$OUT/stdout" "rk4,max_abs,4,,,,,0,,,,0,no asymptotic range"
+    assert_contains "$OUT/stdout" "rk4,max_abs,4,,,,,0,,,,0,"
+    assert_contains "$OUT/stdout" ",no asymptotic range"
+}
+
+# RK4 on the spring down to dt 1e-5 s (2·10⁶ steps): plainly, the error stops falling where the round-off
+# of the steps' sum meets the truncation; --compensated moves that floor to smaller steps and errors.
+case_order_round_off_floor() {
+    local flags=(order spring --methods rk4 --dt-range 1e-5:0.1:17)
+    run "${flags[@]}" -o plain.csv
+    assert_rc 0
+    run "${flags[@]}" --compensated -o kahan.csv
+    assert_rc 0
+    py order_floors "$RUN/plain.csv" "$RUN/kahan.csv"
 }
 
 # ---------------------------------------------------------------------------------------------------------

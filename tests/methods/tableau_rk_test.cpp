@@ -105,31 +105,6 @@ TYPED_TEST(TableauOfBuiltin, ItsStabilityFunctionIsTheMethods) {
     }
 }
 
-/// The error of the state after `steps` steps of RK4 (from its tableau) on the spring at dt 1e-6 s:
-/// truncation is C·dt⁴ ≈ 10⁻²³ m there, so what is left is round-off.
-double rk4_round_off_m(bool compensated, std::int64_t steps) {
-    const Spring spring{SpringParams{}};
-    const TableauRk rk4(Rk4::tableau(), 4);
-    const double dt = 1e-6;
-    Horizon h;
-    h.t_end_s = static_cast<double>(steps) * dt;
-    FinalState<State<1>> last;
-    const Outcome out =
-        integrate(compensated ? rk4.with_compensation() : rk4, spring, dt, h, NoEvent{}, last);
-    EXPECT_EQ(out.steps, steps);
-    const State<1> exact = spring.exact(h.t_end_s);
-    return std::hypot(last.state.x(0) - exact.x(0), (last.state.v(0) - exact.v(0)) / std::sqrt(3.0));
-}
-
-// 10⁷ steps: the plain sum's round-off grows with the steps (each s + δ drops δ's low digits), the
-// compensated one's does not; at least tenfold less.
-TEST(TableauRk, CompensatedSummationLowersTheRoundOffOfTenMillionSteps) {
-    const double plain = rk4_round_off_m(false, 10'000'000);
-    const double compensated = rk4_round_off_m(true, 10'000'000);
-    EXPECT_GT(plain, 1e-13); // round-off, far above the truncation's 10⁻²³
-    EXPECT_LE(compensated * 10.0, plain) << "plain " << plain << " m, compensated " << compensated << " m";
-}
-
 // Compensation changes only the rounding: at a step where truncation dominates the two runs agree.
 TEST(TableauRk, CompensatedSummationKeepsTheMethod) {
     const Spring spring{SpringParams{}};

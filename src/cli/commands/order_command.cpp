@@ -70,7 +70,8 @@ struct PredictedAt {
 };
 
 Summary order_row(std::string_view scene, const MethodInfo& info, std::string_view norm,
-                  const OrderEstimate& e, const PredictedAt& predicted, const std::string& warning) {
+                  const OrderEstimate& e, const PredictedAt& predicted, const std::optional<ErrorFloor>& floor,
+                  const std::string& warning) {
     Summary row;
     row.add("scene", std::string(scene));
     row.add("method", std::string(info.name));
@@ -85,6 +86,8 @@ Summary order_row(std::string_view scene, const MethodInfo& info, std::string_vi
     row.add("predicted_final_error_m", predicted.final_error_m);
     row.add("fitted_error_coefficient", predicted.fitted_c);
     row.add("theory_error_coefficient", predicted.theory_c);
+    row.add("floor_dt_s", only_if(floor.has_value(), floor ? floor->dt_s : 0.0));
+    row.add("floor_error_m", only_if(floor.has_value(), floor ? floor->error : 0.0));
     row.add("note", e.note);
     row.add("warning", warning);
     return row;
@@ -153,9 +156,9 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
         const int p = info(method).order;
         PredictedAt at = r.at(steps, e);
         at.fitted_c = fitted_error_coefficient(steps, r.max_abs, e, p);
-        const std::optional<Tableau> tableau = tableau_of(method);
-        at.theory_c = setup.error_coefficient(tableau ? error_constant(*tableau, p) : std::nullopt, p);
-        rows.push_back(order_row(Setup::name, info(method), "max_abs", e, at, warning));
+        at.theory_c = setup.error_coefficient(method);
+        rows.push_back(
+            order_row(Setup::name, info(method), "max_abs", e, at, error_floor(steps, r.max_abs), warning));
         add_parameter_columns(rows.back(), setup); // what ran, as a sweep's rows say it
         if (extra) {
             OrderEstimate x;
@@ -166,7 +169,8 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
                 x.note = std::string(extra->no_scale_note);
             }
             // the prediction is of the trajectory's error, not of the extra norm's
-            rows.push_back(order_row(Setup::name, info(method), extra->name, x, PredictedAt{}, warning));
+            rows.push_back(order_row(Setup::name, info(method), extra->name, x, PredictedAt{},
+                                     error_floor(steps, r.extra_errors), warning));
             add_parameter_columns(rows.back(), setup);
         }
     }
@@ -178,7 +182,7 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
 
 Runner setup_order(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
-    add_study(app, *opt, {.dt_default = "12 steps halving from tau/2", .verdict = true});
+    add_study(app, *opt, {.dt_default = "12 steps halving from tau/2", .verdict = true, .compensated = true});
     return study_runner(opt, [opt](const RunBounds&) {
         return with_scene(*opt, "order", [&](const auto& setup) { return run_order(setup, *opt); });
     });

@@ -49,23 +49,21 @@ std::string add_theory(const Setup& setup, const RunOptions& opt, double dt_s, M
                            Setup::motion_scale_text, opt.warn_above_pct);
 }
 
-/// Integrates the setup's scene as `opt` says and writes the trajectory; then, unless the summary would
-/// be shown nowhere, times the integration alone and writes the summary. Returns the exit code.
 /// The run's method: the one given, or with --compensated the same from its tableau with compensated
-/// summation; refused for a method without a tableau.
+/// summation; refused for a method without a tableau, and with --rtol, whose steps are summed plainly.
 inline AnyMethod run_method(const RunOptions& opt) {
     if (!opt.compensated) {
         return opt.method;
     }
-    if (std::optional<AnyMethod> m = compensated(opt.method)) {
-        return *m;
+    if (opt.rtol) {
+        throw UsageError("--compensated: the adaptive steps of --rtol are summed plainly; allowed: "
+                         "--compensated at fixed steps (--dt), or --rtol without it");
     }
-    throw UsageError(fmt::format("--compensated: --method {} is partitioned, its step no sum of a Butcher "
-                                 "tableau's increments; allowed: a method with a tableau (odesim methods: "
-                                 "not symplectic-euler, verlet)",
-                                 info(opt.method).name));
+    return compensated_methods({opt.method}, "--method").front();
 }
 
+/// Integrates the setup's scene as `opt` says and writes the trajectory; then, unless the summary would
+/// be shown nowhere, times the integration alone and writes the summary. Returns the exit code.
 template <SceneSetup Setup>
 int run_scene(const Setup& setup, const RunOptions& given) {
     using S = typename Setup::SceneType;

@@ -2,6 +2,7 @@
 #include "cli/commands/study.hpp"
 
 #include "cli/flags/flags.hpp"
+#include "cli/scenes/run_options.hpp"
 #include "io/output_file.hpp"
 
 #include <fmt/format.h>
@@ -41,6 +42,9 @@ void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
             if (flags.verdict) {
                 add_warn_above(app, opt.warn_above_pct);
             }
+            if (flags.compensated) {
+                add_compensated(app, opt.compensated);
+            }
             if (configure) {
                 configure(app);
             }
@@ -72,6 +76,9 @@ Runner study_runner(std::shared_ptr<StudyOptions> opt, std::function<int(const R
     return {[opt] { return opt->scene.given(); },
             [opt, run = std::move(run)](const RunBounds& bounds) {
                 apply_bounds(*opt, bounds);
+                if (opt->compensated) {
+                    opt->methods = compensated_methods(opt->methods, "--methods");
+                }
                 return run(bounds);
             }};
 }

@@ -26,6 +26,7 @@ struct StudyOptions {
     bool quiet = false;     ///< -q: no announcement or progress of a big sweep
     bool no_timing = false; ///< --no-timing: the studies that time (sweep, timing) leave those columns empty
     double warn_above_pct = default_warn_above_pct; ///< --warn-above, for the studies that judge runs
+    bool compensated = false; ///< --compensated: the methods from their tableaus, increments Kahan-summed
 
     /// The steps given, or `fallback` when none were.
     const std::vector<double>& steps_or(const std::vector<double>& fallback) const {
@@ -43,6 +44,7 @@ struct StudyFlags {
     bool timing = false;    ///< --no-timing: the study times its runs
     bool quiet = false;     ///< -q: the study writes to stderr besides errors (the sweep's announcement)
     bool target = false;    ///< --target and --hit-radius: the study reports a miss (the sweep's columns)
+    bool compensated = false; ///< --compensated: the study runs fixed steps whose round-off it shows
 };
 
 /// Gives the study subcommand `study` a subcommand per scene, carrying the scene's flags, -o,
@@ -77,7 +79,8 @@ int with_scene(const StudyOptions& opt, const char* study, Run&& run) {
                                  scene_names("|")));
 }
 
-/// The study's Runner: the scenario section is the scene given; `run` runs under the bounds applied.
+/// The study's Runner: the scenario section is the scene given; `run` runs under the bounds applied, with
+/// --compensated's methods (compensated_methods) in the options.
 Runner study_runner(std::shared_ptr<StudyOptions> opt, std::function<int(const RunBounds&)> run);
 
 /// Writes the rows as one CSV table to -o (atomically for a file).

@@ -118,6 +118,10 @@ std::vector<RunSpec> run_specs(const StudyOptions& opt, const SweepFlags& flags,
         throw UsageError(
             "--atol, --controller: they set the step-size control; allowed: with --rtol or --tol-range");
     }
+    if (opt.compensated && !flags.tolerances.empty()) {
+        throw UsageError("--compensated: the adaptive steps of --rtol and --tol-range are summed plainly; "
+                         "allowed: --compensated at fixed steps (--dt, --dt-range), or tolerances without it");
+    }
     std::vector<AnyMethod> methods = opt.methods;
     bool all = methods.size() == all_methods().size();
     for (std::size_t i = 0; all && i < methods.size(); ++i) {
@@ -325,7 +329,8 @@ Runner setup_sweep(CLI::App& app) {
                .verdict = true,
                .timing = true,
                .quiet = true,
-               .target = true},
+               .target = true,
+               .compensated = true},
               [flags](CLI::App& sub) {
                   add_jobs(sub, flags->jobs);
                   add_chunk(sub, flags->chunk);

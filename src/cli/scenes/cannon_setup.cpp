@@ -97,8 +97,8 @@ void CannonSetup::add_fields(Summary& s, const Outcome& outcome, const Compariso
     }
 }
 
-std::optional<double> CannonSetup::error_coefficient(std::optional<double> c, int p) const {
-    return cannon_error_coefficient(scene, c, p);
+std::optional<double> CannonSetup::error_coefficient(const AnyMethod& method) const {
+    return cannon_error_coefficient(scene, method);
 }
 
 std::optional<ExtraNorm> CannonSetup::extra_norm() const {

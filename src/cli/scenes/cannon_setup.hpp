@@ -49,9 +49,9 @@ struct CannonSetup {
     static constexpr std::string_view motion_scale_text = "the larger of the exact range and apex";
     /// The error a verdict judges: the largest of max_abs_error_m and, when the run landed, impact_error_m.
     double verdict_error_m(const Outcome& outcome, const Comparison<Cannon>& c) const;
-    /// Theory's C of max_abs_error ≈ C·dtᵖ over the flight (analysis/error_coefficient.hpp), for a method
-    /// of order p and error constant c.
-    std::optional<double> error_coefficient(std::optional<double> c, int p) const;
+    /// Theory's C of max_abs_error ≈ C·dtᵖ over the flight (analysis/error_coefficient.hpp) for the method, or
+    /// nothing where theory has none.
+    std::optional<double> error_coefficient(const AnyMethod& method) const;
     /// The landing point's error, against the exact range.
     std::optional<ExtraNorm> extra_norm() const;
 };

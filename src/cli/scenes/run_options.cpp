@@ -23,9 +23,7 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
     add_switch(app, "-q,--quiet", opt.quiet, "no summary on stderr");
     add_switch(app, "--no-timing", opt.no_timing,
                "measure no ns_per_step (left empty): identical runs give identical summaries");
-    add_switch(app, "--compensated", opt.compensated,
-               "run the method from its Butcher tableau, each step's increment added with Kahan's "
-               "compensated summation (not symplectic-euler or verlet)");
+    add_compensated(app, opt.compensated);
     add_whole(app, "--max-steps", opt.max_steps, "refuse runs longer than this many steps", 1);
     add_warn_above(app, opt.warn_above_pct);
     add_optional_number(app, "--rtol", opt.rtol,
@@ -41,6 +39,33 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
     for (const char* flag : {"--atol", "--controller", "--dt-min", "--dt-max"}) {
         needs(app, flag, "--rtol");
     }
+}
+
+void add_compensated(CLI::App& app, bool& compensated) {
+    add_switch(app, "--compensated", compensated,
+               "run the method from its Butcher tableau, each step's increment added with Kahan's "
+               "compensated summation (not symplectic-euler or verlet; fixed steps only)");
+}
+
+std::vector<AnyMethod> compensated_methods(const std::vector<AnyMethod>& methods, std::string_view flag) {
+    std::vector<AnyMethod> out;
+    std::string refused;
+    for (const AnyMethod& m : methods) {
+        if (std::optional<AnyMethod> c = compensated(m)) {
+            out.push_back(std::move(*c));
+        } else {
+            refused += fmt::format("{}{}", refused.empty() ? "" : ", ", info(m).name);
+        }
+    }
+    const std::size_t n = methods.size() - out.size();
+    if (n > 0) {
+        throw UsageError(fmt::format("--compensated: {} {} {} partitioned, {} no sum of a Butcher tableau's "
+                                     "increments; allowed: {} with a tableau (odesim methods: not "
+                                     "symplectic-euler, verlet)",
+                                     flag, refused, n == 1 ? "is" : "are", n == 1 ? "its step" : "their steps",
+                                     methods.size() == 1 ? "a method" : "methods"));
+    }
+    return out;
 }
 
 int report_divergence(const Outcome& outcome, std::int64_t max_steps, const AdaptiveStats& stats,

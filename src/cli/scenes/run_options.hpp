@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace odesim::cli {
 
@@ -46,6 +48,14 @@ void add_run_options(CLI::App& app, RunOptions& opt);
 /// run: whether its step fell below --dt-min).
 int report_divergence(const Outcome& outcome, std::int64_t max_steps, const AdaptiveStats& stats = {},
                       double dt_min_s = 0.0);
+
+/// --compensated, a run's or a study's.
+void add_compensated(CLI::App& app, bool& compensated);
+
+/// The methods run from their tableaus with compensated summation (`compensated` in the registry), or
+/// --compensated refused naming those without a tableau (the partitioned methods) and `flag`, where they
+/// were given.
+std::vector<AnyMethod> compensated_methods(const std::vector<AnyMethod>& methods, std::string_view flag);
 
 /// Whether `m` is an explicit embedded pair, which --rtol can step.
 bool is_explicit_pair(const AnyMethod& m);

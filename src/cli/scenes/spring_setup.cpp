@@ -47,8 +47,8 @@ Horizon SpringSetup::horizon(std::int64_t max_steps) const {
     return h;
 }
 
-std::optional<double> SpringSetup::error_coefficient(std::optional<double> c, int p) const {
-    return spring_error_coefficient(scene, flags_given.duration_s, c, p);
+std::optional<double> SpringSetup::error_coefficient(const AnyMethod& method) const {
+    return spring_error_coefficient(scene, flags_given.duration_s, method);
 }
 
 void SpringSetup::add_fields(Summary& s, const Outcome& /*outcome*/, const Comparison<Spring>& c) const {

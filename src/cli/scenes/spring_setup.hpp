@@ -49,9 +49,9 @@ struct SpringSetup {
     double verdict_error_m(const Outcome& /*outcome*/, const Comparison<Spring>& c) const {
         return c.max_error_m();
     }
-    /// Theory's C of max_abs_error ≈ C·dtᵖ over the duration (analysis/error_coefficient.hpp), for a method
-    /// of order p and error constant c.
-    std::optional<double> error_coefficient(std::optional<double> c, int p) const;
+    /// Theory's C of max_abs_error ≈ C·dtᵖ over the duration (analysis/error_coefficient.hpp) for the method, or
+    /// nothing where theory has none.
+    std::optional<double> error_coefficient(const AnyMethod& method) const;
     /// None: the trajectory's norm is the study's only one.
     std::optional<ExtraNorm> extra_norm() const { return std::nullopt; }
 };
