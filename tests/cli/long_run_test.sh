@@ -27,11 +27,11 @@ case_big_sweep_announces_itself() {
 }
 
 # 10^7 steps of RK4 at 1e-6 s, where truncation (10^-23 m) is nothing beside round-off: --compensated
-# lowers the final error at least tenfold.
+# lowers the final error at least tenfold (--every: the rows' formatting is not what is tested).
 case_compensated_lowers_the_round_off() {
-    run spring --method rk4 --dt 1e-6 --duration 10 -q --no-timing -o /dev/null --summary plain.json
+    run spring --method rk4 --dt 1e-6 --duration 10 -q --no-timing -o /dev/null --every 1000000 --summary plain.json
     assert_rc 0
-    run spring --method rk4 --dt 1e-6 --duration 10 -q --no-timing -o /dev/null --summary kahan.json --compensated
+    run spring --method rk4 --dt 1e-6 --duration 10 -q --no-timing -o /dev/null --every 1000000 --summary kahan.json --compensated
     assert_rc 0
     py compensated_floor "$RUN/plain.json" "$RUN/kahan.json"
 }
