@@ -317,6 +317,7 @@ plots = [
     ('Trajectories, spring 5 kg, dt 0.05 s', 'trajectory_spring.png', 'traj_spring'),
     ('Error over time, cannon (drag 50 kg/s), dt 0.01 s', 'error_cannon.png', 'err_cannon'),
     ('Error over time, spring 5 kg, dt 0.01 s', 'error_spring.png', 'err_spring'),
+    ('The long run on the undamped spring, dt 0.1 s: energy and phase error per period', 'drift.png', 'drift'),
 ]
 for title, f, key in plots:
     p(f'- [{title}](png/{f})')
@@ -327,7 +328,7 @@ p('Heun coincides with midpoint on these linear scenes (README: same stability p
   'fixed cost per run dominates, so those curves bend back. The data behind the plots:')
 p()
 keys = ['sweep_cannon', 'sweep_spring', 'sweep_library_cannon', 'sweep_library_spring', 'region', 'map', 'map_library', 'traj_cannon', 'traj_spring', 'traj_cannon_exact',
-        'traj_spring_exact', 'err_cannon', 'err_spring']
+        'traj_spring_exact', 'err_cannon', 'err_spring', 'drift']
 p(block('\n'.join(c for k in keys for c in cmds[k])))
 for title, f, key in plots:
     p(f'### {title}')
