@@ -470,6 +470,19 @@ void register_benchmarks(const Fixture& f) {
         static const AnyMethod tableau_rk4{TableauRk(Rk4::tableau(), Rk4::order)};
         bm_cli_loop(state, f.cannon, tableau_rk4);
     });
+    // --compensated: RK4 from its tableau, its increments added by Kahan's summation, on both scenes.
+    add("cli/cannon/rk4-compensated", [&f](benchmark::State& state) {
+        static const AnyMethod rk4 = *compensated(AnyMethod{Rk4{}});
+        bm_cli_loop(state, f.cannon, rk4);
+    });
+    add("cli/spring/tableau-rk4", [&f](benchmark::State& state) {
+        static const AnyMethod tableau_rk4{TableauRk(Rk4::tableau(), Rk4::order)};
+        bm_cli_loop(state, f.spring, tableau_rk4);
+    });
+    add("cli/spring/rk4-compensated", [&f](benchmark::State& state) {
+        static const AnyMethod rk4 = *compensated(AnyMethod{Rk4{}});
+        bm_cli_loop(state, f.spring, rk4);
+    });
     for (const Reference& r : references) {
         const std::string_view name = r.name;
         add_gxx_reference(
@@ -505,6 +518,9 @@ const std::vector<RatioSpec> ratios{
     {"verlet / midpoint, spring", "cli/spring/verlet", {"cli/spring/midpoint"}, 1.5},
     {"our CSV / bare fmt::format_to, per row", "csv/cannon/trajectory_csv", {"csv/cannon/bare_fmt"}, 1.2},
     {"tableau RK4 / built-in rk4, cannon", "cli/cannon/tableau-rk4", {"cli/cannon/rk4"}, 1.5},
+    {"RK4 --compensated / tableau RK4, cannon", "cli/cannon/rk4-compensated", {"cli/cannon/tableau-rk4"}, 1.5},
+    {"RK4 --compensated / tableau RK4, spring", "cli/spring/rk4-compensated", {"cli/spring/tableau-rk4"}, 1.5},
+    {"RK4 --compensated / built-in rk4, spring", "cli/spring/rk4-compensated", {"cli/spring/rk4"}, 2.0},
 };
 
 // --- the cost model
