@@ -9,6 +9,32 @@
 
 namespace odesim {
 
+namespace {
+/// The least-squares line y = a + s·x through the n points (x(k), y(k)): its slope s and r².
+struct Line {
+    double slope = 0.0;
+    double r2 = 0.0;
+};
+template <class X, class Y>
+Line least_squares(std::size_t n_points, const X& x_of, const Y& y_of) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+    for (std::size_t k = 0; k < n_points; ++k) {
+        const double x = x_of(k);
+        const double y = y_of(k);
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+        syy += y * y;
+    }
+    const double n = static_cast<double>(n_points);
+    const double cov = n * sxy - sx * sy;
+    const double var_x = n * sxx - sx * sx;
+    const double var_y = n * syy - sy * sy;
+    return {cov / var_x, var_y > 0 ? cov * cov / (var_x * var_y) : 1.0};
+}
+} // namespace
+
 OrderEstimate estimate_order(std::span<const double> dt_s, std::span<const double> error, double floor,
                              double ceiling) {
     assert(dt_s.size() == error.size());
@@ -55,26 +81,41 @@ OrderEstimate estimate_order(std::span<const double> dt_s, std::span<const doubl
                                 : "no asymptotic range: the local slopes never agree over 3 steps";
         return est;
     }
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-    for (std::size_t k = best_first; k < best_first + best_len; ++k) {
-        const double x = std::log(dt_s[idx[k]]);
-        const double y = std::log(error[idx[k]]);
-        sx += x;
-        sy += y;
-        sxx += x * x;
-        sxy += x * y;
-        syy += y * y;
-    }
-    const double n = static_cast<double>(best_len);
-    const double cov = n * sxy - sx * sy;
-    const double var_x = n * sxx - sx * sx;
-    const double var_y = n * syy - sy * sy;
-    est.order = cov / var_x;
-    est.r2 = var_y > 0 ? cov * cov / (var_x * var_y) : 1.0;
+    const Line fit = least_squares(
+        best_len, [&](std::size_t k) { return std::log(dt_s[idx[best_first + k]]); },
+        [&](std::size_t k) { return std::log(error[idx[best_first + k]]); });
+    est.order = fit.slope;
+    est.r2 = fit.r2;
     est.dt_lo_s = dt_s[idx[best_first]];
     est.dt_hi_s = dt_s[idx[best_first + best_len - 1]];
     est.points = static_cast<int>(best_len);
     return est;
+}
+
+ToleranceFit fit_tolerance(std::span<const double> rtol, std::span<const double> error,
+                           std::span<const double> floor, double ceiling) {
+    assert(rtol.size() == error.size() && rtol.size() == floor.size());
+    ToleranceFit fit;
+    for (std::size_t i = 0; i < rtol.size(); ++i) {
+        if (std::isfinite(error[i]) && error[i] > floor[i] && error[i] < ceiling) {
+            fit.used.push_back(i);
+        }
+    }
+    if (fit.used.size() < 3) {
+        fit.note = "no fit: fewer than 3 errors between round-off and saturation";
+        fit.used.clear();
+        return fit;
+    }
+    const Line line = least_squares(
+        fit.used.size(), [&](std::size_t k) { return std::log(rtol[fit.used[k]]); },
+        [&](std::size_t k) { return std::log(error[fit.used[k]]); });
+    fit.slope = line.slope;
+    fit.r2 = line.r2;
+    const auto [lo, hi] = std::minmax_element(
+        fit.used.begin(), fit.used.end(), [&](std::size_t a, std::size_t b) { return rtol[a] < rtol[b]; });
+    fit.rtol_lo = rtol[*lo];
+    fit.rtol_hi = rtol[*hi];
+    return fit;
 }
 
 } // namespace odesim

@@ -1,9 +1,11 @@
 // Convergence order: the slope of log error against log dt over the range where the error is asymptotic.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace odesim {
 
@@ -23,5 +25,24 @@ struct OrderEstimate {
 /// one at the smallest steps. Non-finite errors (diverged runs) are never in it.
 OrderEstimate estimate_order(std::span<const double> dt_s, std::span<const double> error, double floor,
                              double ceiling);
+
+/// What fit_tolerance found: the slope s of log e = log C + s·log rtol (tolerance proportionality: ideally
+/// 1) over the tolerances it used. Without 3 usable points, `slope` is empty and `note` says why.
+struct ToleranceFit {
+    std::optional<double> slope;
+    double rtol_lo = 0.0; ///< the range the fit used
+    double rtol_hi = 0.0;
+    double r2 = 0.0;
+    std::vector<std::size_t> used; ///< the indices of the points fitted
+    std::string note;
+};
+
+/// Tolerances rtol (any order) and the errors e of the runs at them: the least-squares slope of log e
+/// against log rtol over every point whose error is finite and lies strictly between its `floor` (the
+/// round-off of that run) and `ceiling` (saturation). Unlike estimate_order, no window of agreeing local
+/// slopes is sought: an adaptive run's error is proportional to its tolerance, or not, over the whole range
+/// asked for.
+ToleranceFit fit_tolerance(std::span<const double> rtol, std::span<const double> error,
+                           std::span<const double> floor, double ceiling);
 
 } // namespace odesim

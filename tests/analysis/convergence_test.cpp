@@ -75,5 +75,46 @@ TEST(EstimateOrder, RefusesWithoutAnAsymptoticRange) {
     EXPECT_FALSE(noisy.order.has_value());
 }
 
+// Errors C·rtol^0.9 over seven tolerances, one beneath its own round-off floor, one of a diverged run and
+// one saturated: the fit takes the other four, all of them, whatever their local slopes' spread.
+TEST(FitTolerance, FitsEveryPointBetweenItsFloorAndTheCeiling) {
+    const std::vector<double> rtol{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10};
+    std::vector<double> err;
+    for (double r : rtol) {
+        err.push_back(3.0 * std::pow(r, 0.9));
+    }
+    std::vector<double> floor(rtol.size(), 1e-12);
+    floor[6] = 1.0; // 1e-10's error is below its floor
+    err[2] = std::numeric_limits<double>::quiet_NaN();
+    err[0] = 2.0;  // above the ceiling
+    err[4] *= 1.5; // off the line: the fit is a least-squares slope, not the neighbours'
+    const ToleranceFit fit = fit_tolerance(rtol, err, floor, 1.0);
+    ASSERT_TRUE(fit.slope.has_value());
+    EXPECT_EQ(fit.used, (std::vector<std::size_t>{1, 3, 4, 5}));
+    EXPECT_EQ(fit.rtol_lo, 1e-9);
+    EXPECT_EQ(fit.rtol_hi, 1e-5);
+    // the line through the four points, by hand: x = log rtol, y = log e
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t i : fit.used) {
+        sx += std::log(rtol[i]);
+        sy += std::log(err[i]);
+        sxx += std::log(rtol[i]) * std::log(rtol[i]);
+        sxy += std::log(rtol[i]) * std::log(err[i]);
+    }
+    EXPECT_NEAR(*fit.slope, (4 * sxy - sx * sy) / (4 * sxx - sx * sx), 1e-12);
+    EXPECT_GT(std::abs(*fit.slope - 0.9), 1e-3); // the point off the line moved it
+    EXPECT_LT(fit.r2, 1.0);
+}
+
+TEST(FitTolerance, NeedsThreePoints) {
+    const std::vector<double> rtol{1e-4, 1e-6, 1e-8};
+    const std::vector<double> err{1e-4, 1e-6, 1e-15};
+    const std::vector<double> floor(3, 1e-12);
+    const ToleranceFit fit = fit_tolerance(rtol, err, floor, 1.0);
+    EXPECT_FALSE(fit.slope.has_value());
+    EXPECT_TRUE(fit.used.empty());
+    EXPECT_NE(fit.note.find("fewer than 3"), std::string::npos);
+}
+
 } // namespace
 } // namespace odesim

@@ -63,4 +63,55 @@ case_adaptive_sweep_refusals() {
     expect_usage_error "--rtol: '0' has '0', which is not a tolerance in [1e-14, 1]" -- sweep spring --rtol 0 -o out.csv
 }
 
+# Tolerance proportionality (odesim order --tol-range): every explicit pair's max_abs error against rtol
+# over 1e-10...1e-4, fitted over all seven tolerances, with a slope in [0.8, 1.2] recomputed from the
+# sweep's rows at the same tolerances; each run's error within a factor 100 of rtol times the motion's
+# scale. --atol 1e-14 so that rtol alone sets the step: at the tightest tolerance rtol·|y| is 5e-11 m on
+# the cannon (scale 0.57 m) and 3e-10 m on the spring (3.3 m), far above it.
+check_tolerance_proportionality() {
+    local scene=$1
+    shift
+    load_methods
+    run_to order.csv order "$scene" --tol-range 1e-10:1e-4:7 --atol 1e-14
+    assert_rc 0
+    run_to sweep.csv sweep "$scene" --tol-range 1e-10:1e-4:7 --atol 1e-14 --no-timing
+    assert_rc 0
+    py tolerance_proportionality "$OUT/order.csv" "$OUT/sweep.csv" "$METHODS_CSV" 1e-10 1e-4 7 100 "$@"
+}
+# Left out of the slope's bound on the cannon (drag 50 kg/s on 2 kg: k = 25 1/s, a flight of 1.5 s), as
+# measured: cash-karp's slope is 0.78 (its local slopes fall from 0.94 at 1e-10 to 0.57 at 1e-4: at the
+# loose end the steps, h·k ≈ 0.5, are outside the estimate's asymptotic range) and fehlberg45's 0.71
+# (it steps its fourth-order solution, so theory's slope is p/(p̂) = 4/5 = 0.8 at best, and it too falls
+# below that at the loose end). The other four: 0.88 (dopri5) to 1.00 (heun-euler).
+case_adaptive_order_tolerance_proportional_cannon() {
+    check_tolerance_proportionality cannon slope:cash-karp slope:fehlberg45
+}
+# Left out of the factor's bound on the spring: fehlberg45, whose error grows against rtol as rtol
+# shrinks (slope 0.81 < 1: 14 times rtol·scale at 1e-4, 180 at 1e-10). Its slope, and every other pair's
+# (1.00 to 1.07, the factor at most 21), hold.
+case_adaptive_order_tolerance_proportional_spring() {
+    check_tolerance_proportionality spring factor:fehlberg45
+}
+# Both kinds in one table: the fixed-step rows of every method named, then each pair's row against rtol.
+case_adaptive_order_both_kinds() {
+    run order spring --methods rk4,dopri5,bogacki-shampine --dt-range 0.001:0.1:8 --rtol 1e-5,1e-6,1e-7,1e-8
+    assert_rc 0
+    py order_both_kinds "$OUT/stdout" rk4,dopri5,bogacki-shampine dopri5,bogacki-shampine
+}
+# An --atol that sets the step at the tightest tolerances is said in the pair's note.
+case_adaptive_order_atol_note() {
+    run order spring --methods dopri5 --tol-range 1e-10:1e-6:5
+    assert_rc 0
+    assert_contains "$OUT/stdout" "--atol 1e-09 m is not below a tenth of rtol 1e-10 times the motion's scale"
+    run order spring --methods dopri5 --tol-range 1e-10:1e-6:5 --atol 1e-13
+    assert_rc 0
+    assert_not_contains_ci "$OUT/stdout" "--atol"
+}
+case_adaptive_order_refusals() {
+    expect_usage_error "--methods: 'rk4' is not an explicit embedded pair" -- order spring --methods rk4,dopri5 --rtol 1e-6 -o out.csv
+    expect_usage_error "--rtol: none of the methods is an explicit embedded pair" -- \
+        order spring --methods euler,rk4 --rtol 1e-6,1e-7,1e-8 -o out.csv
+    expect_usage_error "--atol, --controller" "with --rtol or --tol-range" -- order spring --controller i -o out.csv
+}
+
 harness_main "$@"

@@ -612,6 +612,79 @@ def adaptive_tighter(loose_path, tight_path):
     check(b["max_abs_error_m"] < a["max_abs_error_m"], f"errors {a['max_abs_error_m']} {b['max_abs_error_m']}")
 
 
+def explicit_pairs(methods_csv):
+    """The explicit embedded pairs of `odesim methods` (an embedded_order, not implicit), in its order."""
+    header, rows = read_csv(methods_csv)
+    rows = [dict(zip(header, r)) for r in rows]
+    return [r["name"] for r in rows if r["embedded_order"] != "" and r["implicit"] == "false"]
+
+
+def _slope(xs, ys):
+    """The least-squares slope of log y against log x."""
+    lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
+    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+
+
+@cli_check
+def tolerance_proportionality(order_path, sweep_path, methods_csv, rtol_lo, rtol_hi, points, factor, *excluded):
+    """`odesim order --tol-range` (order_path) against the sweep's rows at the same tolerances (sweep_path):
+    a max_abs row per explicit pair of `odesim methods`, fitted over the whole range (every point), its
+    tolerance_slope the least-squares slope of the sweep's max_abs_error_m against rtol, within [0.8, 1.2];
+    every run's error within `factor` of rtol times the motion's scale, and error_per_tol_max the largest
+    of those ratios. `excluded`: slope:METHOD or factor:METHOD, a bound not held (the case says why)."""
+    pairs = explicit_pairs(methods_csv)
+    check(len(pairs) >= 6, f"explicit pairs {pairs}")
+    h, rows = read_csv(order_path)
+    col = {k: i for i, k in enumerate(h)}
+    check(h[-4:] == ["rtol_lo", "rtol_hi", "tolerance_slope", "error_per_tol_max"], f"header {h}")
+    fits = {r[col["method"]]: r for r in rows if r[col["norm"]] == "max_abs"}
+    check(list(fits) == pairs, f"max_abs rows of {list(fits)}, explicit pairs {pairs}")
+    sh, srows = read_csv(sweep_path)
+    sc = {k: i for i, k in enumerate(sh)}
+    for m in pairs:
+        r = fits[m]
+        runs = [x for x in srows if x[sc["method"]] == m]
+        check(len(runs) == int(points) and all(x[sc["status"]] in ("completed", "landed") for x in runs), f"{m}: runs")
+        rtol = [float(x[sc["rtol"]]) for x in runs]
+        err = [float(x[sc["max_abs_error_m"]]) for x in runs]
+        scale = float(runs[0][sc["motion_scale_m"]])
+        check(r[col["estimated_order"]] == "" and r[col["dt_lo_s"]] == "", f"{m}: a tolerance row has no order")
+        check(int(r[col["points"]]) == int(points) and close(float(r[col["rtol_lo"]]), float(rtol_lo))
+              and close(float(r[col["rtol_hi"]]), float(rtol_hi)), f"{m}: fitted over {r[col['points']]} points, "
+              f"{r[col['rtol_lo']]} to {r[col['rtol_hi']]}")
+        slope = float(r[col["tolerance_slope"]])
+        check(close(slope, _slope(rtol, err), 1e-9), f"{m}: slope {slope}, the sweep's {_slope(rtol, err)}")
+        if f"slope:{m}" not in excluded:
+            check(0.8 <= slope <= 1.2, f"{m}: error against rtol with slope {slope}, not within [0.8, 1.2]")
+        ratios = [e / (t * scale) for e, t in zip(err, rtol)]
+        check(close(float(r[col["error_per_tol_max"]]), max(ratios), 1e-9), f"{m}: error_per_tol_max")
+        if f"factor:{m}" not in excluded:
+            check(max(ratios) <= float(factor), f"{m}: error up to {max(ratios):.3g} times rtol times the scale")
+
+
+@cli_check
+def order_both_kinds(path, fixed, pairs):
+    """`odesim order` with --dt and --rtol: the fixed-step rows of the methods `fixed` (comma-separated), each
+    with an estimated order and its tolerance columns empty; then (after its own) the tolerance row of each of
+    `pairs`, with a slope and no order; one header."""
+    h, rows = read_csv(path)
+    col = {k: i for i, k in enumerate(h)}
+    got = [(r[col["method"]], r[col["tolerance_slope"]] != "") for r in rows if r[col["norm"]] == "max_abs"]
+    expected = []
+    for m in fixed.split(","):
+        expected.append((m, False))
+        if m in pairs.split(","):
+            expected.append((m, True))
+    check(got == expected, f"rows {got}, expected {expected}")
+    for r in rows:
+        tol = [r[col[k]] for k in ("rtol_lo", "rtol_hi", "tolerance_slope", "error_per_tol_max")]
+        if r[col["norm"]] == "max_abs" and r[col["tolerance_slope"]] != "":
+            check(r[col["estimated_order"]] == "" and all(tol) and r[col["r2"]] != "", f"tolerance row {r}")
+        else:
+            check(not any(tol), f"fixed-step row {r}: tolerance columns")
+
+
 # ---------------------------------------------------------------------------------------------------------
 # Every flag used or refused (help_test.sh): for every subcommand, every flag its --help lists changes what
 # the command writes (stdout, stderr, files, exit code; timing figures masked), or is refused with exit 2.

@@ -1,5 +1,6 @@
 // `odesim order cannon|spring`: each method's convergence order estimated from its errors over a range of
-// steps, next to its declared order.
+// steps, next to its declared order; and, with tolerances, each explicit pair's tolerance proportionality,
+// the slope of its adaptive runs' errors against rtol.
 #include "analysis/convergence.hpp"
 #include "analysis/error_coefficient.hpp"
 #include "analysis/stability.hpp"
@@ -7,9 +8,11 @@
 #include "cli/base/command.hpp"
 #include "cli/commands/study.hpp"
 #include "cli/scenes/measure.hpp"
+#include "cli/scenes/run_options.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace odesim::cli {
 
@@ -48,15 +51,19 @@ struct StepVerdicts {
         reasons |= v.reasons;
         unexplained = unexplained || v.reasons == 0;
     }
-    /// "" when no run was far; else "CODES at N of M steps (dt >= X s)".
-    std::string text(std::size_t steps) const {
+    /// "" when no run was far; else "CODES at N of M steps (dt >= X s)", or with `tolerances`
+    /// "CODES at N of M tolerances (rtol >= X)".
+    std::string text(std::size_t steps, bool tolerances = false) const {
         if (far == 0) {
             return {};
         }
         Verdict all{0.0, true, reasons};
         std::string code =
             reasons == 0 ? "inaccurate" : warning_code(all) + (unexplained ? "+inaccurate" : "");
-        return fmt::format("{} at {} of {} steps (dt >= {} s)", code, far, steps, smallest_far_dt_s);
+        return tolerances
+                   ? fmt::format("{} at {} of {} tolerances (rtol >= {})", code, far, steps,
+                                 smallest_far_dt_s)
+                   : fmt::format("{} at {} of {} steps (dt >= {} s)", code, far, steps, smallest_far_dt_s);
     }
 };
 
@@ -69,8 +76,11 @@ struct PredictedAt {
     std::optional<double> theory_c;
 };
 
+/// A row of the order study. `tolerance_r2`: a pair's row against rtol, which has no order but the r² of
+/// its fit.
 Summary order_row(std::string_view scene, const MethodInfo& info, std::string_view norm,
-                  const OrderEstimate& e, const PredictedAt& predicted, const std::string& warning) {
+                  const OrderEstimate& e, const PredictedAt& predicted, const std::string& warning,
+                  std::optional<double> tolerance_r2 = std::nullopt) {
     Summary row;
     row.add("scene", std::string(scene));
     row.add("method", std::string(info.name));
@@ -79,7 +89,7 @@ Summary order_row(std::string_view scene, const MethodInfo& info, std::string_vi
     row.add("estimated_order", e.order);
     row.add("dt_lo_s", only_if(e.order.has_value(), e.dt_lo_s));
     row.add("dt_hi_s", only_if(e.order.has_value(), e.dt_hi_s));
-    row.add("r2", only_if(e.order.has_value(), e.r2));
+    row.add("r2", e.order.has_value() ? std::optional<double>(e.r2) : tolerance_r2);
     row.add("points", std::int64_t{e.points});
     row.add("predicted_max_abs_error_m", predicted.max_abs_error_m);
     row.add("predicted_final_error_m", predicted.final_error_m);
@@ -139,35 +149,159 @@ Series measure_series(const Setup& setup, const AnyMethod& method, const std::ve
     return r;
 }
 
+/// The rows of one method over the steps: its max_abs error against dt, and the scene's extra norm when it
+/// has one.
+template <SceneSetup Setup>
+void add_step_rows(std::vector<Summary>& rows, const Setup& setup, const AnyMethod& method,
+                   const std::vector<double>& steps, const StudyOptions& opt,
+                   const std::optional<ExtraNorm>& extra) {
+    const Series r = measure_series(setup, method, steps, opt, extra);
+    const std::string warning = r.verdicts.text(steps.size());
+    const OrderEstimate e = estimate_order(steps, r.max_abs, floor_rel * r.scale_m, ceiling_rel * r.scale_m);
+    const int p = info(method).order;
+    PredictedAt at = r.at(steps, e);
+    at.fitted_c = fitted_error_coefficient(steps, r.max_abs, e, p);
+    const std::optional<Tableau> tableau = tableau_of(method);
+    at.theory_c = setup.error_coefficient(tableau ? error_constant(*tableau, p) : std::nullopt, p);
+    rows.push_back(order_row(Setup::name, info(method), "max_abs", e, at, warning));
+    add_parameter_columns(rows.back(), setup); // what ran, as a sweep's rows say it
+    if (extra) {
+        OrderEstimate x;
+        if (extra->scale_m) {
+            x = estimate_order(steps, r.extra_errors, floor_rel * *extra->scale_m,
+                               ceiling_rel * *extra->scale_m);
+        } else {
+            x.note = std::string(extra->no_scale_note);
+        }
+        // the prediction is of the trajectory's error, not of the extra norm's
+        rows.push_back(order_row(Setup::name, info(method), extra->name, x, PredictedAt{}, warning));
+        add_parameter_columns(rows.back(), setup);
+    }
+}
+
+/// The columns a table with tolerances adds to every row, after the scene's parameters (empty on a
+/// fixed-step row): the fit's range of tolerances, the slope of log error against log rtol, and the
+/// largest error over the fit's points as a multiple of rtol·(the motion's scale).
+void add_tolerance_columns(Summary& row, const ToleranceFit* fit, std::optional<double> error_per_tol_max) {
+    const bool fitted = fit != nullptr && fit->slope.has_value();
+    row.add("rtol_lo", only_if(fitted, fitted ? fit->rtol_lo : 0.0));
+    row.add("rtol_hi", only_if(fitted, fitted ? fit->rtol_hi : 0.0));
+    row.add("tolerance_slope", fitted ? fit->slope : std::nullopt);
+    row.add("error_per_tol_max", fitted ? error_per_tol_max : std::nullopt);
+}
+
+/// An adaptive run's error is its truncation's only well above the round-off of its n accepted steps: the
+/// random walk of n roundings of ε·(the motion's scale), √n·ε·scale, ten times over. (n·ε·scale, the
+/// worst case, would drop heun-euler's tightest tolerances on the cannon, whose errors still fall as rtol.)
+double roundoff_floor_m(std::int64_t steps, double scale_m) {
+    return 10.0 * std::sqrt(static_cast<double>(steps)) * std::numeric_limits<double>::epsilon() * scale_m;
+}
+
+/// One explicit pair's adaptive runs over the tolerances: their errors (NaN where a run diverged), the
+/// round-off floor of each, and their verdicts.
+struct ToleranceSeries {
+    std::vector<double> max_abs;
+    std::vector<double> extra_errors;
+    std::vector<double> floor_m;
+    std::vector<double> extra_floor_m;
+    StepVerdicts verdicts;
+};
+
+template <SceneSetup Setup>
+ToleranceSeries measure_tolerances(const Setup& setup, const AnyMethod& pair, const StudyOptions& opt,
+                                   const std::optional<ExtraNorm>& extra) {
+    using S = typename Setup::SceneType;
+    ToleranceSeries r;
+    for (double rtol : opt.tol.tolerances) {
+        Comparison<S> c(setup.scene);
+        RunOutput<S> none;
+        AdaptiveStats stats;
+        const Measured m = measure_adaptive(setup, adaptive_pair(pair), study_plan(opt, pair, rtol),
+                                            opt.max_steps, c, none, 0.0, opt.warn_above_pct, stats);
+        r.verdicts.add(rtol, m.verdict);
+        const bool ok = m.outcome.status != Status::diverged;
+        r.max_abs.push_back(ok ? number(m.summary, "max_abs_error_m") : NAN);
+        r.floor_m.push_back(roundoff_floor_m(m.outcome.steps, setup.motion_scale_m()));
+        if (extra) {
+            r.extra_errors.push_back(ok ? number(m.summary, extra->key) : NAN);
+            r.extra_floor_m.push_back(roundoff_floor_m(m.outcome.steps, extra->scale_m.value_or(0.0)));
+        }
+    }
+    return r;
+}
+
+/// The note of a pair's row: the fit's, and whether --atol is too large for the tolerances asked (above a
+/// tenth of the tightest rtol times the motion's scale, the step follows atol there, not rtol).
+std::string tolerance_note(const ToleranceFit& fit, const StudyOptions& opt, double scale_m) {
+    const double tightest = *std::min_element(opt.tol.tolerances.begin(), opt.tol.tolerances.end());
+    std::string note = fit.note;
+    if (opt.tol.atol > 0.1 * tightest * scale_m) {
+        note +=
+            fmt::format("{}--atol {} m is not below a tenth of rtol {} times the motion's scale ({:.4g} m): "
+                        "there the step follows atol, not rtol",
+                        note.empty() ? "" : "; ", opt.tol.atol, tightest, scale_m);
+    }
+    return note;
+}
+
+/// The rows of one explicit pair over the tolerances: its max_abs error against rtol, and the scene's extra
+/// norm when it has one.
+template <SceneSetup Setup>
+void add_tolerance_rows(std::vector<Summary>& rows, const Setup& setup, const AnyMethod& pair,
+                        const StudyOptions& opt, const std::optional<ExtraNorm>& extra) {
+    const ToleranceSeries r = measure_tolerances(setup, pair, opt, extra);
+    const std::vector<double>& rtol = opt.tol.tolerances;
+    const std::string warning = r.verdicts.text(rtol.size(), true);
+    const auto add_row = [&](std::string_view norm, const std::vector<double>& errors,
+                             const std::vector<double>& floor_m, double scale_m) {
+        const ToleranceFit fit = fit_tolerance(rtol, errors, floor_m, ceiling_rel * scale_m);
+        std::optional<double> worst;
+        for (std::size_t i : fit.used) {
+            worst = std::max(worst.value_or(0.0), errors[i] / (rtol[i] * scale_m));
+        }
+        OrderEstimate e; // against rtol: no order; the fit's points, and its r² below
+        e.points = static_cast<int>(fit.used.size());
+        e.note = tolerance_note(fit, opt, scale_m);
+        rows.push_back(order_row(Setup::name, info(pair), norm, e, PredictedAt{}, warning,
+                                 fit.slope ? std::optional<double>(fit.r2) : std::nullopt));
+        add_parameter_columns(rows.back(), setup);
+        add_tolerance_columns(rows.back(), &fit, worst);
+    };
+    add_row("max_abs", r.max_abs, r.floor_m, setup.motion_scale_m());
+    if (extra) {
+        if (extra->scale_m) {
+            add_row(extra->name, r.extra_errors, r.extra_floor_m, *extra->scale_m);
+        } else {
+            Summary row =
+                order_row(Setup::name, info(pair), extra->name,
+                          OrderEstimate{.note = std::string(extra->no_scale_note)}, PredictedAt{}, warning);
+            add_parameter_columns(row, setup);
+            add_tolerance_columns(row, nullptr, std::nullopt);
+            rows.push_back(std::move(row));
+        }
+    }
+}
+
 template <SceneSetup Setup>
 int run_order(const Setup& setup, const StudyOptions& opt) {
+    const StudyMethods chosen = study_methods(opt);
     const std::vector<double> steps = opt.steps_or(default_steps(setup));
-    check_steps(setup, steps, opt.max_steps);
+    if (chosen.fixed) {
+        check_steps(setup, steps, opt.max_steps);
+    }
+    const bool tolerances = !opt.tol.tolerances.empty();
     const std::optional<ExtraNorm> extra = setup.extra_norm();
     std::vector<Summary> rows;
-    for (const AnyMethod& method : opt.methods) {
-        const Series r = measure_series(setup, method, steps, opt, extra);
-        const std::string warning = r.verdicts.text(steps.size());
-        const OrderEstimate e =
-            estimate_order(steps, r.max_abs, floor_rel * r.scale_m, ceiling_rel * r.scale_m);
-        const int p = info(method).order;
-        PredictedAt at = r.at(steps, e);
-        at.fitted_c = fitted_error_coefficient(steps, r.max_abs, e, p);
-        const std::optional<Tableau> tableau = tableau_of(method);
-        at.theory_c = setup.error_coefficient(tableau ? error_constant(*tableau, p) : std::nullopt, p);
-        rows.push_back(order_row(Setup::name, info(method), "max_abs", e, at, warning));
-        add_parameter_columns(rows.back(), setup); // what ran, as a sweep's rows say it
-        if (extra) {
-            OrderEstimate x;
-            if (extra->scale_m) {
-                x = estimate_order(steps, r.extra_errors, floor_rel * *extra->scale_m,
-                                   ceiling_rel * *extra->scale_m);
-            } else {
-                x.note = std::string(extra->no_scale_note);
+    for (const AnyMethod& method : chosen.methods) {
+        if (chosen.fixed) {
+            const std::size_t first = rows.size();
+            add_step_rows(rows, setup, method, steps, opt, extra);
+            for (std::size_t i = first; tolerances && i < rows.size(); ++i) {
+                add_tolerance_columns(rows[i], nullptr, std::nullopt); // a table of both kinds
             }
-            // the prediction is of the trajectory's error, not of the extra norm's
-            rows.push_back(order_row(Setup::name, info(method), extra->name, x, PredictedAt{}, warning));
-            add_parameter_columns(rows.back(), setup);
+        }
+        if (tolerances && is_explicit_pair(method)) {
+            add_tolerance_rows(rows, setup, method, opt, extra);
         }
     }
     write_table(rows, opt.output_path);
@@ -178,7 +312,7 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
 
 Runner setup_order(CLI::App& app) {
     auto opt = std::make_shared<StudyOptions>();
-    add_study(app, *opt, {.dt_default = "12 steps halving from tau/2", .verdict = true});
+    add_study(app, *opt, {.dt_default = "12 steps halving from tau/2", .verdict = true, .tolerances = true});
     return study_runner(opt, [opt](const RunBounds&) {
         return with_scene(*opt, "order", [&](const auto& setup) { return run_order(setup, *opt); });
     });

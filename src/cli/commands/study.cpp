@@ -1,7 +1,9 @@
 // What the studies share: their options, flags, bounds and the table they write.
 #include "cli/commands/study.hpp"
 
+#include "analysis/tableau_methods.hpp"
 #include "cli/flags/flags.hpp"
+#include "cli/scenes/run_options.hpp"
 #include "io/output_file.hpp"
 
 #include <fmt/format.h>
@@ -44,8 +46,58 @@ void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
             if (configure) {
                 configure(app);
             }
+            if (flags.tolerances) {
+                add_tolerances(app, opt.tol.tolerances, opt.tol.atol, opt.tol.controller,
+                               opt.tol.control_given);
+            }
         },
         flags.grid);
+}
+
+StudyMethods study_methods(const StudyOptions& opt) {
+    const ToleranceOptions& tol = opt.tol;
+    if (tol.control_given && tol.tolerances.empty()) {
+        throw UsageError(
+            "--atol, --controller: they set the step-size control; allowed: with --rtol or --tol-range");
+    }
+    StudyMethods r{opt.methods, !opt.steps.empty() || tol.tolerances.empty()};
+    bool all = r.methods.size() == all_methods().size();
+    for (std::size_t i = 0; all && i < r.methods.size(); ++i) {
+        all = info(r.methods[i]).name == info(all_methods()[i]).name;
+    }
+    if (all && !tol.tolerances.empty()) {
+        for (TableauRk& t : library_tableaus()) {
+            if (is_explicit_pair(t)) {
+                r.methods.emplace_back(std::move(t));
+            }
+        }
+    }
+    if (!tol.tolerances.empty() && std::none_of(r.methods.begin(), r.methods.end(), is_explicit_pair)) {
+        throw UsageError("--rtol: none of the methods is an explicit embedded pair, which it steps; allowed: "
+                         "--methods with a pair (odesim methods: an embedded_order), or no --rtol");
+    }
+    for (const AnyMethod& m : r.methods) {
+        if (!r.fixed && !all && !is_explicit_pair(m)) {
+            throw UsageError(
+                fmt::format("--methods: '{}' is not an explicit embedded pair, which --rtol steps, "
+                            "and no --dt was given for its fixed steps; allowed: the pairs, or --dt "
+                            "besides",
+                            info(m).name));
+        }
+    }
+    if (!r.fixed) { // `all` with tolerances only: the pairs alone
+        std::erase_if(r.methods, [](const AnyMethod& m) { return !is_explicit_pair(m); });
+    }
+    return r;
+}
+
+AdaptivePlan study_plan(const StudyOptions& opt, const AnyMethod& pair, double rtol) {
+    RunOptions adaptive;
+    adaptive.method = pair;
+    adaptive.rtol = rtol;
+    adaptive.atol = opt.tol.atol;
+    adaptive.controller = opt.tol.controller;
+    return adaptive_plan(adaptive);
 }
 
 void refuse_target(const char* study) {

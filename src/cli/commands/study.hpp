@@ -4,7 +4,9 @@
 
 #include "analysis/verdict.hpp"
 #include "cli/base/command.hpp"
+#include "cli/flags/flags.hpp"
 #include "cli/scenes/scenes.hpp"
+#include "core/adaptive.hpp"
 #include "io/summary.hpp"
 #include "methods/registry.hpp"
 
@@ -17,6 +19,15 @@
 
 namespace odesim::cli {
 
+/// The tolerances at which a study runs the explicit embedded pairs adaptive (--rtol or --tol-range), and
+/// their step-size control (--atol, --controller).
+struct ToleranceOptions {
+    std::vector<double> tolerances; ///< empty: none given, fixed steps only
+    double atol = default_atol;
+    std::string controller = "pi";
+    bool control_given = false; ///< --atol or --controller given
+};
+
 struct StudyOptions {
     SceneChoice scene;
     std::vector<AnyMethod> methods = all_methods();
@@ -26,6 +37,7 @@ struct StudyOptions {
     bool quiet = false;     ///< -q: no announcement or progress of a big sweep
     bool no_timing = false; ///< --no-timing: the studies that time (sweep, timing) leave those columns empty
     double warn_above_pct = default_warn_above_pct; ///< --warn-above, for the studies that judge runs
+    ToleranceOptions tol;                           ///< for the studies with StudyFlags::tolerances
 
     /// The steps given, or `fallback` when none were.
     const std::vector<double>& steps_or(const std::vector<double>& fallback) const {
@@ -35,20 +47,36 @@ struct StudyOptions {
 
 /// What a study declares besides the shared flags.
 struct StudyFlags {
-    bool methods = true;    ///< --methods
-    bool dt = true;         ///< --dt and --dt-range (mutually exclusive)
-    std::string dt_default; ///< what --help shows as the steps' default: the study's own
-    bool grid = false;      ///< the scene's number flags take lists and ranges (the sweep's grid)
-    bool verdict = false;   ///< --warn-above: the study judges its runs (a warning column)
-    bool timing = false;    ///< --no-timing: the study times its runs
-    bool quiet = false;     ///< -q: the study writes to stderr besides errors (the sweep's announcement)
-    bool target = false;    ///< --target and --hit-radius: the study reports a miss (the sweep's columns)
+    bool methods = true;     ///< --methods
+    bool dt = true;          ///< --dt and --dt-range (mutually exclusive)
+    std::string dt_default;  ///< what --help shows as the steps' default: the study's own
+    bool grid = false;       ///< the scene's number flags take lists and ranges (the sweep's grid)
+    bool verdict = false;    ///< --warn-above: the study judges its runs (a warning column)
+    bool timing = false;     ///< --no-timing: the study times its runs
+    bool quiet = false;      ///< -q: the study writes to stderr besides errors (the sweep's announcement)
+    bool target = false;     ///< --target and --hit-radius: the study reports a miss (the sweep's columns)
+    bool tolerances = false; ///< --rtol, --tol-range, --atol, --controller: the pairs also run adaptive
 };
 
 /// Gives the study subcommand `study` a subcommand per scene, carrying the scene's flags, -o,
 /// --max-steps and what `flags` asks for. `configure` may add study-specific flags to each.
 void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
                const std::function<void(CLI::App&)>& configure = {});
+
+/// The methods a study runs, and whether at fixed steps. Without tolerances: the methods, at fixed steps.
+/// With them: `all` (the methods are every built-in one) adds the library's explicit pairs, which run
+/// at each tolerance, and the methods run at fixed steps too when steps were given. Refused: --atol or
+/// --controller without tolerances, tolerances with no explicit pair among the methods, and, with
+/// tolerances and no steps, a method named that is not an explicit pair (it would have no row).
+struct StudyMethods {
+    std::vector<AnyMethod> methods;
+    bool fixed = true;
+};
+StudyMethods study_methods(const StudyOptions& opt);
+
+/// How an explicit pair runs adaptive at rtol with the study's --atol and --controller (from its first step
+/// the starting step's, no bounds on its steps).
+AdaptivePlan study_plan(const StudyOptions& opt, const AnyMethod& pair, double rtol);
 
 /// Lowers the study's step ceiling to the caller's; refuses more steps than the caller allows.
 void apply_bounds(StudyOptions& opt, const RunBounds& bounds);

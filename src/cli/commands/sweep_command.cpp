@@ -2,7 +2,6 @@
 // a list or a range, times the methods, times the steps — with error, cost and the scene's parameters: the
 // data of a work-precision diagram, or of a parameter study. The points run on a pool of threads; the rows
 // are written in grid order as they finish, through a window of bounded size.
-#include "analysis/tableau_methods.hpp"
 #include "cli/base/command.hpp"
 #include "cli/commands/study.hpp"
 #include "cli/flags/flags.hpp"
@@ -102,52 +101,18 @@ struct GridPoint {
 struct SweepFlags {
     std::int64_t jobs = 0;                   ///< 0: one per core
     std::array<std::int64_t, 2> chunk{1, 1}; ///< --chunk K/N
-    std::vector<double> tolerances;          ///< --rtol, --tol-range: the pairs' rows
-    double atol = default_atol;              ///< --atol
-    std::string controller = "pi";           ///< --controller
-    bool control_given = false;              ///< --atol or --controller given
 };
 
 /// The runs of every scene point, in the rows' order: each method at each step (the steps given, or the
-/// seed's when no tolerance is), then each explicit pair at each tolerance. `all`: the methods are every
-/// built-in one, to which tolerances add the library's explicit pairs. With tolerances and no steps, a
-/// method named that is not an explicit pair is refused: it would have no row.
-std::vector<RunSpec> run_specs(const StudyOptions& opt, const SweepFlags& flags,
-                               const std::vector<double>& steps) {
-    if (flags.control_given && flags.tolerances.empty()) {
-        throw UsageError(
-            "--atol, --controller: they set the step-size control; allowed: with --rtol or --tol-range");
-    }
-    std::vector<AnyMethod> methods = opt.methods;
-    bool all = methods.size() == all_methods().size();
-    for (std::size_t i = 0; all && i < methods.size(); ++i) {
-        all = info(methods[i]).name == info(all_methods()[i]).name;
-    }
-    if (all && !flags.tolerances.empty()) {
-        for (TableauRk& t : library_tableaus()) {
-            if (is_explicit_pair(t)) {
-                methods.emplace_back(std::move(t));
-            }
-        }
-    }
-    if (!flags.tolerances.empty() && std::none_of(methods.begin(), methods.end(), is_explicit_pair)) {
-        throw UsageError("--rtol: none of the methods is an explicit embedded pair, which it steps; allowed: "
-                         "--methods with a pair (odesim methods: an embedded_order), or no --rtol");
-    }
-    const bool fixed = !opt.steps.empty() || flags.tolerances.empty();
+/// seed's when no tolerance is), then each explicit pair at each tolerance (study_methods: which methods).
+std::vector<RunSpec> run_specs(const StudyOptions& opt, const std::vector<double>& steps) {
+    const StudyMethods chosen = study_methods(opt);
     std::vector<RunSpec> runs;
-    for (const AnyMethod& m : methods) {
-        if (!fixed && !all && !is_explicit_pair(m)) {
-            throw UsageError(
-                fmt::format("--methods: '{}' is not an explicit embedded pair, which --rtol steps, "
-                            "and no --dt was given for its fixed steps; allowed: the pairs, or --dt "
-                            "besides",
-                            info(m).name));
-        }
-        for (const double dt : fixed ? steps : std::vector<double>{}) {
+    for (const AnyMethod& m : chosen.methods) {
+        for (const double dt : chosen.fixed ? steps : std::vector<double>{}) {
             runs.push_back({m, dt, false});
         }
-        for (const double rtol : is_explicit_pair(m) ? flags.tolerances : std::vector<double>{}) {
+        for (const double rtol : is_explicit_pair(m) ? opt.tol.tolerances : std::vector<double>{}) {
             runs.push_back({m, rtol, true});
         }
     }
@@ -162,9 +127,8 @@ public:
     /// A worker's scene point and its setup, kept between the rows of one point (write_in_order's cache).
     using Cache = std::optional<std::pair<std::size_t, Setup>>;
 
-    Sweep(const SceneGrid<Flags>& grid, const StudyOptions& opt, const SweepFlags& flags,
-          std::vector<RunSpec> runs)
-        : grid_(grid), opt_(opt), flags_(flags), runs_(std::move(runs)) {}
+    Sweep(const SceneGrid<Flags>& grid, const StudyOptions& opt, std::vector<RunSpec> runs)
+        : grid_(grid), opt_(opt), runs_(std::move(runs)) {}
 
     /// Every row of the grid.
     std::size_t grid_rows() const { return grid_.points() * runs_.size(); }
@@ -197,7 +161,6 @@ public:
 private:
     const SceneGrid<Flags>& grid_;
     const StudyOptions& opt_;
-    const SweepFlags& flags_;
     std::vector<RunSpec> runs_;
     std::size_t begin_ = 0;
     std::size_t end_ = grid_rows();
@@ -228,14 +191,10 @@ private:
             return measure(setup, run.method, run.value, opt_.max_steps, comparison, none, timing_s,
                            opt_.warn_above_pct);
         }
-        RunOptions adaptive;
-        adaptive.method = run.method;
-        adaptive.rtol = run.value;
-        adaptive.atol = flags_.atol;
-        adaptive.controller = flags_.controller;
         AdaptiveStats stats;
-        Measured m = measure_adaptive(setup, adaptive_pair(run.method), adaptive_plan(adaptive),
-                                      opt_.max_steps, comparison, none, timing_s, opt_.warn_above_pct, stats);
+        Measured m =
+            measure_adaptive(setup, adaptive_pair(run.method), study_plan(opt_, run.method, run.value),
+                             opt_.max_steps, comparison, none, timing_s, opt_.warn_above_pct, stats);
         m.summary.add("rtol", run.value);
         return m;
     }
@@ -285,7 +244,7 @@ private:
 template <SceneSetup Setup>
 int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& opt, const SweepFlags& flags,
               const RunBounds& bounds) {
-    std::vector<RunSpec> runs = run_specs(opt, flags, opt.steps_or(seed_steps));
+    std::vector<RunSpec> runs = run_specs(opt, opt.steps_or(seed_steps));
     double rows_in_grid = static_cast<double>(runs.size()); // no overflow: a double
     for (std::size_t i : grid.order) {
         check_points(grid.values[i].size(), std::string(Setup::flags()[i].name).c_str(), bounds);
@@ -297,7 +256,7 @@ int run_sweep(const SceneGrid<typename Setup::Flags>& grid, const StudyOptions& 
                         rows_in_grid, max_grid_rows));
     }
     check_points(grid.points(), "sweep: the grid's scene points", bounds); // after: it cannot overflow now
-    Sweep<Setup> rows(grid, opt, flags, std::move(runs));
+    Sweep<Setup> rows(grid, opt, std::move(runs));
     rows.set_chunk(static_cast<std::size_t>(flags.chunk[0]), static_cast<std::size_t>(flags.chunk[1]));
     OutputFile out(opt.output_path);
     const std::size_t threads = flags.jobs > 0 ? static_cast<std::size_t>(flags.jobs)
@@ -325,12 +284,11 @@ Runner setup_sweep(CLI::App& app) {
                .verdict = true,
                .timing = true,
                .quiet = true,
-               .target = true},
+               .target = true,
+               .tolerances = true},
               [flags](CLI::App& sub) {
                   add_jobs(sub, flags->jobs);
                   add_chunk(sub, flags->chunk);
-                  add_tolerances(sub, flags->tolerances, flags->atol, flags->controller,
-                                 flags->control_given);
               });
     return study_runner(opt, [opt, flags](const RunBounds& bounds) {
         if (const std::optional<int> code =
