@@ -27,13 +27,25 @@ void set_time_scale(StepModes& modes, const std::vector<std::complex<double>>& l
     modes.steps_per_time_scale = modes.time_scale_s / h;
 }
 
+bool AdaptiveSteps::stability_limited() const {
+    return std::isfinite(stable_dt_max_s) && stable_dt_max_s > 0.0 &&
+           dt_mean_s >= stability_limited_fraction * stable_dt_max_s && dt_max_s > stable_dt_max_s;
+}
+
 Verdict judge(double error_m, double scale_m, double threshold_pct, std::int64_t steps,
-              const StepModes& modes) {
+              const StepModes& modes, const AdaptiveSteps* adaptive) {
     Verdict v;
     v.error_pct =
         std::isfinite(error_m) ? 100.0 * error_m / scale_m : std::numeric_limits<double>::infinity();
     v.far = !(v.error_pct <= threshold_pct);
     if (!v.far) {
+        return v;
+    }
+    if (steps < few_steps) {
+        v.reasons |= ended_early;
+    }
+    if (adaptive != nullptr && adaptive->stability_limited()) {
+        v.reasons |= stability_limited;
         return v;
     }
     if (modes.amplification_per_step > 1.0) {
@@ -45,9 +57,6 @@ Verdict judge(double error_m, double scale_m, double threshold_pct, std::int64_t
     if (modes.steps_per_time_scale < resolved_steps) {
         v.reasons |= under_resolved;
     }
-    if (steps < few_steps) {
-        v.reasons |= ended_early;
-    }
     return v;
 }
 
@@ -55,7 +64,8 @@ namespace {
 constexpr std::pair<Reason, const char*> reason_names[] = {{growth, "growth"},
                                                            {sign_flip, "sign-flip"},
                                                            {under_resolved, "under-resolved"},
-                                                           {ended_early, "few-steps"}};
+                                                           {ended_early, "few-steps"},
+                                                           {stability_limited, "stability-limited"}};
 } // namespace
 
 std::string warning_code(const Verdict& v) {
@@ -73,7 +83,8 @@ std::string warning_code(const Verdict& v) {
 }
 
 std::string explain_reasons(const Verdict& v, const StepModes& modes, std::int64_t steps, double dt_s,
-                            bool has_stability_function, const std::string& stable_text) {
+                            bool has_stability_function, const std::string& stable_text,
+                            const AdaptiveSteps* adaptive) {
     std::vector<std::string> parts;
     if ((v.reasons & growth) != 0U) {
         parts.push_back(fmt::format(
@@ -100,6 +111,13 @@ std::string explain_reasons(const Verdict& v, const StepModes& modes, std::int64
     if ((v.reasons & ended_early) != 0U) {
         parts.push_back(fmt::format("few-steps: the run ended after {} step{} of {} s", steps,
                                     steps == 1 ? "" : "s", dt_s));
+    }
+    if ((v.reasons & stability_limited) != 0U && adaptive != nullptr) {
+        parts.push_back(fmt::format("step limited by stability: the accepted steps average {:.3g} % of the "
+                                    "stable limit, {:.4g} s, and reached {:.4g} s past it, where the "
+                                    "tolerance alone led them",
+                                    adaptive->dt_mean_of_stable_pct(), adaptive->stable_dt_max_s,
+                                    adaptive->dt_max_s));
     }
     if (parts.empty()) {
         return modes.known ? "the linear theory names no cause: the step is stable and resolves the motion"

@@ -102,11 +102,35 @@ StepModes step_modes(const Linearisation<D>& lin, double h) {
 
 /// The causes the theory can give for a run far from the exact solution.
 enum Reason : unsigned {
-    growth = 1U,         ///< amplification_per_step > 1
-    sign_flip = 2U,      ///< StepModes::sign_flip
-    under_resolved = 4U, ///< fewer than resolved_steps steps per period or decay time
-    ended_early = 8U,    ///< the run ended within fewer than few_steps steps
+    growth = 1U,             ///< amplification_per_step > 1
+    sign_flip = 2U,          ///< StepModes::sign_flip
+    under_resolved = 4U,     ///< fewer than resolved_steps steps per period or decay time
+    ended_early = 8U,        ///< the run ended within fewer than few_steps steps
+    stability_limited = 16U, ///< an adaptive run whose step stability bounded (AdaptiveSteps)
 };
+
+/// An adaptive run's accepted steps beside its pair's stable limit on the scene (stable_dt_max_s, the
+/// largest step with |R(dt·λ)| ≤ 1 on every eigenvalue λ).
+///
+/// Its step is *limited by stability* when
+///   dt_mean_s ≥ stability_limited_fraction · stable_dt_max_s   and   dt_max_s > stable_dt_max_s:
+/// the run took at most 1/fraction (2) times the t_end/stable_dt_max_s steps that stability alone asks of
+/// any run of the pair that stays bounded, so its cost is stability's; and the controller, led by the
+/// tolerance alone, went past the limit (the mode it then amplifies pushes the step back: the steps
+/// settle at the limit and oscillate about it). A run whose steps are set by its accuracy takes its small
+/// steps over most of its span and meets the first condition only where accuracy happens to ask for the
+/// limit; the second then says that the tolerance would have allowed more.
+struct AdaptiveSteps {
+    double dt_mean_s = 0.0;
+    double dt_max_s = 0.0;
+    double stable_dt_max_s = std::numeric_limits<double>::infinity(); ///< infinite: no limit known
+    /// 100·dt_mean_s / stable_dt_max_s.
+    double dt_mean_of_stable_pct() const { return 100.0 * dt_mean_s / stable_dt_max_s; }
+    bool stability_limited() const;
+};
+
+/// AdaptiveSteps' fraction of the stable limit that the mean step reaches in a run limited by stability.
+inline constexpr double stability_limited_fraction = 0.5;
 
 /// A run judged against the closed form.
 struct Verdict {
@@ -119,17 +143,22 @@ struct Verdict {
 };
 
 /// Judges a run of `steps` steps whose error is error_m (m) on a motion of scale scale_m (> 0), against
-/// the threshold in percent, with the theory of its step.
+/// the threshold in percent, with the theory of its step. An adaptive run (`adaptive`, its modes those of
+/// its mean step) whose step stability limited has that reason instead of its mean step's growth,
+/// sign-flip and under-resolved: the run did not take its mean step all along.
 Verdict judge(double error_m, double scale_m, double threshold_pct, std::int64_t steps,
-              const StepModes& modes);
+              const StepModes& modes, const AdaptiveSteps* adaptive = nullptr);
 
 /// The verdict's word for a table: "" when the run is not far; else its reasons' names joined by '+'
-/// (growth, sign-flip, under-resolved, few-steps), or "inaccurate" when the theory names none.
+/// (growth, sign-flip, under-resolved, few-steps, stability-limited), or "inaccurate" when the theory names
+/// none.
 std::string warning_code(const Verdict& v);
 
 /// The verdict's reasons, spelt out for people: "growth: |R(dt·λ)| = 1.8 per step > 1; ...".
 /// `stable_text` is what the theory says of the method's stable steps ("stable for dt ≤ 0.08 s"), or "".
+/// `adaptive`: the steps of an adaptive run (for the reason stability_limited).
 std::string explain_reasons(const Verdict& v, const StepModes& modes, std::int64_t steps, double dt_s,
-                            bool has_stability_function, const std::string& stable_text);
+                            bool has_stability_function, const std::string& stable_text,
+                            const AdaptiveSteps* adaptive = nullptr);
 
 } // namespace odesim

@@ -78,6 +78,38 @@ TEST(Judge, SignFlipAsTheModesSay) {
     EXPECT_EQ(judge(1.0, 1.0, 10.0, 100, m).reasons & sign_flip, sign_flip);
 }
 
+// An adaptive run is limited by stability when its mean step reaches half the stable limit and its
+// largest passed it; each condition on both sides of its own threshold.
+TEST(AdaptiveSteps, StabilityLimitedAtHalfTheLimitAndPastIt) {
+    const AdaptiveSteps at{0.5, 1.0 + 1e-12, 1.0};
+    EXPECT_TRUE(at.stability_limited());
+    EXPECT_DOUBLE_EQ(at.dt_mean_of_stable_pct(), 50.0);
+    EXPECT_FALSE((AdaptiveSteps{0.4999, 2.0, 1.0}.stability_limited())); // mean below half
+    EXPECT_FALSE((AdaptiveSteps{0.9, 1.0, 1.0}.stability_limited()));    // never past the limit
+    EXPECT_FALSE((AdaptiveSteps{0.9, 2.0}.stability_limited()));         // no limit known
+    EXPECT_FALSE((AdaptiveSteps{0.9, 2.0, 0.0}.stability_limited()));    // grows at every step
+}
+
+// A far adaptive run limited by stability has that reason instead of its mean step's (growth, sign-flip,
+// under-resolved); few-steps stays; a close one has none, and one not limited keeps its mean step's.
+TEST(Judge, StabilityLimitedReplacesTheMeanStepsReasons) {
+    StepModes m = quiet_modes();
+    m.amplification_per_step = 1.5;
+    m.sign_flip = true;
+    m.steps_per_time_scale = 0.5;
+    const AdaptiveSteps limited{0.8, 1.2, 1.0};
+    EXPECT_EQ(judge(1.0, 1.0, 10.0, 100, m, &limited).reasons, unsigned{stability_limited});
+    EXPECT_EQ(judge(1.0, 1.0, 10.0, 4, m, &limited).reasons, stability_limited | ended_early);
+    EXPECT_EQ(judge(0.01, 1.0, 10.0, 100, m, &limited).reasons, 0U);
+    const AdaptiveSteps accurate{0.3, 1.2, 1.0};
+    EXPECT_EQ(judge(1.0, 1.0, 10.0, 100, m, &accurate).reasons, growth | sign_flip | under_resolved);
+    const Verdict v = judge(1.0, 1.0, 10.0, 100, m, &limited);
+    EXPECT_EQ(warning_code(v), "stability-limited");
+    EXPECT_EQ(explain_reasons(v, m, 100, 0.8, true, "", &limited),
+              "step limited by stability: the accepted steps average 80 % of the stable limit, 1 s, and "
+              "reached 1.2 s past it, where the tolerance alone led them");
+}
+
 TEST(WarningCode, NamesTheReasonsInOrder) {
     EXPECT_EQ(warning_code(Verdict{50.0, true, 0U}), "inaccurate");
     EXPECT_EQ(warning_code(Verdict{50.0, true, growth | ended_early}), "growth+few-steps");

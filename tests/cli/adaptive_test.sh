@@ -114,4 +114,34 @@ case_adaptive_order_refusals() {
     expect_usage_error "--atol, --controller" "with --rtol or --tol-range" -- order spring --controller i -o out.csv
 }
 
+# Stability limits the step (analysis/verdict.hpp's AdaptiveSteps): on the cannon with heavy drag (500 kg/s
+# on 2 kg: k = 250 1/s, dopri5 stable for dt <= 0.0132 s) at a loose tolerance the accepted steps settle at
+# the limit, smoothly with the PI controller, oscillating about it with rejections with the I controller;
+# the summary says so, and a run judged far (--warn-above 1e-9) gives that reason instead of its mean step's.
+case_adaptive_stability_limited_heavy_drag() {
+    run cannon --method dopri5 --rtol 1e-3 --drag 500 -o out.csv --summary s.json
+    assert_rc 0
+    py stability_limited "$RUN/out.csv" "$RUN/s.json" true smooth
+    run cannon --method dopri5 --rtol 1e-3 --drag 500 --controller i -o out.csv --summary s.json
+    assert_rc 0
+    py stability_limited "$RUN/out.csv" "$RUN/s.json" true oscillates
+    run cannon --method dopri5 --rtol 1e-3 --drag 500 --warn-above 1e-9 -o out.csv --summary s.json
+    assert_rc 0
+    [[ "$(py_json_value "$RUN/s.json" warning)" == "stability-limited" ]] || fail "warning: $(py_json_value "$RUN/s.json" warning)"
+    assert_contains "$OUT/stderr" "--warn-above 1e-09 %); step limited by stability: the accepted steps average "
+}
+# At a tight tolerance on the same scene, and on the default cannon, accuracy sets the steps: most are far
+# below the limit (the heavy-drag flight's tail still steps at it, a minority of its steps), and the reason
+# of a far run is its mean step's, not stability.
+case_adaptive_not_stability_limited_tight() {
+    run cannon --method dopri5 --rtol 1e-10 --drag 500 -o out.csv --summary s.json
+    assert_rc 0
+    py stability_limited "$RUN/out.csv" "$RUN/s.json" false small
+    run cannon --method dopri5 --rtol 1e-8 --warn-above 1e-9 -o out.csv --summary s.json
+    assert_rc 0
+    py stability_limited "$RUN/out.csv" "$RUN/s.json" false small
+    [[ "$(py_json_value "$RUN/s.json" warning)" == "under-resolved" ]] || fail "warning: $(py_json_value "$RUN/s.json" warning)"
+    assert_not_contains_ci "$OUT/stderr" "limited by stability"
+}
+
 harness_main "$@"

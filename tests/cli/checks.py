@@ -685,6 +685,40 @@ def order_both_kinds(path, fixed, pairs):
             check(not any(tol), f"fixed-step row {r}: tolerance columns")
 
 
+def _accepted_steps(csv_path):
+    """The accepted steps of a trajectory written at every accepted step, with the time each starts at."""
+    header, rows = read_csv(csv_path)
+    t = [float(r[0]) for r in rows]
+    return [(a, b - a) for a, b in zip(t, t[1:])]
+
+
+@cli_check
+def stability_limited(csv_path, json_path, expected, settles):
+    """An adaptive run's stability_limited (json_path) is `expected` (true|false), and its
+    dt_mean_of_stable_pct is 100·dt_mean_s/stable_dt_max_s, as documented: dt_mean ≥ 50 % of the limit and
+    dt_max_s past it. From the trajectory (csv_path, every accepted step), independently: with `settles`
+    smooth, the steps of the flight's second half (but the last, which lands) lie within 1 % of the limit;
+    with oscillates, about it, some above and some below, within 20 %, with steps rejected; with small,
+    the median step is below half the limit."""
+    s = load_json(json_path)
+    limit, mean = s["stable_dt_max_s"], s["dt_mean_s"]
+    check(close(s["dt_mean_of_stable_pct"], 100 * mean / limit, 1e-12), f"dt_mean_of_stable_pct {s['dt_mean_of_stable_pct']}")
+    check(s["stability_limited"] == (mean >= 0.5 * limit and s["dt_max_s"] > limit), "the documented criterion")
+    check(s["stability_limited"] == (expected == "true"), f"stability_limited {s['stability_limited']}, "
+          f"dt_mean {mean} s, dt_max {s['dt_max_s']} s, stable {limit} s")
+    steps = _accepted_steps(csv_path)
+    check(len(steps) == s["accepted_steps"], f"{len(steps)} steps in the trajectory")
+    late = [h / limit for t, h in steps[:-1] if t >= s["t_end_s"] / 2]
+    if settles == "smooth":
+        check(late and all(abs(r - 1) <= 0.01 for r in late), f"late steps / limit {min(late)} to {max(late)}")
+    elif settles == "oscillates":
+        check(late and all(abs(r - 1) <= 0.2 for r in late) and min(late) < 1 < max(late)
+              and s["rejected_steps"] > 0, f"late steps / limit {min(late)} to {max(late)}, rejected {s['rejected_steps']}")
+    else:
+        ratios = sorted(h / limit for _, h in steps)
+        check(ratios[len(ratios) // 2] < 0.5, f"median step / limit {ratios[len(ratios) // 2]}")
+
+
 # ---------------------------------------------------------------------------------------------------------
 # Every flag used or refused (help_test.sh): for every subcommand, every flag its --help lists changes what
 # the command writes (stdout, stderr, files, exit code; timing figures masked), or is refused with exit 2.

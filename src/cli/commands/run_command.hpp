@@ -29,8 +29,9 @@ struct RunCommandOptions {
 };
 
 /// What the theory says of the run's step, dt_s (an adaptive run's mean step), added to its summary (a scene
-/// that is not affine has none: its keys are empty); returns the verdict's warning, with the theory's
-/// reasons, or "".
+/// that is not affine has none: its keys are empty); an adaptive run's, its mean step against the stable
+/// limit and whether stability limited it (AdaptiveSteps). Returns the verdict's warning, with the
+/// theory's reasons, or "".
 template <SceneSetup Setup>
 std::string add_theory(const Setup& setup, const RunOptions& opt, double dt_s, Measured& m) {
     std::string stable_steps;
@@ -44,6 +45,14 @@ std::string add_theory(const Setup& setup, const RunOptions& opt, double dt_s, M
     } else {
         m.summary.add("amplification_per_step", std::optional<double>{});
         m.summary.add("stable_dt_max_s", std::optional<double>{});
+    }
+    if (opt.rtol) {
+        const bool limit = m.adaptive && std::isfinite(m.adaptive->stable_dt_max_s) &&
+                           m.adaptive->stable_dt_max_s > 0.0 && m.adaptive->dt_mean_s > 0.0;
+        m.summary.add("dt_mean_of_stable_pct",
+                      only_if(limit, limit ? m.adaptive->dt_mean_of_stable_pct() : 0.0));
+        m.summary.add("stability_limited",
+                      only_if(m.adaptive.has_value(), m.adaptive && m.adaptive->stability_limited()));
     }
     return verdict_warning(info(opt.method), dt_s, m, stable_steps, setup.motion_scale_m(),
                            Setup::motion_scale_text, opt.warn_above_pct);

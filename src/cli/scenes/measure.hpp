@@ -50,6 +50,8 @@ struct Measured {
     Verdict verdict; ///< the run judged against the closed form
     /// The run's errors predicted by the linear theory (analysis/prediction.hpp), when the method has a map.
     std::optional<Prediction> prediction;
+    /// An adaptive run's steps beside its pair's stable limit (on an affine scene).
+    std::optional<AdaptiveSteps> adaptive;
 };
 
 /// Runs `method` on the setup's scene at dt_s. `comparison` (of the setup's scene) observes the run, then
@@ -63,7 +65,8 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
                  RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct);
 
 /// The adaptive run of an explicit pair (core/adaptive.hpp), measured and judged as measure()'s (dt_s
-/// empty; its modes those of its mean step), `stats` how it stepped; ns_per_step per accepted step.
+/// empty; its modes those of its mean step, its steps against the pair's stable limit in `adaptive`),
+/// `stats` how it stepped; ns_per_step per accepted step.
 template <class Setup>
 Measured measure_adaptive(const Setup& setup, const TableauRk& pair, const AdaptivePlan& plan,
                           std::int64_t max_steps, Comparison<typename Setup::SceneType>& comparison,

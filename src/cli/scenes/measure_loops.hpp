@@ -9,6 +9,7 @@
 #include "core/adaptive.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace odesim::cli {
@@ -113,7 +114,7 @@ void summarize(const Setup& setup, const AnyMethod& method, std::optional<double
     s.add("predicted_final_error_m", only_if(predicted, p.final_error_m));
     // The verdict: a run with no state compared (none after the first) is judged on none.
     m.verdict = judge(compared ? setup.verdict_error_m(out, comparison) : 0.0, setup.motion_scale_m(),
-                      warn_above_pct, out.steps, m.modes);
+                      warn_above_pct, out.steps, m.modes, m.adaptive ? &*m.adaptive : nullptr);
     s.add("motion_scale_m", setup.motion_scale_m());
     s.add("error_of_scale_pct", only_if(compared, m.verdict.error_pct));
     s.add("warning", warning_code(m.verdict));
@@ -152,6 +153,10 @@ Measured measure_adaptive(const Setup& setup, const TableauRk& pair, const Adapt
     }
     if constexpr (AffineScene<S>) {
         m.modes = step_modes(setup, AnyMethod(pair), stats.dt_mean_s());
+        const StabilityTheory limit = step_stability(setup, AnyMethod(pair), stats.dt_mean_s()).theory;
+        m.adaptive = AdaptiveSteps{
+            stats.dt_mean_s(), stats.accepted > 0 ? stats.dt_max_s : 0.0,
+            limit.kind == StabilityKind::finite ? limit.dt_max_s : std::numeric_limits<double>::infinity()};
     } else {
         m.modes.known = false;
     }

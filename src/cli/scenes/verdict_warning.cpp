@@ -31,7 +31,7 @@ std::string verdict_warning(const MethodInfo& method, double dt_s, const Measure
         "motion's scale, {:.4g} m ({}; --warn-above {} %); {}",
         method.name, dt_s, how_far, scale_m, scale_text, warn_above_pct,
         explain_reasons(m.verdict, m.modes, m.outcome.steps, dt_s, method.has_stability_function,
-                        std::string(stable_steps)));
+                        std::string(stable_steps), m.adaptive ? &*m.adaptive : nullptr));
 }
 
 } // namespace odesim::cli
