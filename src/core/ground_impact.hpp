@@ -1,23 +1,10 @@
 // Ground impact: the event that ends a flight when y crosses 0, located inside the last step.
 #pragma once
 
+#include "core/hermite.hpp"
 #include "core/scene.hpp"
 
 namespace odesim {
-
-namespace detail {
-/// Cubic Hermite interpolant on s ∈ [0, 1] of a quantity with values p0, p1 and derivatives (per second)
-/// d0, d1 at the ends of a step of h seconds:
-///   p(s) = h00·p0 + h10·h·d0 + h01·p1 + h11·h·d1,
-///   h00 = 2s³ - 3s² + 1, h10 = s³ - 2s² + s, h01 = -2s³ + 3s², h11 = s³ - s².
-template <class T>
-T hermite(const T& p0, const T& d0, const T& p1, const T& d1, double h, double s) {
-    const double s2 = s * s;
-    const double s3 = s2 * s;
-    return (2 * s3 - 3 * s2 + 1) * p0 + ((s3 - 2 * s2 + s) * h) * d0 + (-2 * s3 + 3 * s2) * p1 +
-           ((s3 - s2) * h) * d1;
-}
-} // namespace detail
 
 /// The flight ends at the first step whose end has y ≤ 0 (axis 1 is up). The impact time is the root
 /// of the cubic Hermite interpolant of y between the step's ends (y and vy known at both), found by
@@ -43,7 +30,7 @@ struct GroundImpact {
         // positive at s = 0 (q(0) = h·vy0 > 0), instead of p, which vanishes there.
         auto height = [&](double s) {
             if (y0 > 0.0) {
-                return detail::hermite(y0, dy0, y1, dy1, h_s, s);
+                return hermite(y0, dy0, y1, dy1, h_s, s);
             }
             return (s * s - 2 * s + 1) * h_s * dy0 + (-2 * s * s + 3 * s) * y1 + (s * s - s) * h_s * dy1;
         };
@@ -60,8 +47,8 @@ struct GroundImpact {
         const V a0 = scene.acceleration(before.x, before.v);
         const V a1 = scene.acceleration(after.x, after.v);
         typename S::StateType impact;
-        impact.x = detail::hermite<V>(before.x, before.v, after.x, after.v, h_s, hi);
-        impact.v = detail::hermite<V>(before.v, a0, after.v, a1, h_s, hi);
+        impact.x = hermite<V>(before.x, before.v, after.x, after.v, h_s, hi);
+        impact.v = hermite<V>(before.v, a0, after.v, a1, h_s, hi);
         impact.x(1) = 0.0;
         t_event_s = t0_s + hi * h_s;
         return impact;

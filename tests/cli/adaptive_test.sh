@@ -144,4 +144,37 @@ case_adaptive_not_stability_limited_tight() {
     assert_not_contains_ci "$OUT/stderr" "limited by stability"
 }
 
+# --output-dt: rows at fixed times, interpolated between the accepted steps; against the closed form
+# within the run's own errors and the interpolation's remainder (checks.py computes both), at every
+# decimal multiple of T and the run's end.
+case_adaptive_output_dt_spring() {
+    local rtol every
+    for rtol in 1e-4 1e-7 1e-10; do
+        run spring --method dopri5 --rtol "$rtol" --exact --no-timing -o accepted.csv --summary s.json
+        assert_rc 0
+        for every in 0.15 0.5; do # the end, 20 s, between multiples and at one
+            run spring --method dopri5 --rtol "$rtol" --exact --no-timing --output-dt "$every" -o timed.csv --summary t.json
+            assert_rc 0
+            cmp -s "$RUN/s.json" "$RUN/t.json" || fail "--output-dt changed the run's summary, not only its rows"
+            py output_dt_spring "$RUN/accepted.csv" "$RUN/timed.csv" "$RUN/t.json" "$every"
+        done
+    done
+}
+case_adaptive_output_dt_cannon_lands() {
+    run cannon --method tsitouras5 --rtol 1e-8 --exact -o accepted.csv --no-timing -q
+    assert_rc 0
+    run cannon --method tsitouras5 --rtol 1e-8 --exact --output-dt 0.1 -o timed.csv --no-timing -q
+    assert_rc 0
+    py output_dt_cannon "$RUN/accepted.csv" "$RUN/timed.csv" 0.1
+}
+case_adaptive_output_dt_refusals() {
+    expect_usage_error "--output-dt: 0.5 s interpolates rows between an adaptive run's accepted steps; allowed: with --rtol" -- \
+        spring --method dopri5 --output-dt 0.5 "${OUTS[@]}"
+    expect_usage_error "--output-dt: '0' is out of range; allowed: a finite number in (0," -- \
+        spring --method dopri5 --rtol 1e-6 --output-dt 0 "${OUTS[@]}"
+    expect_usage_error "--output-dt: '-0.1' is out of range" -- spring --method dopri5 --rtol 1e-6 --output-dt -0.1 "${OUTS[@]}"
+    expect_usage_error "--output-dt: 0.001 s gives 2e+04 rows over the run's 20 s; allowed: at most --max-steps 1000 rows" -- \
+        spring --method dopri5 --rtol 1e-6 --output-dt 1e-3 --max-steps 1000 "${OUTS[@]}"
+}
+
 harness_main "$@"

@@ -719,6 +719,71 @@ def stability_limited(csv_path, json_path, expected, settles):
         check(ratios[len(ratios) // 2] < 0.5, f"median step / limit {ratios[len(ratios) // 2]}")
 
 
+def _hermite_basis(s):
+    """The cubic Hermite basis at s: h00, h10, h01, h11 (core/hermite.hpp)."""
+    return 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s, -2 * s**3 + 3 * s**2, s**3 - s**2
+
+
+@cli_check
+def output_dt_spring(accepted_path, timed_path, json_path, output_dt):
+    """--output-dt on the default spring (5 kg, 15 N/m, from rest at y = 0: y(t) = -(m·g/k)(1 - cos ωt), ω² =
+    k/m, computed here): the timed rows (timed_path) are at exactly the decimal multiples of T, and the last at
+    the run's end; each row's position and velocity lie within what the run's own errors at the accepted
+    steps that bracket it (accepted_path, the same run's rows at its accepted steps) and the interpolation's
+    remainder allow: |H(e) + remainder| ≤ |h00·e0| + |h10·h·e0'| + |h01·e1| + |h11·h·e1'| + h⁴/384·max|y⁗|,
+    with |y⁗| ≤ ω⁴·A and |v⁗| ≤ ω⁵·A, A = m·g/k; and within 100 × rtol × A (item 1's modest factor)."""
+    from decimal import Decimal
+    m, k, g = 5.0, 15.0, 9.81
+    w, amp = math.sqrt(k / m), m * g / k
+    exact_y = lambda t: -amp * (1 - math.cos(w * t))
+    exact_v = lambda t: -amp * w * math.sin(w * t)
+    s = load_json(json_path)
+    _, acc = read_csv(accepted_path)
+    acc = [[float(x) for x in r] for r in acc]
+    check(len(acc) == s["accepted_steps"] + 1, "the accepted rows")
+    _, rows = read_csv(timed_path)
+    rows = [[float(x) for x in r] for r in rows]
+    step = Decimal(output_dt)
+    n = len(rows) - 1  # the rows before the last: every multiple below the end
+    check([r[0] for r in rows[:-1]] == [float(step * i) for i in range(n)], f"row times, not i·{output_dt}")
+    check(rows[-1][0] == s["t_end_s"] == acc[-1][0] and rows[-1][1:3] == acc[-1][1:3], "the last row: the run's end")
+    check(float(step * (n - 1)) < s["t_end_s"] <= float(step * n), "no multiple of T left out before the end")
+    worst = 0.0
+    j = 0
+    for t, y, v, y_exact, err in rows:
+        check(abs(y_exact - exact_y(t)) <= 1e-12 * amp and close(err, abs(y - y_exact), 1e-12), f"exact columns at {t}")
+        while acc[j + 1][0] < t:
+            j += 1
+        (t0, y0, v0, *_), (t1, y1, v1, *_) = acc[j], acc[j + 1]
+        h, sv = t1 - t0, (t - t0) / (t1 - t0)
+        h00, h10, h01, h11 = (abs(b) for b in _hermite_basis(sv))
+        ey0, ey1 = y0 - exact_y(t0), y1 - exact_y(t1)
+        ev0, ev1 = v0 - exact_v(t0), v1 - exact_v(t1)
+        slack = 1e-14 * amp  # the rows' own rounding
+        bound_y = h00 * abs(ey0) + h10 * h * abs(ev0) + h01 * abs(ey1) + h11 * h * abs(ev1) + h**4 / 384 * w**4 * amp
+        # v's derivative is a = -ω²·(y - y_eq): its error is -ω²·e_y
+        bound_v = (h00 * abs(ev0) + h10 * h * w * w * abs(ey0) + h01 * abs(ev1) + h11 * h * w * w * abs(ey1)
+                   + h**4 / 384 * w**5 * amp)
+        check(abs(y - exact_y(t)) <= bound_y + slack, f"y at {t}: error {abs(y - exact_y(t))}, bound {bound_y}")
+        check(abs(v - exact_v(t)) <= bound_v + slack * w, f"v at {t}: error {abs(v - exact_v(t))}, bound {bound_v}")
+        worst = max(worst, abs(y - exact_y(t)))
+    check(worst <= 100 * s["rtol"] * amp, f"rows' error up to {worst} m at rtol {s['rtol']}")
+
+
+@cli_check
+def output_dt_cannon(accepted_path, timed_path, output_dt):
+    """--output-dt on a flight: rows at the decimal multiples of T before the impact, then the impact row of
+    the same run at its accepted steps, byte for byte."""
+    from decimal import Decimal
+    acc = open(accepted_path).read().splitlines()
+    timed = open(timed_path).read().splitlines()
+    check(timed[0] == acc[0] and timed[-1] == acc[-1], "header and the impact row as at the accepted steps")
+    t = [float(r.split(",")[0]) for r in timed[1:-1]]
+    check(t == [float(Decimal(output_dt) * n) for n in range(len(t))], f"row times {t}")
+    t_impact = float(timed[-1].split(",")[0])
+    check(t[-1] < t_impact <= float(Decimal(output_dt) * len(t)), f"the rows end at {t[-1]}, the impact at {t_impact}")
+
+
 # ---------------------------------------------------------------------------------------------------------
 # Every flag used or refused (help_test.sh): for every subcommand, every flag its --help lists changes what
 # the command writes (stdout, stderr, files, exit code; timing figures masked), or is refused with exit 2.

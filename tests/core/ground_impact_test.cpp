@@ -28,7 +28,7 @@ TEST(Hermite, IsExactForCubics) {
     const double t0 = 0.5;
     const double h = 0.4;
     for (double s : {0.0, 0.25, 0.6, 1.0}) {
-        EXPECT_NEAR(detail::hermite(p(t0), dp(t0), p(t0 + h), dp(t0 + h), h, s), p(t0 + s * h), 1e-14);
+        EXPECT_NEAR(hermite(p(t0), dp(t0), p(t0 + h), dp(t0 + h), h, s), p(t0 + s * h), 1e-14);
     }
 }
 

@@ -88,12 +88,24 @@ int run_scene(const Setup& setup, const RunOptions& given) {
         throw UsageError("--summary: '-' is stdout, where the trajectory goes too; allowed: - with -o FILE "
                          "(or a PATH.json|PATH.csv)");
     }
+    check_output_dt(opt, setup.span_s());
     OutputFile out(opt.output_path);
     Comparison<S> comparison(setup.scene);
-    TrajectoryCsv<S, Comparison<S>> csv(out, opt.every, opt.exact ? &comparison : nullptr);
+    Comparison<S> row_comparison(setup.scene); // --output-dt's rows: the closed form at their own times
+    TrajectoryCsv<S, Comparison<S>> csv(out, opt.every,
+                                        !opt.exact        ? nullptr
+                                        : opt.output_dt_s ? &row_comparison
+                                                          : &comparison);
+    ComparedRows<S> compared_rows{row_comparison, csv};
+    std::optional<TimedRows<S>> timed;
     Progress progress(setup.span_s(), Progress::stderr_if_terminal());
     const bool wanted = !opt.quiet || !opt.summary_path.empty();
     RunOutput<S> output{&csv, &progress}; // compared always: -q does not silence the verdict
+    if (opt.output_dt_s) {
+        timed.emplace(setup.scene, *opt.output_dt_s, compared_rows);
+        output.csv = nullptr; // the rows are the timed ones
+        output.timed = &*timed;
+    }
     const double timing_s = wanted && !opt.no_timing ? summary_timing_s : 0.0;
     AdaptiveStats stats;
     Measured m = opt.rtol

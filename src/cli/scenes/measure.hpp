@@ -9,6 +9,7 @@
 #include "core/adaptive.hpp"
 #include "core/integrate.hpp"
 #include "core/observers.hpp"
+#include "core/rows_at_times.hpp"
 #include "io/progress.hpp"
 #include "io/summary.hpp"
 #include "io/trajectory_csv.hpp"
@@ -18,16 +19,40 @@
 
 namespace odesim::cli {
 
-/// What a run writes as it goes, besides the comparison: a trajectory CSV and a progress line, each
-/// optional (a sweep's runs write neither).
+/// The trajectory rows of --output-dt: each row's own comparison (the closed form at its time, for --exact's
+/// columns), then the CSV.
+template <Scene S>
+struct ComparedRows {
+    Comparison<S>& exact;
+    TrajectoryCsv<S, Comparison<S>>& csv;
+    void operator()(std::int64_t n, double t_s, const typename S::StateType& s) {
+        exact(n, t_s, s);
+        csv(n, t_s, s);
+    }
+    void finish(std::int64_t n, double t_s, const typename S::StateType& s) {
+        exact(n, t_s, s);
+        csv.finish(n, t_s, s);
+    }
+};
+
+/// An adaptive run's rows at t = n·T (--output-dt), interpolated between its accepted states.
+template <Scene S>
+using TimedRows = RowsAtTimes<S, ComparedRows<S>>;
+
+/// What a run writes as it goes, besides the comparison: a trajectory CSV (at every kept step, or with
+/// `timed` at fixed times instead) and a progress line, each optional (a sweep's runs write neither).
 template <Scene S>
 struct RunOutput {
     TrajectoryCsv<S, Comparison<S>>* csv = nullptr;
     Progress* progress = nullptr;
+    TimedRows<S>* timed = nullptr;
 
     void operator()(std::int64_t n, double t_s, const typename S::StateType& s) {
         if (csv != nullptr) {
             (*csv)(n, t_s, s);
+        }
+        if (timed != nullptr) {
+            (*timed)(n, t_s, s);
         }
         if (progress != nullptr) {
             (*progress)(n, t_s, s);
@@ -36,6 +61,9 @@ struct RunOutput {
     void finish(std::int64_t n, double t_s, const typename S::StateType& s) {
         if (csv != nullptr) {
             csv->finish(n, t_s, s);
+        }
+        if (timed != nullptr) {
+            timed->finish(n, t_s, s);
         }
         if (progress != nullptr) {
             progress->finish(n, t_s, s);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace odesim::cli {
@@ -38,8 +39,32 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
     add_number(app, "--dt-min", opt.dt_min_s, "smallest step: a run that needs a smaller one fails (s)",
                between(0.0, max_step_s));
     add_optional_number(app, "--dt-max", opt.dt_max_s, "largest step (s)", step_s);
+    add_optional_number(app, "--output-dt", opt.output_dt_s,
+                        "with --rtol: rows at t = n*T instead of at the accepted steps, each the cubic "
+                        "Hermite interpolant of its step (state and derivative at both ends), and the "
+                        "run's last state (s)",
+                        step_s);
     for (const char* flag : {"--atol", "--controller", "--dt-min", "--dt-max"}) {
         needs(app, flag, "--rtol");
+    }
+}
+
+void check_output_dt(const RunOptions& opt, double span_s) {
+    if (!opt.output_dt_s) {
+        return;
+    }
+    const double t = *opt.output_dt_s;
+    if (!opt.rtol) {
+        throw UsageError(fmt::format("--output-dt: {} s interpolates rows between an adaptive run's accepted "
+                                     "steps; allowed: with --rtol (a fixed-step run's rows are at its "
+                                     "steps: --dt, --every)",
+                                     t));
+    }
+    const double rows = std::floor(span_s / t) + 2.0; // t = 0, T, 2T, ... and the last state
+    if (rows > static_cast<double>(opt.max_steps)) {
+        throw UsageError(fmt::format("--output-dt: {} s gives {:.3g} rows over the run's {:.6g} s; allowed: "
+                                     "at most --max-steps {} rows (a larger T)",
+                                     t, rows, span_s, opt.max_steps));
     }
 }
 

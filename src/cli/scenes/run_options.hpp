@@ -35,12 +35,17 @@ struct RunOptions {
     double dt_min_s = 0.0;
     std::optional<double> dt_max_s;
     bool dt_given = false; ///< --dt given: with --rtol, the first step (else the starting-step algorithm's)
+    std::optional<double> output_dt_s; ///< --output-dt T: with --rtol, rows at t = n·T (s)
 };
 
 /// Adds --method, --dt, -o, --exact, --every, --summary, --quiet, --no-timing, --compensated, --max-steps,
-/// --warn-above and the step-size control's --rtol, --atol, --controller, --dt-min, --dt-max to a scene
-/// subcommand, with their validators.
+/// --warn-above and the step-size control's --rtol, --atol, --controller, --dt-min, --dt-max, --output-dt to
+/// a scene subcommand, with their validators.
 void add_run_options(CLI::App& app, RunOptions& opt);
+
+/// Refuses --output-dt without --rtol (a fixed-step run's rows are at its steps), and one that would write
+/// more rows than --max-steps over the run's span_s.
+void check_output_dt(const RunOptions& opt, double span_s);
 
 /// A diverged run's line on stderr and exit_diverged; exit_ok for any other run (`stats` of an adaptive
 /// run: whether its step fell below --dt-min).
