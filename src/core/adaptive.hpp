@@ -1,6 +1,6 @@
 // Step-size control for embedded pairs: the error norm, the I and PI controllers, the starting step, and
-// the adaptive time loop, which serves an explicit pair's stepper (methods/tableau_rk.hpp's PairStepper)
-// on any scene, with the same event and observers as the fixed-step loop.
+// the adaptive time loop, which serves a pair's stepper (methods/tableau_rk.hpp's PairStepper: explicit on
+// any scene, diagonally implicit on an affine one), with the same event and observers as the fixed-step loop.
 #pragma once
 
 #include "core/integrate.hpp"

@@ -164,14 +164,22 @@ public:
         }
     };
 
-    /// An explicit pair's step of any size h (core/adaptive.hpp's loop): the stages as ExplicitStepper's,
-    /// y advanced by the b weights, and err = h·Σ_i (b_i − b̂_i)·k_i, the difference of the two solutions.
+    /// A pair's step of any size h (core/adaptive.hpp's loop): the stages as ExplicitStepper's, y advanced
+    /// by the b weights, and err = h·Σ_i (b_i − b̂_i)·k_i, the difference of the two solutions. A diagonally
+    /// implicit pair (a_ii ≠ 0, on an AffineScene) solves each implicit stage directly: with z the stage's
+    /// explicit part y + h·Σ_{j<i} a_ij·k_j and f affine, k_i = f(z + h·a_ii·k_i) = f(z) + h·a_ii·J·k_i, and
+    /// J = [[0, I], [Ax, Av]] leaves, for g = h·a_ii and f(z) = (F_x, F_v),
+    ///   (I − g·Av − g²·Ax)·k_v = F_v + g·Ax·F_x,   k_x = F_x + g·k_v,
+    /// one D × D solve (lu_inverse, once a step for equal a_ii) and one evaluation a stage, no iteration.
     template <Scene S>
     struct PairStepper {
         int n = 0;
-        std::array<double, max_stages * max_stages> a{}; ///< a_ij, row-major
+        std::array<double, max_stages * max_stages> a{}; ///< a_ij, row-major, j < i
+        std::array<double, max_stages> diag{};           ///< a_ii (all 0: explicit)
         std::array<double, max_stages> b{};
-        std::array<double, max_stages> e{}; ///< b_i − b̂_i
+        std::array<double, max_stages> e{};   ///< b_i − b̂_i
+        Mat<S::dim> ax = Mat<S::dim>::Zero(); ///< an implicit pair's scene linearisation: ∂a/∂x
+        Mat<S::dim> av = Mat<S::dim>::Zero(); ///< and ∂a/∂v
 
         ODESIM_PREPARED_STEP void step(const S& scene, double h, typename S::StateType& s,
                                        typename S::StateType& err) const {
@@ -201,6 +209,8 @@ public:
             Vec<d> dv = Vec<d>::Zero();
             Vec<d> ex = Vec<d>::Zero();
             Vec<d> ev = Vec<d>::Zero();
+            [[maybe_unused]] double g_inverted = 0.0; // the implicit stages' (I − g·Av − g²·Ax)⁻¹, for this g
+            [[maybe_unused]] Mat<d> m_inverse;
             for (int i = 0; i < count; ++i) {
                 Vec<d> xi = s.x;
                 Vec<d> vi = s.v;
@@ -214,6 +224,17 @@ public:
                 const auto k = static_cast<std::size_t>(i);
                 kx[k] = vi;
                 kv[k] = scene.acceleration(xi, vi);
+                if constexpr (AffineScene<S>) {
+                    if (diag[k] != 0.0) [[unlikely]] {
+                        const double g = h * diag[k];
+                        if (g != g_inverted) {
+                            m_inverse = lu_inverse<d>(Mat<d>(Mat<d>::Identity() - g * av - (g * g) * ax));
+                            g_inverted = g;
+                        }
+                        kv[k] = m_inverse * Vec<d>(kv[k] + g * (ax * kx[k]));
+                        kx[k] += g * kv[k];
+                    }
+                }
                 if (b[k] != 0.0) {
                     dx += b[k] * kx[k];
                     dv += b[k] * kv[k];
@@ -245,6 +266,41 @@ public:
             }
             st.b[static_cast<std::size_t>(i)] = t.b(i);
             st.e[static_cast<std::size_t>(i)] = t.b(i) - t.b_hat(i);
+        }
+        return st;
+    }
+
+    /// Whether the pair can step adaptive: explicit, or diagonally implicit (A lower triangular, solved a
+    /// stage at a time on an affine scene).
+    bool adaptive() const { return data_->tableau.is_pair() && data_->kind != TableauKind::implicit; }
+
+    /// The stepper of an explicit or diagonally implicit pair on this scene (the latter's needs its
+    /// linearisation: an AffineScene).
+    template <Scene S>
+    PairStepper<S> pair_stepper(const S& scene) const {
+        if (!implicit()) {
+            return pair_stepper<S>();
+        }
+        const Tableau& t = data_->tableau;
+        if (!adaptive()) {
+            throw std::logic_error("adaptive steps need an explicit or diagonally implicit pair");
+        }
+        PairStepper<S> st;
+        if constexpr (AffineScene<S>) {
+            st.n = t.stages();
+            for (int i = 0; i < t.stages(); ++i) {
+                for (int j = 0; j < i; ++j) {
+                    st.a[static_cast<std::size_t>(i * max_stages + j)] = t.a(i, j);
+                }
+                st.diag[static_cast<std::size_t>(i)] = t.a(i, i);
+                st.b[static_cast<std::size_t>(i)] = t.b(i);
+                st.e[static_cast<std::size_t>(i)] = t.b(i) - t.b_hat(i);
+            }
+            const auto lin = scene.linearisation();
+            st.ax = lin.dadx;
+            st.av = lin.dadv;
+        } else {
+            throw std::logic_error("an implicit pair needs an affine scene");
         }
         return st;
     }

@@ -23,7 +23,29 @@ case_adaptive_tighter_takes_more_steps() {
 }
 case_adaptive_refuses_a_method_without_b_hat() {
     expect_usage_error "--rtol: 'rk4' has no embedded weights" "dopri5" -- cannon --method rk4 --rtol 1e-6 "${OUTS[@]}"
-    expect_usage_error "--rtol: 'tr-bdf2' is an implicit pair" -- spring --method tr-bdf2 --rtol 1e-6 "${OUTS[@]}"
+    # a fully implicit pair (two-stage Radau IIA with first-order weights beside): its stages are one system
+    printf '[tableau]\nname = "radau-pair"\na = [["5/12", "-1/12"], ["3/4", "1/4"]]\nb = ["3/4", "1/4"]\nb_hat = ["1/2", "1/2"]\n' >"$IN/radau-pair.toml"
+    expect_usage_error "--rtol: 'radau-pair (" "' is a fully implicit pair, which steps at a fixed dt only" "tr-bdf2" -- \
+        spring --method "$IN/radau-pair.toml" --rtol 1e-6 "${OUTS[@]}"
+}
+# The diagonally implicit pair tr-bdf2 steps adaptive too, its stages solved one at a time: the summary's
+# keys and counts on both scenes; on the heavy-drag cannon, L-stable, its steps pass every explicit pair's
+# limit (dopri5's, measured by the same run's stable_dt_max_s) and stability limits nothing.
+case_adaptive_diagonally_implicit_pair() {
+    run spring --method tr-bdf2 --rtol 1e-6 --damping 1 -o out.csv --summary s.json
+    assert_rc 0
+    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 3 1e-6
+    run cannon --method tr-bdf2 --rtol 1e-6 -o out.csv --summary s.json
+    assert_rc 0
+    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 3 1e-6
+    run cannon --method dopri5 --rtol 1e-3 --drag 500 -q -o /dev/null --summary explicit.json
+    assert_rc 0
+    run cannon --method tr-bdf2 --rtol 1e-3 --drag 500 -o out.csv --summary s.json
+    assert_rc 0
+    py adaptive_past_explicit_limit "$RUN/s.json" "$RUN/explicit.json"
+    run sweep spring --methods tr-bdf2,dopri5 --rtol 1e-5,1e-7 --no-timing
+    assert_rc 0
+    py adaptive_sweep "$OUT/stdout" "tr-bdf2:rtol=1e-05 tr-bdf2:rtol=1e-07 dopri5:rtol=1e-05 dopri5:rtol=1e-07"
 }
 case_adaptive_flags_need_rtol() {
     local flag
@@ -56,8 +78,8 @@ case_adaptive_sweep_all_pairs() {
     py adaptive_sweep "$OUT/stdout" "$expected"
 }
 case_adaptive_sweep_refusals() {
-    expect_usage_error "--methods: 'rk4' is not an explicit embedded pair" -- sweep spring --methods rk4,dopri5 --rtol 1e-6 -o out.csv
-    expect_usage_error "--rtol: none of the methods is an explicit embedded pair" -- \
+    expect_usage_error "--methods: 'rk4' is not an explicit or diagonally implicit embedded pair" -- sweep spring --methods rk4,dopri5 --rtol 1e-6 -o out.csv
+    expect_usage_error "--rtol: none of the methods is an explicit or diagonally implicit embedded pair" -- \
         sweep spring --methods euler,rk4 --dt 0.01 --rtol 1e-6 -o out.csv
     expect_usage_error "--atol, --controller" "with --rtol or --tol-range" -- sweep spring --atol 1e-6 -o out.csv
     expect_usage_error "--rtol: '0' has '0', which is not a tolerance in [1e-14, 1]" -- sweep spring --rtol 0 -o out.csv
@@ -108,8 +130,8 @@ case_adaptive_order_atol_note() {
     assert_not_contains_ci "$OUT/stdout" "--atol"
 }
 case_adaptive_order_refusals() {
-    expect_usage_error "--methods: 'rk4' is not an explicit embedded pair" -- order spring --methods rk4,dopri5 --rtol 1e-6 -o out.csv
-    expect_usage_error "--rtol: none of the methods is an explicit embedded pair" -- \
+    expect_usage_error "--methods: 'rk4' is not an explicit or diagonally implicit embedded pair" -- order spring --methods rk4,dopri5 --rtol 1e-6 -o out.csv
+    expect_usage_error "--rtol: none of the methods is an explicit or diagonally implicit embedded pair" -- \
         order spring --methods euler,rk4 --rtol 1e-6,1e-7,1e-8 -o out.csv
     expect_usage_error "--atol, --controller" "with --rtol or --tol-range" -- order spring --controller i -o out.csv
 }

@@ -605,6 +605,16 @@ def adaptive_sweep(csv_path, expected):
 
 
 @cli_check
+def adaptive_past_explicit_limit(implicit_path, explicit_path):
+    """An L-stable pair on a stiff scene: no stable limit, nothing limited by stability, and steps past the
+    explicit pair's limit (explicit_path's stable_dt_max_s), on average."""
+    a, b = load_json(implicit_path), load_json(explicit_path)
+    check(a["stable_dt_max_s"] is None and a["dt_mean_of_stable_pct"] is None and a["stability_limited"] is False,
+          f"{a['stable_dt_max_s']} {a['dt_mean_of_stable_pct']} {a['stability_limited']}")
+    check(a["dt_mean_s"] > b["stable_dt_max_s"], f"mean step {a['dt_mean_s']}, explicit limit {b['stable_dt_max_s']}")
+
+
+@cli_check
 def adaptive_tighter(loose_path, tight_path):
     """A tighter rtol: more accepted steps, a smaller mean step, a smaller error."""
     a, b = load_json(loose_path), load_json(tight_path)

@@ -4,23 +4,25 @@
 
 #include "analysis/comparison.hpp"
 #include "analysis/tableau.hpp"
-#include "core/ground_impact.hpp"
 #include "analysis/tableau_methods.hpp"
+#include "core/ground_impact.hpp"
 #include "scenes/cannon.hpp"
 #include "scenes/spring.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 namespace odesim {
 namespace {
 
-std::vector<TableauRk> explicit_pairs() {
+/// The library's pairs that step adaptive: the explicit ones and the diagonally implicit (tr-bdf2).
+std::vector<TableauRk> adaptive_pairs() {
     std::vector<TableauRk> pairs;
     for (TableauRk& t : library_tableaus()) {
-        if (t.tableau().is_pair() && !t.implicit()) {
+        if (t.adaptive()) {
             pairs.push_back(std::move(t));
         }
     }
@@ -28,13 +30,14 @@ std::vector<TableauRk> explicit_pairs() {
 }
 
 /// The pair's estimate on one step of h from the scene's start, against the two solutions stepped apart:
-/// the tableau's own fixed step (b) and its embedded method's (b̂).
+/// the tableau's own fixed step (b) and its embedded method's (b̂) — for a diagonally implicit pair, its
+/// stages solved one at a time against the fixed step's one folded solve of all of them.
 template <class S>
 void expect_estimate_is_the_difference(const TableauRk& pair, const S& scene, double h) {
     const typename S::StateType y0 = scene.initial_state();
     typename S::StateType y = y0;
     typename S::StateType err;
-    pair.pair_stepper<S>().step(scene, h, y, err);
+    pair.pair_stepper(scene).step(scene, h, y, err);
     typename S::StateType by_b = y0;
     pair.prepare(scene, h).step(scene, by_b);
     const Tableau e = embedded_tableau(pair.tableau());
@@ -49,8 +52,9 @@ void expect_estimate_is_the_difference(const TableauRk& pair, const S& scene, do
 }
 
 TEST(EmbeddedPair, TheEstimateIsTheDifferenceOfTheTwoSolutions) {
-    const std::vector<TableauRk> pairs = explicit_pairs();
-    ASSERT_GE(pairs.size(), 6U);
+    const std::vector<TableauRk> pairs = adaptive_pairs();
+    ASSERT_GE(pairs.size(), 7U);
+    ASSERT_TRUE(std::any_of(pairs.begin(), pairs.end(), [](const TableauRk& p) { return p.implicit(); }));
     CannonParams cp;
     cp.drag_kg_per_s = 50.0;
     SpringParams sp;
@@ -96,8 +100,8 @@ AdaptiveRun run_pair(const TableauRk& pair, const S& scene, double rtol, const H
     plan.order = a.order;
     Comparison<S> cmp(scene);
     AdaptiveRun r;
-    r.outcome =
-        integrate_adaptive(scene, pair.pair_stepper<S>(), pair.stages(), plan, horizon, event, cmp, r.stats);
+    r.outcome = integrate_adaptive(scene, pair.pair_stepper(scene), pair.stages(), plan, horizon, event, cmp,
+                                   r.stats);
     r.max_error_m = cmp.max_error_m();
     return r;
 }
@@ -108,7 +112,7 @@ TEST(Adaptive, TighterToleranceTakesMoreStepsForLessError) {
     const Spring spring(sp);
     Horizon h;
     h.t_end_s = 20.0;
-    for (const TableauRk& pair : explicit_pairs()) {
+    for (const TableauRk& pair : adaptive_pairs()) {
         for (const ControllerKind c : {ControllerKind::i, ControllerKind::pi}) {
             const AdaptiveRun loose = run_pair(pair, spring, 1e-4, h, NoEvent{}, c);
             const AdaptiveRun tight = run_pair(pair, spring, 1e-7, h, NoEvent{}, c);

@@ -1,5 +1,5 @@
 // `odesim order cannon|spring`: each method's convergence order estimated from its errors over a range of
-// steps, next to its declared order; and, with tolerances, each explicit pair's tolerance proportionality,
+// steps, next to its declared order; and, with tolerances, each embedded pair's tolerance proportionality,
 // the slope of its adaptive runs' errors against rtol.
 #include "analysis/convergence.hpp"
 #include "analysis/error_coefficient.hpp"
@@ -197,7 +197,7 @@ double roundoff_floor_m(std::int64_t steps, double scale_m) {
     return 10.0 * std::sqrt(static_cast<double>(steps)) * std::numeric_limits<double>::epsilon() * scale_m;
 }
 
-/// One explicit pair's adaptive runs over the tolerances: their errors (NaN where a run diverged), the
+/// One pair's adaptive runs over the tolerances: their errors (NaN where a run diverged), the
 /// round-off floor of each, and their verdicts.
 struct ToleranceSeries {
     std::vector<double> max_abs;
@@ -244,7 +244,7 @@ std::string tolerance_note(const ToleranceFit& fit, const StudyOptions& opt, dou
     return note;
 }
 
-/// The rows of one explicit pair over the tolerances: its max_abs error against rtol, and the scene's extra
+/// The rows of one pair over the tolerances: its max_abs error against rtol, and the scene's extra
 /// norm when it has one.
 template <SceneSetup Setup>
 void add_tolerance_rows(std::vector<Summary>& rows, const Setup& setup, const AnyMethod& pair,
@@ -300,7 +300,7 @@ int run_order(const Setup& setup, const StudyOptions& opt) {
                 add_tolerance_columns(rows[i], nullptr, std::nullopt); // a table of both kinds
             }
         }
-        if (tolerances && is_explicit_pair(method)) {
+        if (tolerances && is_adaptive_pair(method)) {
             add_tolerance_rows(rows, setup, method, opt, extra);
         }
     }

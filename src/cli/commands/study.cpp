@@ -72,21 +72,23 @@ StudyMethods study_methods(const StudyOptions& opt) {
             }
         }
     }
-    if (!tol.tolerances.empty() && std::none_of(r.methods.begin(), r.methods.end(), is_explicit_pair)) {
-        throw UsageError("--rtol: none of the methods is an explicit embedded pair, which it steps; allowed: "
-                         "--methods with a pair (odesim methods: an embedded_order), or no --rtol");
+    if (!tol.tolerances.empty() && std::none_of(r.methods.begin(), r.methods.end(), is_adaptive_pair)) {
+        throw UsageError(
+            "--rtol: none of the methods is an explicit or diagonally implicit embedded pair, "
+            "which it steps; allowed: --methods with a pair (odesim methods: an embedded_order), "
+            "or no --rtol");
     }
     for (const AnyMethod& m : r.methods) {
-        if (!r.fixed && !all && !is_explicit_pair(m)) {
+        if (!r.fixed && !all && !is_adaptive_pair(m)) {
             throw UsageError(
-                fmt::format("--methods: '{}' is not an explicit embedded pair, which --rtol steps, "
-                            "and no --dt was given for its fixed steps; allowed: the pairs, or --dt "
-                            "besides",
+                fmt::format("--methods: '{}' is not an explicit or diagonally implicit embedded pair, which "
+                            "--rtol steps, and no --dt was given for its fixed steps; allowed: the pairs, or "
+                            "--dt besides",
                             info(m).name));
         }
     }
     if (!r.fixed) { // `all` with tolerances only: the pairs alone
-        std::erase_if(r.methods, [](const AnyMethod& m) { return !is_explicit_pair(m); });
+        std::erase_if(r.methods, [](const AnyMethod& m) { return !is_adaptive_pair(m); });
     }
     return r;
 }

@@ -19,7 +19,7 @@
 
 namespace odesim::cli {
 
-/// The tolerances at which a study runs the explicit embedded pairs adaptive (--rtol or --tol-range), and
+/// The tolerances at which a study runs the embedded pairs adaptive (--rtol or --tol-range), and
 /// their step-size control (--atol, --controller).
 struct ToleranceOptions {
     std::vector<double> tolerances; ///< empty: none given, fixed steps only
@@ -64,17 +64,18 @@ void add_study(CLI::App& study, StudyOptions& opt, StudyFlags flags,
                const std::function<void(CLI::App&)>& configure = {});
 
 /// The methods a study runs, and whether at fixed steps. Without tolerances: the methods, at fixed steps.
-/// With them: `all` (the methods are every built-in one) adds the library's explicit pairs, which run
-/// at each tolerance, and the methods run at fixed steps too when steps were given. Refused: --atol or
-/// --controller without tolerances, tolerances with no explicit pair among the methods, and, with
-/// tolerances and no steps, a method named that is not an explicit pair (it would have no row).
+/// With them: the pairs that step adaptive (is_adaptive_pair: explicit, or diagonally implicit when named)
+/// run at each tolerance, `all` (the methods are every built-in one) adding the library's explicit pairs,
+/// and the methods run at fixed steps too when steps were given. Refused: --atol or --controller without
+/// tolerances, tolerances with no such pair among the methods, and, with tolerances and no steps, a method
+/// named that is no such pair (it would have no row).
 struct StudyMethods {
     std::vector<AnyMethod> methods;
     bool fixed = true;
 };
 StudyMethods study_methods(const StudyOptions& opt);
 
-/// How an explicit pair runs adaptive at rtol with the study's --atol and --controller (from its first step
+/// How a pair runs adaptive at rtol with the study's --atol and --controller (from its first step
 /// the starting step's, no bounds on its steps).
 AdaptivePlan study_plan(const StudyOptions& opt, const AnyMethod& pair, double rtol);
 

@@ -84,7 +84,7 @@ std::string announcement(const Rows& rows, std::size_t threads) {
         rows.rows(), total_s, readable, threads, threads == 1 ? "" : "s", size, sampled_rows);
 }
 
-/// One run of a scene point: a method at a fixed step, or an explicit pair at a tolerance.
+/// One run of a scene point: a method at a fixed step, or a pair at a tolerance.
 struct RunSpec {
     AnyMethod method;
     double value; ///< the step (s), or the relative tolerance
@@ -104,7 +104,7 @@ struct SweepFlags {
 };
 
 /// The runs of every scene point, in the rows' order: each method at each step (the steps given, or the
-/// seed's when no tolerance is), then each explicit pair at each tolerance (study_methods: which methods).
+/// seed's when no tolerance is), then each pair at each tolerance (study_methods: which methods).
 std::vector<RunSpec> run_specs(const StudyOptions& opt, const std::vector<double>& steps) {
     const StudyMethods chosen = study_methods(opt);
     std::vector<RunSpec> runs;
@@ -112,7 +112,7 @@ std::vector<RunSpec> run_specs(const StudyOptions& opt, const std::vector<double
         for (const double dt : chosen.fixed ? steps : std::vector<double>{}) {
             runs.push_back({m, dt, false});
         }
-        for (const double rtol : is_explicit_pair(m) ? opt.tol.tolerances : std::vector<double>{}) {
+        for (const double rtol : is_adaptive_pair(m) ? opt.tol.tolerances : std::vector<double>{}) {
             runs.push_back({m, rtol, true});
         }
     }

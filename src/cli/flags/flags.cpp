@@ -160,8 +160,9 @@ void add_warn_above(CLI::App& app, double& into) {
 void add_tolerances(CLI::App& app, std::vector<double>& into, double& atol, std::string& controller,
                     bool& control_given) {
     CLI::Option* list = add_parsed(app, "--rtol",
-                                   "comma-separated relative tolerances: each explicit embedded pair also "
-                                   "runs adaptive at each",
+                                   "comma-separated relative tolerances: each explicit or diagonally "
+                                   "implicit embedded pair also runs adaptive at each (with --methods all, "
+                                   "the library's explicit pairs)",
                                    tolerance_list(into));
     CLI::Option* range =
         add_parsed(app, "--tol-range", "LO:HI:N, N tolerances log-spaced, as --rtol", tolerance_range(into));

@@ -92,7 +92,7 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
                  Comparison<typename Setup::SceneType>& comparison,
                  RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct);
 
-/// The adaptive run of an explicit pair (core/adaptive.hpp), measured and judged as measure()'s (dt_s
+/// The adaptive run of an explicit or diagonally implicit pair (core/adaptive.hpp), measured and judged as measure()'s (dt_s
 /// empty; its modes those of its mean step, its steps against the pair's stable limit in `adaptive`),
 /// `stats` how it stepped; ns_per_step per accepted step.
 template <class Setup>

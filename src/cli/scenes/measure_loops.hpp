@@ -122,7 +122,7 @@ void summarize(const Setup& setup, const AnyMethod& method, std::optional<double
     setup.add_fields(s, out, comparison);
 }
 
-/// An explicit pair's adaptive run (core/adaptive.hpp) on the setup's scene, observed as measure()'s, its
+/// A pair's adaptive run (core/adaptive.hpp) on the setup's scene, observed as measure()'s, its
 /// ns_per_step the time per accepted step; judged with the theory of its mean step. The summary is
 /// measure()'s with dt_s empty, and `stats` says how it stepped.
 template <class Setup>
@@ -132,7 +132,7 @@ Measured measure_adaptive(const Setup& setup, const TableauRk& pair, const Adapt
                           double warn_above_pct, AdaptiveStats& stats) {
     using S = typename Setup::SceneType;
     const Horizon horizon = setup.horizon(max_steps);
-    const auto stepper = pair.pair_stepper<S>();
+    const auto stepper = pair.pair_stepper(setup.scene);
     Observed<S> observers{comparison, output};
     Measured m;
     m.outcome = integrate_adaptive(setup.scene, stepper, pair.stages(), plan, horizon, setup.event(),

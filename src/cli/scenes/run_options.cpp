@@ -88,11 +88,11 @@ int report_divergence(const Outcome& outcome, std::int64_t max_steps, const Adap
 }
 
 namespace {
-/// "heun-euler, bogacki-shampine, ...": the explicit pairs of the library.
-std::string explicit_pairs() {
+/// "heun-euler, bogacki-shampine, ...": the pairs of the library that step adaptive.
+std::string adaptive_pairs() {
     std::string names;
     for (const TableauRk& t : library_tableaus()) {
-        if (is_explicit_pair(t)) {
+        if (t.adaptive()) {
             names += fmt::format("{}{}", names.empty() ? "" : ", ", t.name());
         }
     }
@@ -105,17 +105,22 @@ bool is_explicit_pair(const AnyMethod& m) {
     return t != nullptr && t->tableau().is_pair() && !t->implicit();
 }
 
+bool is_adaptive_pair(const AnyMethod& m) {
+    const auto* t = std::get_if<TableauRk>(&m);
+    return t != nullptr && t->adaptive();
+}
+
 const TableauRk& adaptive_pair(const AnyMethod& method) {
     const auto* tableau = std::get_if<TableauRk>(&method);
-    if (!is_explicit_pair(method)) {
+    if (!is_adaptive_pair(method)) {
         throw UsageError(
-            fmt::format("--rtol: '{}' {}; allowed: an explicit embedded pair ({}, or a tableau file "
-                        "with b_hat)",
+            fmt::format("--rtol: '{}' {}; allowed: an explicit or diagonally implicit embedded pair ({}, or "
+                        "a tableau file with b_hat)",
                         info(method).name,
                         tableau != nullptr && tableau->tableau().is_pair()
-                            ? "is an implicit pair, which steps at a fixed dt only"
+                            ? "is a fully implicit pair, which steps at a fixed dt only"
                             : "has no embedded weights to control its step with",
-                        explicit_pairs()));
+                        adaptive_pairs()));
     }
     return *tableau;
 }

@@ -55,7 +55,10 @@ int report_divergence(const Outcome& outcome, std::int64_t max_steps, const Adap
 /// Whether `m` is an explicit embedded pair, which --rtol can step.
 bool is_explicit_pair(const AnyMethod& m);
 
-/// The method --rtol steps with: an explicit pair, or refused naming the pairs there are.
+/// Whether `m` is an embedded pair --rtol can step: explicit, or diagonally implicit (on an affine scene).
+bool is_adaptive_pair(const AnyMethod& m);
+
+/// The method --rtol steps with: an explicit or diagonally implicit pair, or refused naming those there are.
 const TableauRk& adaptive_pair(const AnyMethod& method);
 
 /// How --rtol, --atol, --controller, --dt (the first step, when given), --dt-min and --dt-max step.
