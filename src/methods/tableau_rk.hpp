@@ -170,7 +170,7 @@ public:
     /// explicit part y + h·Σ_{j<i} a_ij·k_j and f affine, k_i = f(z + h·a_ii·k_i) = f(z) + h·a_ii·J·k_i, and
     /// J = [[0, I], [Ax, Av]] leaves, for g = h·a_ii and f(z) = (F_x, F_v),
     ///   (I − g·Av − g²·Ax)·k_v = F_v + g·Ax·F_x,   k_x = F_x + g·k_v,
-    /// one D × D solve (lu_inverse, once a step for equal a_ii) and one evaluation a stage, no iteration.
+    /// one D × D inverse (lu_inverse) and one evaluation a stage, no iteration.
     template <Scene S>
     struct PairStepper {
         int n = 0;
@@ -209,8 +209,6 @@ public:
             Vec<d> dv = Vec<d>::Zero();
             Vec<d> ex = Vec<d>::Zero();
             Vec<d> ev = Vec<d>::Zero();
-            [[maybe_unused]] double g_inverted = 0.0; // the implicit stages' (I − g·Av − g²·Ax)⁻¹, for this g
-            [[maybe_unused]] Mat<d> m_inverse;
             for (int i = 0; i < count; ++i) {
                 Vec<d> xi = s.x;
                 Vec<d> vi = s.v;
@@ -227,11 +225,8 @@ public:
                 if constexpr (AffineScene<S>) {
                     if (diag[k] != 0.0) [[unlikely]] {
                         const double g = h * diag[k];
-                        if (g != g_inverted) {
-                            m_inverse = lu_inverse<d>(Mat<d>(Mat<d>::Identity() - g * av - (g * g) * ax));
-                            g_inverted = g;
-                        }
-                        kv[k] = m_inverse * Vec<d>(kv[k] + g * (ax * kx[k]));
+                        const Mat<d> m = Mat<d>::Identity() - g * av - (g * g) * ax;
+                        kv[k] = lu_inverse<d>(m) * Vec<d>(kv[k] + g * (ax * kx[k]));
                         kx[k] += g * kv[k];
                     }
                 }

@@ -272,9 +272,9 @@ void add_tolerance_rows(std::vector<Summary>& rows, const Setup& setup, const An
         if (extra->scale_m) {
             add_row(extra->name, r.extra_errors, r.extra_floor_m, *extra->scale_m);
         } else {
-            Summary row =
-                order_row(Setup::name, info(pair), extra->name,
-                          OrderEstimate{.note = std::string(extra->no_scale_note)}, PredictedAt{}, warning);
+            OrderEstimate none;
+            none.note = std::string(extra->no_scale_note);
+            Summary row = order_row(Setup::name, info(pair), extra->name, none, PredictedAt{}, warning);
             add_parameter_columns(row, setup);
             add_tolerance_columns(row, nullptr, std::nullopt);
             rows.push_back(std::move(row));
