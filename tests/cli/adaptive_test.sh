@@ -91,29 +91,35 @@ case_adaptive_sweep_refusals() {
 # scale. --atol 1e-14 so that rtol alone sets the step: at the tightest tolerance rtol·|y| is 5e-11 m on
 # the cannon (scale 0.57 m) and 3e-10 m on the spring (3.3 m), far above it.
 check_tolerance_proportionality() {
-    local scene=$1
-    shift
+    local scene=$1 controller=$2
+    shift 2
     load_methods
-    run_to order.csv order "$scene" --tol-range 1e-10:1e-4:7 --atol 1e-14
+    run_to order.csv order "$scene" --tol-range 1e-10:1e-4:7 --atol 1e-14 --controller "$controller"
     assert_rc 0
-    run_to sweep.csv sweep "$scene" --tol-range 1e-10:1e-4:7 --atol 1e-14 --no-timing
+    run_to sweep.csv sweep "$scene" --tol-range 1e-10:1e-4:7 --atol 1e-14 --controller "$controller" --no-timing
     assert_rc 0
     py tolerance_proportionality "$OUT/order.csv" "$OUT/sweep.csv" "$METHODS_CSV" 1e-10 1e-4 7 100 "$@"
 }
-# Left out of the slope's bound on the cannon (drag 50 kg/s on 2 kg: k = 25 1/s, a flight of 1.5 s), as
-# measured: cash-karp's slope is 0.78 (its local slopes fall from 0.94 at 1e-10 to 0.57 at 1e-4: at the
-# loose end the steps, h·k ≈ 0.5, are outside the estimate's asymptotic range) and fehlberg45's 0.71
-# (it steps its fourth-order solution, so theory's slope is p/(p̂) = 4/5 = 0.8 at best, and it too falls
-# below that at the loose end). The other four: 0.88 (dopri5) to 1.00 (heun-euler).
+# Left out of the slope's bound on the cannon (drag 50 kg/s on 2 kg: k = 25 1/s, a flight of 1.5 s) with
+# the default PI controller, as measured: cash-karp's slope is 0.78 (its local slopes fall from 0.94 at
+# 1e-10 to 0.57 at 1e-4: the loose runs err less than proportionally) and fehlberg45's 0.71 (it steps its
+# fourth-order solution, so theory's slope is p/(p̂) = 4/5 = 0.8 at best). The other four: 0.88 (dopri5)
+# to 1.00 (heun-euler). With the I controller the same two reach 0.85 and 0.83 (the next case): the PI
+# controller's memory of the last error is what lowers the loose runs' errors.
 case_adaptive_order_tolerance_proportional_cannon() {
-    check_tolerance_proportionality cannon slope:cash-karp slope:fehlberg45
+    check_tolerance_proportionality cannon pi slope:cash-karp slope:fehlberg45
+}
+case_adaptive_order_tolerance_proportional_cannon_i() {
+    check_tolerance_proportionality cannon i
 }
 # Left out of the factor's bound on the spring: fehlberg45, whose error grows against rtol as rtol
-# shrinks (slope 0.81 < 1: 14 times rtol·scale at 1e-4, 180 at 1e-10). Its slope, and every other pair's
-# (1.00 to 1.07, the factor at most 21), hold.
+# shrinks (slope 0.81 < 1: 14 times rtol·scale at 1e-4, 180 at 1e-10; 490 with the I controller). Its
+# slope, and every other pair's (1.00 to 1.07, the factor at most 21; with I 1.00 to 1.09, at most 47),
+# hold.
 case_adaptive_order_tolerance_proportional_spring() {
-    check_tolerance_proportionality spring factor:fehlberg45
+    check_tolerance_proportionality spring pi factor:fehlberg45
 }
+
 # Both kinds in one table: the fixed-step rows of every method named, then each pair's row against rtol.
 case_adaptive_order_both_kinds() {
     run order spring --methods rk4,dopri5,bogacki-shampine --dt-range 0.001:0.1:8 --rtol 1e-5,1e-6,1e-7,1e-8
