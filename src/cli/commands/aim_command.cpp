@@ -61,9 +61,10 @@ Verdict judge_shot(const AimOptions& opt, const CannonParams& p, std::string_vie
     RunOutput<Cannon> none;
     const Measured m =
         measure(setup, opt.method, opt.dt_s, opt.max_steps, comparison, none, 0.0, opt.warn_above_pct);
-    const std::string warning = verdict_warning(
-        info(opt.method), opt.dt_s, m, stable_steps_text(step_stability(setup, opt.method, opt.dt_s).theory),
-        setup.motion_scale_m(), CannonSetup::motion_scale_text, opt.warn_above_pct);
+    const std::string warning =
+        verdict_warning(info(opt.method), opt.dt_s, m,
+                        stable_steps_text(step_stability(setup, opt.method, opt.dt_s).theory),
+                        setup.motion_scale_m(), CannonSetup::motion_scale_text, opt.warn_above_pct);
     if (!warning.empty()) {
         fmt::print(stderr, "{} ({}, elevation {:.4f} deg, powder {} kg)\n", warning, which, p.elevation_deg,
                    p.powder_kg);

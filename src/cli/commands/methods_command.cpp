@@ -1,10 +1,10 @@
 // `odesim methods`: the registry and the tableau library as CSV, with the tableau analysis of every method
 // that has a tableau;
 // `odesim methods --check FILE`: that analysis of a tableau file.
-#include "analysis/tableau_methods.hpp"
 #include "cli/base/command.hpp"
 #include "cli/base/errors.hpp"
 #include "cli/flags/flags.hpp"
+#include "analysis/tableau_methods.hpp"
 #include "methods/registry.hpp"
 
 #include <fmt/format.h>
@@ -18,9 +18,8 @@ namespace odesim::cli {
 namespace {
 
 /// The analysis columns of `odesim methods`.
-constexpr const char* analysis_header =
-    "kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,"
-    "error_constant,principal_error_norm,embedded_order,embedded_real_axis_limit";
+constexpr const char* analysis_header = "kind,stage_order,real_axis_limit,imag_axis_limit,a_stable,l_stable,"
+                                        "error_constant,principal_error_norm,embedded_order,embedded_real_axis_limit";
 
 /// A stable interval's end, to 10 significant digits (the analysis finds it to 10⁻¹² relative); empty when
 /// the interval is unbounded or there is no R(z).
