@@ -1,5 +1,6 @@
 // One step of an isotropic affine scene as an affine map of the state: the exact flow's (e^(h·Ĵ)) and the
-// states it advances, for the closed form along a run (exact_path.hpp) and the predicted runs (prediction.hpp).
+// states it advances, for the closed form along a run (exact_path.hpp) and the predicted runs
+// (prediction.hpp).
 #pragma once
 
 #include "core/state.hpp"

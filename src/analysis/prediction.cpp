@@ -67,9 +67,9 @@ struct TableauKey {
 
 AffineStep compute_exact_step(double h, double omega2, double gamma) {
     using M3 = Eigen::Matrix<long double, 3, 3>;
-    // Balanced first: Z = h·Ĵ in the units (x, h·v, h²·1) is D·Z·D⁻¹ = [[0, 1, 0], [−(ωh)², −γh, 1], [0, 0, 0]]
-    // with D = diag(1, h, h²), whose norm is that of its modes (a stiff spring's h·Ĵ has ω²·h ≫ 1 in metres
-    // and seconds, and the squarings would multiply its round-off by 2^s); e^Z = D⁻¹·e^(D·Z·D⁻¹)·D.
+    // Balanced first: Z = h·Ĵ in the units (x, h·v, h²·1) is D·Z·D⁻¹ = [[0, 1, 0], [−(ωh)², −γh, 1], [0, 0,
+    // 0]] with D = diag(1, h, h²), whose norm is that of its modes (a stiff spring's h·Ĵ has ω²·h ≫ 1 in
+    // metres and seconds, and the squarings would multiply its round-off by 2^s); e^Z = D⁻¹·e^(D·Z·D⁻¹)·D.
     const long double hl = h;
     const Eigen::Matrix<long double, 3, 1> d(1.0L, hl, hl * hl);
     M3 z = hl * augmented_generator(omega2, gamma).cast<long double>();

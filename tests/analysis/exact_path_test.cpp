@@ -45,7 +45,8 @@ Reference spring_reference(const SpringParams& p, long double t) {
     return {y_eq + decay * (u0 * cc + b * ss), decay * (v0 * cc - (alpha * b + d * u0) * ss)};
 }
 
-/// One axis of the cannon: v = v0·e^(−kt) + a·(1 − e^(−kt))/k, x = v0·(1 − e^(−kt))/k + a·(t − (1 − e^(−kt))/k)/k.
+/// One axis of the cannon: v = v0·e^(−kt) + a·(1 − e^(−kt))/k, x = v0·(1 − e^(−kt))/k + a·(t − (1 −
+/// e^(−kt))/k)/k.
 Reference cannon_axis_reference(long double v0, long double a, long double k, long double t) {
     if (k == 0) {
         return {v0 * t + a * t * t / 2, v0 + a * t};

@@ -605,11 +605,193 @@ def adaptive_sweep(csv_path, expected):
 
 
 @cli_check
+def adaptive_past_explicit_limit(implicit_path, explicit_path):
+    """An L-stable pair on a stiff scene: no stable limit, nothing limited by stability, and steps past the
+    explicit pair's limit (explicit_path's stable_dt_max_s), on average."""
+    a, b = load_json(implicit_path), load_json(explicit_path)
+    check(a["stable_dt_max_s"] is None and a["dt_mean_of_stable_pct"] is None and a["stability_limited"] is False,
+          f"{a['stable_dt_max_s']} {a['dt_mean_of_stable_pct']} {a['stability_limited']}")
+    check(a["dt_mean_s"] > b["stable_dt_max_s"], f"mean step {a['dt_mean_s']}, explicit limit {b['stable_dt_max_s']}")
+
+
+@cli_check
 def adaptive_tighter(loose_path, tight_path):
     """A tighter rtol: more accepted steps, a smaller mean step, a smaller error."""
     a, b = load_json(loose_path), load_json(tight_path)
     check(b["accepted_steps"] > a["accepted_steps"] and b["dt_mean_s"] < a["dt_mean_s"], "steps")
     check(b["max_abs_error_m"] < a["max_abs_error_m"], f"errors {a['max_abs_error_m']} {b['max_abs_error_m']}")
+
+
+def explicit_pairs(methods_csv):
+    """The explicit embedded pairs of `odesim methods` (an embedded_order, not implicit), in its order."""
+    header, rows = read_csv(methods_csv)
+    rows = [dict(zip(header, r)) for r in rows]
+    return [r["name"] for r in rows if r["embedded_order"] != "" and r["implicit"] == "false"]
+
+
+def _slope(xs, ys):
+    """The least-squares slope of log y against log x."""
+    lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
+    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+
+
+@cli_check
+def tolerance_proportionality(order_path, sweep_path, methods_csv, rtol_lo, rtol_hi, points, factor, *excluded):
+    """`odesim order --tol-range` (order_path) against the sweep's rows at the same tolerances (sweep_path):
+    a max_abs row per explicit pair of `odesim methods`, fitted over the whole range (every point), its
+    tolerance_slope the least-squares slope of the sweep's max_abs_error_m against rtol, within [0.8, 1.2];
+    every run's error within `factor` of rtol times the motion's scale, and error_per_tol_max the largest
+    of those ratios. `excluded`: slope:METHOD or factor:METHOD, a bound not held (the case says why)."""
+    pairs = explicit_pairs(methods_csv)
+    check(len(pairs) >= 6, f"explicit pairs {pairs}")
+    h, rows = read_csv(order_path)
+    col = {k: i for i, k in enumerate(h)}
+    check(h[-4:] == ["rtol_lo", "rtol_hi", "tolerance_slope", "error_per_tol_max"], f"header {h}")
+    fits = {r[col["method"]]: r for r in rows if r[col["norm"]] == "max_abs"}
+    check(list(fits) == pairs, f"max_abs rows of {list(fits)}, explicit pairs {pairs}")
+    sh, srows = read_csv(sweep_path)
+    sc = {k: i for i, k in enumerate(sh)}
+    for m in pairs:
+        r = fits[m]
+        runs = [x for x in srows if x[sc["method"]] == m]
+        check(len(runs) == int(points) and all(x[sc["status"]] in ("completed", "landed") for x in runs), f"{m}: runs")
+        rtol = [float(x[sc["rtol"]]) for x in runs]
+        err = [float(x[sc["max_abs_error_m"]]) for x in runs]
+        scale = float(runs[0][sc["motion_scale_m"]])
+        check(r[col["estimated_order"]] == "" and r[col["dt_lo_s"]] == "", f"{m}: a tolerance row has no order")
+        check(int(r[col["points"]]) == int(points) and close(float(r[col["rtol_lo"]]), float(rtol_lo))
+              and close(float(r[col["rtol_hi"]]), float(rtol_hi)), f"{m}: fitted over {r[col['points']]} points, "
+              f"{r[col['rtol_lo']]} to {r[col['rtol_hi']]}")
+        slope = float(r[col["tolerance_slope"]])
+        check(close(slope, _slope(rtol, err), 1e-9), f"{m}: slope {slope}, the sweep's {_slope(rtol, err)}")
+        if f"slope:{m}" not in excluded:
+            check(0.8 <= slope <= 1.2, f"{m}: error against rtol with slope {slope}, not within [0.8, 1.2]")
+        ratios = [e / (t * scale) for e, t in zip(err, rtol)]
+        check(close(float(r[col["error_per_tol_max"]]), max(ratios), 1e-9), f"{m}: error_per_tol_max")
+        if f"factor:{m}" not in excluded:
+            check(max(ratios) <= float(factor), f"{m}: error up to {max(ratios):.3g} times rtol times the scale")
+
+
+@cli_check
+def order_both_kinds(path, fixed, pairs):
+    """`odesim order` with --dt and --rtol: the fixed-step rows of the methods `fixed` (comma-separated), each
+    with an estimated order and its tolerance columns empty; then (after its own) the tolerance row of each of
+    `pairs`, with a slope and no order; one header."""
+    h, rows = read_csv(path)
+    col = {k: i for i, k in enumerate(h)}
+    got = [(r[col["method"]], r[col["tolerance_slope"]] != "") for r in rows if r[col["norm"]] == "max_abs"]
+    expected = []
+    for m in fixed.split(","):
+        expected.append((m, False))
+        if m in pairs.split(","):
+            expected.append((m, True))
+    check(got == expected, f"rows {got}, expected {expected}")
+    for r in rows:
+        tol = [r[col[k]] for k in ("rtol_lo", "rtol_hi", "tolerance_slope", "error_per_tol_max")]
+        if r[col["norm"]] == "max_abs" and r[col["tolerance_slope"]] != "":
+            check(r[col["estimated_order"]] == "" and all(tol) and r[col["r2"]] != "", f"tolerance row {r}")
+        else:
+            check(not any(tol), f"fixed-step row {r}: tolerance columns")
+
+
+def _accepted_steps(csv_path):
+    """The accepted steps of a trajectory written at every accepted step, with the time each starts at."""
+    header, rows = read_csv(csv_path)
+    t = [float(r[0]) for r in rows]
+    return [(a, b - a) for a, b in zip(t, t[1:])]
+
+
+@cli_check
+def stability_limited(csv_path, json_path, expected, settles):
+    """An adaptive run's stability_limited (json_path) is `expected` (true|false), and its
+    dt_mean_of_stable_pct is 100·dt_mean_s/stable_dt_max_s, as documented: dt_mean ≥ 50 % of the limit and
+    dt_max_s past it. From the trajectory (csv_path, every accepted step), independently: with `settles`
+    smooth, the steps of the flight's second half (but the last, which lands) lie within 1 % of the limit;
+    with oscillates, about it, some above and some below, within 20 %, with steps rejected; with small,
+    the median step is below half the limit."""
+    s = load_json(json_path)
+    limit, mean = s["stable_dt_max_s"], s["dt_mean_s"]
+    check(close(s["dt_mean_of_stable_pct"], 100 * mean / limit, 1e-12), f"dt_mean_of_stable_pct {s['dt_mean_of_stable_pct']}")
+    check(s["stability_limited"] == (mean >= 0.5 * limit and s["dt_max_s"] > limit), "the documented criterion")
+    check(s["stability_limited"] == (expected == "true"), f"stability_limited {s['stability_limited']}, "
+          f"dt_mean {mean} s, dt_max {s['dt_max_s']} s, stable {limit} s")
+    steps = _accepted_steps(csv_path)
+    check(len(steps) == s["accepted_steps"], f"{len(steps)} steps in the trajectory")
+    late = [h / limit for t, h in steps[:-1] if t >= s["t_end_s"] / 2]
+    if settles == "smooth":
+        check(late and all(abs(r - 1) <= 0.01 for r in late), f"late steps / limit {min(late)} to {max(late)}")
+    elif settles == "oscillates":
+        check(late and all(abs(r - 1) <= 0.2 for r in late) and min(late) < 1 < max(late)
+              and s["rejected_steps"] > 0, f"late steps / limit {min(late)} to {max(late)}, rejected {s['rejected_steps']}")
+    else:
+        ratios = sorted(h / limit for _, h in steps)
+        check(ratios[len(ratios) // 2] < 0.5, f"median step / limit {ratios[len(ratios) // 2]}")
+
+
+def _hermite_basis(s):
+    """The cubic Hermite basis at s: h00, h10, h01, h11 (core/hermite.hpp)."""
+    return 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s, -2 * s**3 + 3 * s**2, s**3 - s**2
+
+
+@cli_check
+def output_dt_spring(accepted_path, timed_path, json_path, output_dt):
+    """--output-dt on the default spring (5 kg, 15 N/m, from rest at y = 0: y(t) = -(m·g/k)(1 - cos ωt), ω² =
+    k/m, computed here): the timed rows (timed_path) are at exactly the decimal multiples of T, and the last at
+    the run's end; each row's position and velocity lie within what the run's own errors at the accepted
+    steps that bracket it (accepted_path, the same run's rows at its accepted steps) and the interpolation's
+    remainder allow: |H(e) + remainder| ≤ |h00·e0| + |h10·h·e0'| + |h01·e1| + |h11·h·e1'| + h⁴/384·max|y⁗|,
+    with |y⁗| ≤ ω⁴·A and |v⁗| ≤ ω⁵·A, A = m·g/k; and within 100 × rtol × A (item 1's modest factor)."""
+    from decimal import Decimal
+    m, k, g = 5.0, 15.0, 9.81
+    w, amp = math.sqrt(k / m), m * g / k
+    exact_y = lambda t: -amp * (1 - math.cos(w * t))
+    exact_v = lambda t: -amp * w * math.sin(w * t)
+    s = load_json(json_path)
+    _, acc = read_csv(accepted_path)
+    acc = [[float(x) for x in r] for r in acc]
+    check(len(acc) == s["accepted_steps"] + 1, "the accepted rows")
+    _, rows = read_csv(timed_path)
+    rows = [[float(x) for x in r] for r in rows]
+    step = Decimal(output_dt)
+    n = len(rows) - 1  # the rows before the last: every multiple below the end
+    check([r[0] for r in rows[:-1]] == [float(step * i) for i in range(n)], f"row times, not i·{output_dt}")
+    check(rows[-1][0] == s["t_end_s"] == acc[-1][0] and rows[-1][1:3] == acc[-1][1:3], "the last row: the run's end")
+    check(float(step * (n - 1)) < s["t_end_s"] <= float(step * n), "no multiple of T left out before the end")
+    worst = 0.0
+    j = 0
+    for t, y, v, y_exact, err in rows:
+        check(abs(y_exact - exact_y(t)) <= 1e-12 * amp and close(err, abs(y - y_exact), 1e-12), f"exact columns at {t}")
+        while acc[j + 1][0] < t:
+            j += 1
+        (t0, y0, v0, *_), (t1, y1, v1, *_) = acc[j], acc[j + 1]
+        h, sv = t1 - t0, (t - t0) / (t1 - t0)
+        h00, h10, h01, h11 = (abs(b) for b in _hermite_basis(sv))
+        ey0, ey1 = y0 - exact_y(t0), y1 - exact_y(t1)
+        ev0, ev1 = v0 - exact_v(t0), v1 - exact_v(t1)
+        slack = 1e-14 * amp  # the rows' own rounding
+        bound_y = h00 * abs(ey0) + h10 * h * abs(ev0) + h01 * abs(ey1) + h11 * h * abs(ev1) + h**4 / 384 * w**4 * amp
+        # v's derivative is a = -ω²·(y - y_eq): its error is -ω²·e_y
+        bound_v = (h00 * abs(ev0) + h10 * h * w * w * abs(ey0) + h01 * abs(ev1) + h11 * h * w * w * abs(ey1)
+                   + h**4 / 384 * w**5 * amp)
+        check(abs(y - exact_y(t)) <= bound_y + slack, f"y at {t}: error {abs(y - exact_y(t))}, bound {bound_y}")
+        check(abs(v - exact_v(t)) <= bound_v + slack * w, f"v at {t}: error {abs(v - exact_v(t))}, bound {bound_v}")
+        worst = max(worst, abs(y - exact_y(t)))
+    check(worst <= 100 * s["rtol"] * amp, f"rows' error up to {worst} m at rtol {s['rtol']}")
+
+
+@cli_check
+def output_dt_cannon(accepted_path, timed_path, output_dt):
+    """--output-dt on a flight: rows at the decimal multiples of T before the impact, then the impact row of
+    the same run at its accepted steps, byte for byte."""
+    from decimal import Decimal
+    acc = open(accepted_path).read().splitlines()
+    timed = open(timed_path).read().splitlines()
+    check(timed[0] == acc[0] and timed[-1] == acc[-1], "header and the impact row as at the accepted steps")
+    t = [float(r.split(",")[0]) for r in timed[1:-1]]
+    check(t == [float(Decimal(output_dt) * n) for n in range(len(t))], f"row times {t}")
+    t_impact = float(timed[-1].split(",")[0])
+    check(t[-1] < t_impact <= float(Decimal(output_dt) * len(t)), f"the rows end at {t[-1]}, the impact at {t_impact}")
 
 
 # ---------------------------------------------------------------------------------------------------------

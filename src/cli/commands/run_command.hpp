@@ -29,8 +29,9 @@ struct RunCommandOptions {
 };
 
 /// What the theory says of the run's step, dt_s (an adaptive run's mean step), added to its summary (a scene
-/// that is not affine has none: its keys are empty); returns the verdict's warning, with the theory's
-/// reasons, or "".
+/// that is not affine has none: its keys are empty); an adaptive run's, its mean step against the stable
+/// limit and whether stability limited it (AdaptiveSteps). Returns the verdict's warning, with the
+/// theory's reasons, or "".
 template <SceneSetup Setup>
 std::string add_theory(const Setup& setup, const RunOptions& opt, double dt_s, Measured& m) {
     std::string stable_steps;
@@ -44,6 +45,14 @@ std::string add_theory(const Setup& setup, const RunOptions& opt, double dt_s, M
     } else {
         m.summary.add("amplification_per_step", std::optional<double>{});
         m.summary.add("stable_dt_max_s", std::optional<double>{});
+    }
+    if (opt.rtol) {
+        const bool limit = m.adaptive && std::isfinite(m.adaptive->stable_dt_max_s) &&
+                           m.adaptive->stable_dt_max_s > 0.0 && m.adaptive->dt_mean_s > 0.0;
+        m.summary.add("dt_mean_of_stable_pct",
+                      only_if(limit, limit ? m.adaptive->dt_mean_of_stable_pct() : 0.0));
+        m.summary.add("stability_limited",
+                      only_if(m.adaptive.has_value(), m.adaptive && m.adaptive->stability_limited()));
     }
     return verdict_warning(info(opt.method), dt_s, m, stable_steps, setup.motion_scale_m(),
                            Setup::motion_scale_text, opt.warn_above_pct);
@@ -77,12 +86,24 @@ int run_scene(const Setup& setup, const RunOptions& given) {
         throw UsageError("--summary: '-' is stdout, where the trajectory goes too; allowed: - with -o FILE "
                          "(or a PATH.json|PATH.csv)");
     }
+    check_output_dt(opt, setup.span_s());
     OutputFile out(opt.output_path);
     Comparison<S> comparison(setup.scene);
-    TrajectoryCsv<S, Comparison<S>> csv(out, opt.every, opt.exact ? &comparison : nullptr);
+    Comparison<S> row_comparison(setup.scene); // --output-dt's rows: the closed form at their own times
+    TrajectoryCsv<S, Comparison<S>> csv(out, opt.every,
+                                        !opt.exact        ? nullptr
+                                        : opt.output_dt_s ? &row_comparison
+                                                          : &comparison);
+    ComparedRows<S> compared_rows{row_comparison, csv};
+    std::optional<TimedRows<S>> timed;
     Progress progress(setup.span_s(), Progress::stderr_if_terminal());
     const bool wanted = !opt.quiet || !opt.summary_path.empty();
     RunOutput<S> output{&csv, &progress}; // compared always: -q does not silence the verdict
+    if (opt.output_dt_s) {
+        timed.emplace(setup.scene, *opt.output_dt_s, compared_rows);
+        output.csv = nullptr; // the rows are the timed ones
+        output.timed = &*timed;
+    }
     const double timing_s = wanted && !opt.no_timing ? summary_timing_s : 0.0;
     AdaptiveStats stats;
     Measured m = opt.rtol

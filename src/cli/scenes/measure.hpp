@@ -9,6 +9,7 @@
 #include "core/adaptive.hpp"
 #include "core/integrate.hpp"
 #include "core/observers.hpp"
+#include "core/rows_at_times.hpp"
 #include "io/progress.hpp"
 #include "io/summary.hpp"
 #include "io/trajectory_csv.hpp"
@@ -18,16 +19,40 @@
 
 namespace odesim::cli {
 
-/// What a run writes as it goes, besides the comparison: a trajectory CSV and a progress line, each
-/// optional (a sweep's runs write neither).
+/// The trajectory rows of --output-dt: each row's own comparison (the closed form at its time, for --exact's
+/// columns), then the CSV.
+template <Scene S>
+struct ComparedRows {
+    Comparison<S>& exact;
+    TrajectoryCsv<S, Comparison<S>>& csv;
+    void operator()(std::int64_t n, double t_s, const typename S::StateType& s) {
+        exact(n, t_s, s);
+        csv(n, t_s, s);
+    }
+    void finish(std::int64_t n, double t_s, const typename S::StateType& s) {
+        exact(n, t_s, s);
+        csv.finish(n, t_s, s);
+    }
+};
+
+/// An adaptive run's rows at t = n·T (--output-dt), interpolated between its accepted states.
+template <Scene S>
+using TimedRows = RowsAtTimes<S, ComparedRows<S>>;
+
+/// What a run writes as it goes, besides the comparison: a trajectory CSV (at every kept step, or with
+/// `timed` at fixed times instead) and a progress line, each optional (a sweep's runs write neither).
 template <Scene S>
 struct RunOutput {
     TrajectoryCsv<S, Comparison<S>>* csv = nullptr;
     Progress* progress = nullptr;
+    TimedRows<S>* timed = nullptr;
 
     void operator()(std::int64_t n, double t_s, const typename S::StateType& s) {
         if (csv != nullptr) {
             (*csv)(n, t_s, s);
+        }
+        if (timed != nullptr) {
+            (*timed)(n, t_s, s);
         }
         if (progress != nullptr) {
             (*progress)(n, t_s, s);
@@ -36,6 +61,9 @@ struct RunOutput {
     void finish(std::int64_t n, double t_s, const typename S::StateType& s) {
         if (csv != nullptr) {
             csv->finish(n, t_s, s);
+        }
+        if (timed != nullptr) {
+            timed->finish(n, t_s, s);
         }
         if (progress != nullptr) {
             progress->finish(n, t_s, s);
@@ -50,6 +78,8 @@ struct Measured {
     Verdict verdict; ///< the run judged against the closed form
     /// The run's errors predicted by the linear theory (analysis/prediction.hpp), when the method has a map.
     std::optional<Prediction> prediction;
+    /// An adaptive run's steps beside its pair's stable limit (on an affine scene).
+    std::optional<AdaptiveSteps> adaptive;
 };
 
 /// Whether a run's errors are predicted (Measured::prediction): only where its summary is read, since the
@@ -68,8 +98,9 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
                  RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct,
                  Predict predict);
 
-/// The adaptive run of an explicit pair (core/adaptive.hpp), measured and judged as measure()'s (dt_s
-/// empty; its modes those of its mean step), `stats` how it stepped; ns_per_step per accepted step.
+/// The adaptive run of an explicit or diagonally implicit pair (core/adaptive.hpp), measured and judged as measure()'s (dt_s
+/// empty; its modes those of its mean step, its steps against the pair's stable limit in `adaptive`),
+/// `stats` how it stepped; ns_per_step per accepted step.
 template <class Setup>
 Measured measure_adaptive(const Setup& setup, const TableauRk& pair, const AdaptivePlan& plan,
                           std::int64_t max_steps, Comparison<typename Setup::SceneType>& comparison,

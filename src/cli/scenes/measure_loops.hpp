@@ -9,6 +9,7 @@
 #include "core/adaptive.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace odesim::cli {
@@ -117,7 +118,7 @@ void summarize(const Setup& setup, const AnyMethod& method, std::optional<double
     s.add("predicted_final_error_m", only_if(predicted, p.final_error_m));
     // The verdict: a run with no state compared (none after the first) is judged on none.
     m.verdict = judge(compared ? setup.verdict_error_m(out, comparison) : 0.0, setup.motion_scale_m(),
-                      warn_above_pct, out.steps, m.modes);
+                      warn_above_pct, out.steps, m.modes, m.adaptive ? &*m.adaptive : nullptr);
     s.add("motion_scale_m", setup.motion_scale_m());
     s.add("error_of_scale_pct", only_if(compared, m.verdict.error_pct));
     s.add("warning", warning_code(m.verdict));
@@ -125,7 +126,7 @@ void summarize(const Setup& setup, const AnyMethod& method, std::optional<double
     setup.add_fields(s, out, comparison);
 }
 
-/// An explicit pair's adaptive run (core/adaptive.hpp) on the setup's scene, observed as measure()'s, its
+/// A pair's adaptive run (core/adaptive.hpp) on the setup's scene, observed as measure()'s, its
 /// ns_per_step the time per accepted step; judged with the theory of its mean step. The summary is
 /// measure()'s with dt_s empty, and `stats` says how it stepped.
 template <class Setup>
@@ -135,7 +136,7 @@ Measured measure_adaptive(const Setup& setup, const TableauRk& pair, const Adapt
                           double warn_above_pct, AdaptiveStats& stats) {
     using S = typename Setup::SceneType;
     const Horizon horizon = setup.horizon(max_steps);
-    const auto stepper = pair.pair_stepper<S>();
+    const auto stepper = pair.pair_stepper(setup.scene);
     Observed<S> observers{comparison, output};
     Measured m;
     m.outcome = integrate_adaptive(setup.scene, stepper, pair.stages(), plan, horizon, setup.event(),
@@ -156,6 +157,10 @@ Measured measure_adaptive(const Setup& setup, const TableauRk& pair, const Adapt
     }
     if constexpr (AffineScene<S>) {
         m.modes = step_modes(setup, AnyMethod(pair), stats.dt_mean_s());
+        const StabilityTheory limit = step_stability(setup, AnyMethod(pair), stats.dt_mean_s()).theory;
+        m.adaptive = AdaptiveSteps{
+            stats.dt_mean_s(), stats.accepted > 0 ? stats.dt_max_s : 0.0,
+            limit.kind == StabilityKind::finite ? limit.dt_max_s : std::numeric_limits<double>::infinity()};
     } else {
         m.modes.known = false;
     }

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace odesim::cli {
@@ -36,6 +37,11 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
     add_number(app, "--dt-min", opt.dt_min_s, "smallest step: a run that needs a smaller one fails (s)",
                between(0.0, max_step_s));
     add_optional_number(app, "--dt-max", opt.dt_max_s, "largest step (s)", step_s);
+    add_optional_number(app, "--output-dt", opt.output_dt_s,
+                        "with --rtol: rows at t = n*T instead of at the accepted steps, each the cubic "
+                        "Hermite interpolant of its step (state and derivative at both ends), and the "
+                        "run's last state (s)",
+                        step_s);
     for (const char* flag : {"--atol", "--controller", "--dt-min", "--dt-max"}) {
         needs(app, flag, "--rtol");
     }
@@ -62,10 +68,30 @@ std::vector<AnyMethod> compensated_methods(const std::vector<AnyMethod>& methods
         throw UsageError(fmt::format("--compensated: {} {} {} partitioned, {} no sum of a Butcher tableau's "
                                      "increments; allowed: {} with a tableau (odesim methods: not "
                                      "symplectic-euler, verlet)",
-                                     flag, refused, n == 1 ? "is" : "are", n == 1 ? "its step" : "their steps",
+                                     flag, refused, n == 1 ? "is" : "are",
+                                     n == 1 ? "its step" : "their steps",
                                      methods.size() == 1 ? "a method" : "methods"));
     }
     return out;
+}
+
+void check_output_dt(const RunOptions& opt, double span_s) {
+    if (!opt.output_dt_s) {
+        return;
+    }
+    const double t = *opt.output_dt_s;
+    if (!opt.rtol) {
+        throw UsageError(fmt::format("--output-dt: {} s interpolates rows between an adaptive run's accepted "
+                                     "steps; allowed: with --rtol (a fixed-step run's rows are at its "
+                                     "steps: --dt, --every)",
+                                     t));
+    }
+    const double rows = std::floor(span_s / t) + 2.0; // t = 0, T, 2T, ... and the last state
+    if (rows > static_cast<double>(opt.max_steps)) {
+        throw UsageError(fmt::format("--output-dt: {} s gives {:.3g} rows over the run's {:.6g} s; allowed: "
+                                     "at most --max-steps {} rows (a larger T)",
+                                     t, rows, span_s, opt.max_steps));
+    }
 }
 
 int report_divergence(const Outcome& outcome, std::int64_t max_steps, const AdaptiveStats& stats,
@@ -88,11 +114,11 @@ int report_divergence(const Outcome& outcome, std::int64_t max_steps, const Adap
 }
 
 namespace {
-/// "heun-euler, bogacki-shampine, ...": the explicit pairs of the library.
-std::string explicit_pairs() {
+/// "heun-euler, bogacki-shampine, ...": the pairs of the library that step adaptive.
+std::string adaptive_pairs() {
     std::string names;
     for (const TableauRk& t : library_tableaus()) {
-        if (is_explicit_pair(t)) {
+        if (t.adaptive()) {
             names += fmt::format("{}{}", names.empty() ? "" : ", ", t.name());
         }
     }
@@ -105,17 +131,22 @@ bool is_explicit_pair(const AnyMethod& m) {
     return t != nullptr && t->tableau().is_pair() && !t->implicit();
 }
 
+bool is_adaptive_pair(const AnyMethod& m) {
+    const auto* t = std::get_if<TableauRk>(&m);
+    return t != nullptr && t->adaptive();
+}
+
 const TableauRk& adaptive_pair(const AnyMethod& method) {
     const auto* tableau = std::get_if<TableauRk>(&method);
-    if (!is_explicit_pair(method)) {
+    if (!is_adaptive_pair(method)) {
         throw UsageError(
-            fmt::format("--rtol: '{}' {}; allowed: an explicit embedded pair ({}, or a tableau file "
-                        "with b_hat)",
+            fmt::format("--rtol: '{}' {}; allowed: an explicit or diagonally implicit embedded pair ({}, or "
+                        "a tableau file with b_hat)",
                         info(method).name,
                         tableau != nullptr && tableau->tableau().is_pair()
-                            ? "is an implicit pair, which steps at a fixed dt only"
+                            ? "is a fully implicit pair, which steps at a fixed dt only"
                             : "has no embedded weights to control its step with",
-                        explicit_pairs()));
+                        adaptive_pairs()));
     }
     return *tableau;
 }
