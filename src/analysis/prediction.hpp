@@ -120,7 +120,7 @@ std::optional<AffineStep> method_step(double h, double omega2, double gamma) {
         return AffineStep{M::stability_matrix(h, omega2, gamma) - Eigen::Matrix2d::Identity(),
                           M::forcing_response(h, omega2, gamma)};
     } else {
-        static const Tableau t = M::tableau();
+        thread_local const Tableau t = M::tableau(); // per thread: a sweep's workers share nothing
         return tableau_step(t, h, omega2, gamma);
     }
 }
