@@ -2,6 +2,7 @@
 include(GoogleTest)
 
 add_executable(odesim_tests
+  support.cpp
   analysis/comparison_test.cpp
   analysis/convergence_test.cpp
   analysis/drift_test.cpp

@@ -25,24 +25,32 @@ struct TypesOf<std::variant<M...>> {
 /// Every method of the registry, for typed tests: a method added there is tested here.
 using AllMethods = TypesOf<BuiltinMethod>::type;
 
+/// Largest position error of a run against the closed form: the cannon's to ground impact (ground_impact)
+/// or over the horizon, the spring's over the horizon; the run's status in `status` if given. Compiled once
+/// (support.cpp), for every method.
+double max_error(const AnyMethod& method, const Cannon& cannon, double dt_s, const Horizon& horizon,
+                 bool ground_impact, Status* status = nullptr);
+double max_error(const AnyMethod& method, const Spring& spring, double dt_s, const Horizon& horizon,
+                 Status* status = nullptr);
+
 /// Largest position error over a cannon flight to ground impact.
 template <Method M>
 double cannon_max_error(const Cannon& cannon, double dt_s) {
-    Comparison<Cannon> cmp(cannon);
-    const Outcome out = integrate<M>(cannon, dt_s, Horizon{}, GroundImpact{}, cmp);
-    EXPECT_EQ(out.status, Status::landed);
-    return cmp.max_error_m();
+    Status status{};
+    const double e = max_error(AnyMethod{M{}}, cannon, dt_s, Horizon{}, true, &status);
+    EXPECT_EQ(status, Status::landed);
+    return e;
 }
 
 /// Largest position error of a spring run over [0, t_end_s].
 template <Method M>
 double spring_max_error(const Spring& spring, double dt_s, double t_end_s) {
-    Comparison<Spring> cmp(spring);
     Horizon h;
     h.t_end_s = t_end_s;
-    const Outcome out = integrate<M>(spring, dt_s, h, NoEvent{}, cmp);
-    EXPECT_EQ(out.status, Status::completed);
-    return cmp.max_error_m();
+    Status status{};
+    const double e = max_error(AnyMethod{M{}}, spring, dt_s, h, &status);
+    EXPECT_EQ(status, Status::completed);
+    return e;
 }
 
 /// Least-squares slope of log(error) against log(dt).

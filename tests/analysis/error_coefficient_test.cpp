@@ -6,6 +6,7 @@
 #include "analysis/tableau.hpp"
 #include "analysis/tableau_methods.hpp"
 #include "methods/registry.hpp"
+#include "support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -59,13 +60,15 @@ double next_term_factor(const Tableau& t, int p, std::complex<double> z) {
 }
 
 /// The largest error of `method` on `scene` over [0, t_end_s] at dt_s, states on the grid (no event).
-template <class S>
-double max_error(const AnyMethod& method, const S& scene, double dt_s, double t_end_s) {
-    Comparison<S> c(scene);
+double max_error(const AnyMethod& method, const Spring& spring, double dt_s, double t_end_s) {
     Horizon h;
     h.t_end_s = t_end_s;
-    integrate(method, scene, dt_s, h, NoEvent{}, c);
-    return c.max_error_m();
+    return test::max_error(method, spring, dt_s, h);
+}
+double max_error(const AnyMethod& method, const Cannon& cannon, double dt_s, double t_end_s) {
+    Horizon h;
+    h.t_end_s = t_end_s;
+    return test::max_error(method, cannon, dt_s, h, false);
 }
 
 // The error's leading term c·dtᵖ·t·u^(p+1)(t), largest over the run: on the undamped spring within the

@@ -171,16 +171,13 @@ TEST(TableauLibrary, AAndLStability) {
     }
 }
 
-/// The largest position error of a tableau method's run against the closed form.
-template <class S>
-double max_error(const TableauRk& m, const S& scene, double dt_s, const Horizon& horizon) {
-    Comparison<S> cmp(scene);
-    if constexpr (std::is_same_v<S, Cannon>) {
-        integrate(m, scene, dt_s, horizon, GroundImpact{}, cmp);
-    } else {
-        integrate(m, scene, dt_s, horizon, NoEvent{}, cmp);
-    }
-    return cmp.max_error_m();
+/// The largest position error of a tableau method's run against the closed form (to ground impact on the
+/// cannon).
+double max_error(const TableauRk& m, const Cannon& cannon, double dt_s, const Horizon& horizon) {
+    return test::max_error(AnyMethod{m}, cannon, dt_s, horizon, true);
+}
+double max_error(const TableauRk& m, const Spring& spring, double dt_s, const Horizon& horizon) {
+    return test::max_error(AnyMethod{m}, spring, dt_s, horizon);
 }
 
 /// Errors of steps halving: the four smallest, of eight halving from dt_hi, whose error is above 10⁻¹³ m

@@ -109,12 +109,11 @@ TYPED_TEST(TableauOfBuiltin, ItsStabilityFunctionIsTheMethods) {
 TEST(TableauRk, CompensatedSummationKeepsTheMethod) {
     const Spring spring{SpringParams{}};
     for (const TableauRk& t : {TableauRk(Rk4::tableau(), 4), TableauRk(Trapezoid::tableau(), 2)}) {
-        Comparison<Spring> plain(spring), compensated(spring);
         Horizon h;
         h.t_end_s = 20.0;
-        integrate(t, spring, 0.01, h, NoEvent{}, plain);
-        integrate(t.with_compensation(), spring, 0.01, h, NoEvent{}, compensated);
-        EXPECT_NEAR(compensated.max_error_m(), plain.max_error_m(), 1e-6 * plain.max_error_m()) << t.name();
+        const double plain = test::max_error(AnyMethod{t}, spring, 0.01, h);
+        const double compensated = test::max_error(AnyMethod{t.with_compensation()}, spring, 0.01, h);
+        EXPECT_NEAR(compensated, plain, 1e-6 * plain) << t.name();
     }
 }
 

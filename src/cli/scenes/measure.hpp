@@ -15,6 +15,7 @@
 #include "io/trajectory_csv.hpp"
 #include "methods/registry.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 namespace odesim::cli {
@@ -70,6 +71,22 @@ struct RunOutput {
         }
     }
 };
+
+/// A run's timing reruns at most its first timing_steps_max steps: a fixed-step loop costs the same at every
+/// step, so its first 65,536 time it as well as the whole would, and the summary of a run of millions of
+/// steps costs a few milliseconds instead of a second run.
+inline constexpr std::int64_t timing_steps_max = std::int64_t{1} << 16;
+
+/// The horizon of a run's timing: its first timing_steps_max steps when it took more.
+inline Horizon timing_horizon(Horizon horizon, std::int64_t steps, double dt_s) {
+    if (steps > timing_steps_max) {
+        horizon.max_steps = timing_steps_max;
+        if (std::isfinite(horizon.t_end_s)) {
+            horizon.t_end_s = static_cast<double>(timing_steps_max) * dt_s;
+        }
+    }
+    return horizon;
+}
 
 struct Measured {
     Outcome outcome;

@@ -1,7 +1,7 @@
 // A run's measurement: the timing of a long run reruns only its first steps; its predicted errors are its
 // measured ones to round-off.
 #include "cli/scenes/cannon_setup.hpp"
-#include "cli/scenes/measure_loops.hpp"
+#include "cli/scenes/measure.hpp"
 #include "cli/scenes/spring_setup.hpp"
 #include "analysis/tableau_methods.hpp"
 
