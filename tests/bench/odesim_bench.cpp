@@ -573,6 +573,91 @@ std::optional<double> cli_ns_per_step(std::string_view method) {
     return std::strtod(json.c_str() + at + key.size(), nullptr);
 }
 
+/// The summary of one run of `odesim cannon ARGS -q -o /dev/null --summary F.json` as JSON text; empty if the
+/// run failed.
+std::string cli_summary(const std::string& args) {
+    const std::filesystem::path summary =
+        std::filesystem::temp_directory_path() / fmt::format("odesim_bench_adaptive_{}.json", ::getpid());
+    const std::string command = fmt::format("'{}' cannon {} -q -o /dev/null --summary '{}'", ODESIM_EXECUTABLE,
+                                            args, summary.string());
+    const int status = std::system(command.c_str());
+    std::ifstream in(summary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::filesystem::remove(summary);
+    return status == 0 ? text.str() : std::string();
+}
+
+/// A number of a summary's JSON text, or nothing.
+std::optional<double> json_number(const std::string& json, std::string_view key) {
+    const std::string quoted = fmt::format("\"{}\":", key);
+    const std::size_t at = json.find(quoted);
+    if (at == std::string::npos) {
+        return std::nullopt;
+    }
+    return std::strtod(json.c_str() + at + quoted.size(), nullptr);
+}
+
+/// Our controlled dopri5 against odeint's (make_controlled + integrate_adaptive, its runge_kutta_dopri5) on
+/// the default cannon, at the same rtol and atol over the same span (our flight's, to its ground impact):
+/// the steps each accepts (target: ours within 15 % of odeint's), the time per accepted step, ours the CLI
+/// summary's ns_per_step and odeint's timed here as the references are, the fastest of five each (target:
+/// at most 1.0 × odeint's), and our controller's cost per step over our fixed-step dopri5 loop's (the CLI's
+/// ns_per_step at --dt 1e-5; target ≤ 1.3). The error norms differ: ours is the RMS of err_i/(atol +
+/// rtol·max(|y_i|, |ŷ_i|)), odeint's the largest err_i/(atol + rtol·(|y_i| + h·|y_i'|)). Reported, not failed.
+void print_controlled_dopri5(std::ostream& out, const Fixture& f) {
+    constexpr double atol = 1e-9;
+    std::optional<double> fixed;
+    for (int i = 0; i < 5; ++i) {
+        const std::optional<double> ns = cli_ns_per_step("dopri5");
+        fixed = ns && (!fixed || *ns < *fixed) ? ns : fixed;
+    }
+    out << fmt::format("\nControlled Dormand-Prince 5(4) on the cannon, ours (odesim cannon --method dopri5 --rtol R "
+                       "--atol {}) against odeint's\n(make_controlled + integrate_adaptive, first step 1e-4 s, "
+                       "to our flight's end); fastest of 5 each:\n",
+                       atol);
+    for (const double rtol : {1e-4, 1e-6, 1e-8}) {
+        std::optional<double> ours_ns, steps, t_end;
+        for (int i = 0; i < 5; ++i) {
+            const std::string json = cli_summary(fmt::format("--method dopri5 --rtol {} --atol {}", rtol, atol));
+            const std::optional<double> ns = json_number(json, "ns_per_step");
+            ours_ns = ns && (!ours_ns || *ns < *ours_ns) ? ns : ours_ns;
+            steps = json_number(json, "accepted_steps");
+            t_end = json_number(json, "t_end_s");
+        }
+        if (!ours_ns || !steps || !t_end) {
+            out << fmt::format("rtol {:g}: our run failed\n", rtol);
+            continue;
+        }
+        const CannonSystem system = f.system;
+        const Array6 y0 = initial_array(f.cannon.scene);
+        std::int64_t odeint_steps = 0;
+        double odeint_ns = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < 5; ++i) {
+            odeint_ns = std::min(odeint_ns, median_ns_per_step(
+                                                [&] {
+                                                    const AdaptiveEnd e =
+                                                        odeint_dopri5_adaptive(system, y0, *t_end, 1e-4, atol, rtol);
+                                                    timing_sink = e.y[0];
+                                                    odeint_steps = e.accepted_steps;
+                                                    return e.accepted_steps;
+                                                },
+                                                0.05));
+        }
+        const double step_ratio = *steps / static_cast<double>(odeint_steps);
+        out << fmt::format("rtol {:<6g} accepted steps {:>6.0f} against {:>6} ({:.3f}, target within 15 %: {}); "
+                           "ns per accepted step {:6.1f} against {:6.1f} ({:.3f}, target <= 1.0: {})",
+                           rtol, *steps, odeint_steps, step_ratio,
+                           std::abs(step_ratio - 1.0) <= 0.15 ? "met" : "missed", *ours_ns, odeint_ns,
+                           *ours_ns / odeint_ns, *ours_ns <= odeint_ns ? "met" : "missed");
+        if (fixed) {
+            out << fmt::format("; controller {:.2f} x our fixed-step dopri5's {:.1f} ns (target <= 1.3: {})",
+                               *ours_ns / *fixed, *fixed, *ours_ns / *fixed <= 1.3 ? "met" : "missed");
+        }
+        out << '\n';
+    }
+}
+
 /// The benchmark's loop (bm_cli_loop: cli::timed_loop over the cannon's flight) timed here and now, by the
 /// helper the CLI's measure() times with (median_ns_per_step) for at least 0.1 s.
 double loop_ns_per_step(const Fixture& f, const AnyMethod& method) {
@@ -811,6 +896,7 @@ int main(int argc, char** argv) {
         agree = print_cli_agreement(out, reporter, fixture);
         agree = print_fairness(out, fixture) && agree;
         print_csv_job(out);
+        print_controlled_dopri5(out, fixture);
         out << fmt::format(
             "\nSame work, checked before timing: after {} steps of {} s our RK4 and Euler end within 1e-12 "
             "(relative) of\nodeint's (both drivers, both compilers) and the hand loop's state; TrajectoryCsv "

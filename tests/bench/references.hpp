@@ -106,6 +106,23 @@ template <class Stepper, class System>
     return y;
 }
 
+/// odeint's controlled Dormand–Prince 5(4) as its users write it: make_controlled(atol, rtol,
+/// runge_kutta_dopri5) through integrate_adaptive from 0 to t_end_s, the first step dt0_s; the final state
+/// and the steps it accepted (integrate_adaptive's count).
+struct AdaptiveEnd {
+    Array6 y;
+    std::int64_t accepted_steps;
+};
+[[gnu::noinline, gnu::flatten]] inline AdaptiveEnd odeint_dopri5_adaptive(CannonSystem system, Array6 y0,
+                                                                          double t_end_s, double dt0_s,
+                                                                          double atol, double rtol) {
+    namespace odeint = boost::numeric::odeint;
+    Array6 y = y0;
+    const std::size_t steps = odeint::integrate_adaptive(
+        odeint::make_controlled(atol, rtol, odeint::runge_kutta_dopri5<Array6>()), system, y, 0.0, t_end_s, dt0_s);
+    return {y, static_cast<std::int64_t>(steps)};
+}
+
 /// The floor: classical RK4 on y' = f(y) written out with plain arrays, no library, no checks:
 ///   k1 = f(y), k2 = f(y + h/2·k1), k3 = f(y + h/2·k2), k4 = f(y + h·k3),
 ///   y_{n+1} = y + h/6·k1 + h/3·k2 + h/3·k3 + h/6·k4,
