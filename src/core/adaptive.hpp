@@ -50,12 +50,24 @@ struct Controller {
 
     /// The factor, from the logarithms of err and err_prev (one exp a step instead of two powers).
     double factor(double err, double err_prev, bool after_rejection) const {
+        return factor_of_logs(log_of_error(err), log_of_previous(err_prev), after_rejection);
+    }
+
+    /// The same from log_of_error(err) and log_of_previous(err_prev): the loop keeps the last accepted
+    /// step's, so that a step takes one log, not two.
+    double factor_of_logs(double log_e, double log_prev, bool after_rejection) const {
         const double k = q + 1.0;
-        const double log_e = std::log(std::max(err, 1e-10)); // an exact step may grow by grow_max, no more
-        const double exponent = kind == ControllerKind::i
-                                    ? -log_e / k
-                                    : (-0.7 * log_e + 0.4 * std::log(std::max(err_prev, 1e-4))) / k;
+        const double exponent = kind == ControllerKind::i ? -log_e / k : (-0.7 * log_e + 0.4 * log_prev) / k;
         return std::clamp(safety * std::exp(exponent), shrink_min, after_rejection ? 1.0 : grow_max);
+    }
+    /// log err, err at least 10⁻¹⁰: an exact step may grow by grow_max, no more.
+    static double log_of_error(double err) { return std::log(std::max(err, 1e-10)); }
+    /// log err_prev, err_prev at least 10⁻⁴.
+    static double log_of_previous(double err_prev) { return std::log(std::max(err_prev, 1e-4)); }
+    /// log_of_previous(err) from log_of_error(err), without a second log (log is monotonic).
+    static double previous_from_log(double log_e) {
+        static const double floor = std::log(1e-4);
+        return std::max(log_e, floor);
     }
 };
 
@@ -148,8 +160,9 @@ public:
         const double e = error_norm(err, s_, next, plan_.tol);
         if (!(e <= 1.0)) { // rejected (a NaN norm too): a smaller step
             ++stats_.rejected;
-            h_ = step * (std::isfinite(e) ? plan_.controller.factor(e, err_prev_, true)
-                                          : plan_.controller.shrink_min);
+            h_ = step * (std::isfinite(e)
+                             ? plan_.controller.factor_of_logs(Controller::log_of_error(e), log_prev_, true)
+                             : plan_.controller.shrink_min);
             after_rejection_ = true;
             return true;
         }
@@ -203,8 +216,10 @@ private:
         }
         shown_ = s_;
         observer_(stats_.accepted, t_, shown_);
-        h_ = std::min(step * plan_.controller.factor(e, err_prev_, after_rejection_), plan_.dt_max_s);
-        err_prev_ = e;
+        const double log_e = Controller::log_of_error(e);
+        h_ = std::min(step * plan_.controller.factor_of_logs(log_e, log_prev_, after_rejection_),
+                      plan_.dt_max_s);
+        log_prev_ = Controller::previous_from_log(log_e);
         after_rejection_ = false;
         return !ended_ && stats_.accepted < horizon_.max_steps;
     }
@@ -221,7 +236,7 @@ private:
     Outcome out_;
     double t_ = 0.0;
     double h_ = 0.0;
-    double err_prev_ = 1.0;
+    double log_prev_ = 0.0; ///< Controller::log_of_previous of the last accepted step's norm (1 before any)
     bool after_rejection_ = false;
     bool ended_ = false;
     double t_unbounded_ = -1.0; ///< the time of the first unbounded state, when there is one
