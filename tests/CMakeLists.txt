@@ -109,7 +109,7 @@ if(ODESIM_SANITIZE)
     add_test(NAME unit.shard_${shard_number}_of_2 COMMAND odesim_tests)
     set_tests_properties(unit.shard_${shard_number}_of_2 PROPERTIES
                          ENVIRONMENT "GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=${shard}" TIMEOUT 600
-                         LABELS unit)
+                         LABELS unit COST 12)
   endforeach()
 else()
   gtest_discover_tests(odesim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

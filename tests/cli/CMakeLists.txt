@@ -100,7 +100,10 @@ endforeach()
 add_test(NAME cli.sweep_script
          COMMAND ${ODESIM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_script_test.sh
                  $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR}/scripts/sweep)
+# COST: the longest tests start first (CTest runs the costliest first when it has no timings yet, as in a
+# clean clone), so that none is left running alone at the end of a pass on an otherwise idle core.
 set_tests_properties(cli.sweep_script PROPERTIES
                      LABELS cli
+                     COST 20
                      TIMEOUT 120
                      ENVIRONMENT "ODESIM=$<TARGET_FILE:odesim>;${cli_sanitizer_env}")

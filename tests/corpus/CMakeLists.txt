@@ -16,4 +16,5 @@ add_test(NAME corpus.behaviour
          COMMAND ${ODESIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/corpus.py check $<TARGET_FILE:odesim>)
 set_tests_properties(corpus.behaviour PROPERTIES
                      LABELS corpus
+                     COST 15
                      TIMEOUT 300)

@@ -6,7 +6,7 @@ if(NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE AND ODESIM_HELP2MAN)
   add_test(NAME install.prefix_man_completion_deb
            COMMAND ${ODESIM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
                    $<TARGET_FILE:odesim> ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
-  set_tests_properties(install.prefix_man_completion_deb PROPERTIES LABELS install TIMEOUT 120)
+  set_tests_properties(install.prefix_man_completion_deb PROPERTIES LABELS install COST 18 TIMEOUT 120)
 endif()
 # Every program the scripts and tests call is in scripts/programs.txt, the table scripts/setup.sh installs
 # from, and is on the PATH from the package the table names (issue 27: cpack's `file` was missing on a bare

@@ -71,7 +71,7 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
             // (The method is picked inside: one dispatch per run of n_steps steps.)
             const std::function<Outcome()> once = [&] {
                 FinalState<typename S::StateType> last;
-                const Outcome out = integrate(method, setup.scene, dt, horizon, NoEvent{}, last);
+                const Outcome out = eventless_loop(setup, method, dt, horizon, last);
                 timing_sink = last.state.x(0);
                 return out;
             };
@@ -83,7 +83,8 @@ int run_timing(const Setup& setup, const StudyOptions& opt, std::int64_t n_steps
             if (dt <= setup.span_s() && setup.span_s() / dt <= static_cast<double>(opt.max_steps)) {
                 Comparison<S> comparison(setup.scene);
                 RunOutput<S> none;
-                verdict = measure(setup, method, dt, opt.max_steps, comparison, none, 0.0, opt.warn_above_pct, Predict::no)
+                verdict = measure(setup, method, dt, opt.max_steps, comparison, none, 0.0, opt.warn_above_pct,
+                                  Predict::no)
                               .verdict;
             }
             row.add("error_of_scale_pct", verdict ? std::optional<double>(verdict->error_pct) : std::nullopt);

@@ -120,5 +120,7 @@ template StabilityLimits stability_limits(const CannonSetup&, const AnyMethod&, 
 template StepStability step_stability(const CannonSetup&, const AnyMethod&, double);
 template Outcome timed_loop(const CannonSetup&, const AnyMethod&, double, const Horizon&,
                             FinalState<Cannon::StateType>&);
+template Outcome eventless_loop(const CannonSetup&, const AnyMethod&, double, const Horizon&,
+                                FinalState<Cannon::StateType>&);
 
 } // namespace odesim::cli

@@ -115,9 +115,9 @@ Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::
                  RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct,
                  Predict predict);
 
-/// The adaptive run of an explicit or diagonally implicit pair (core/adaptive.hpp), measured and judged as measure()'s (dt_s
-/// empty; its modes those of its mean step, its steps against the pair's stable limit in `adaptive`),
-/// `stats` how it stepped; ns_per_step per accepted step.
+/// The adaptive run of an explicit or diagonally implicit pair (core/adaptive.hpp), measured and judged as
+/// measure()'s (dt_s empty; its modes those of its mean step, its steps against the pair's stable limit in
+/// `adaptive`), `stats` how it stepped; ns_per_step per accepted step.
 template <class Setup>
 Measured measure_adaptive(const Setup& setup, const TableauRk& pair, const AdaptivePlan& plan,
                           std::int64_t max_steps, Comparison<typename Setup::SceneType>& comparison,
@@ -140,5 +140,11 @@ StepModes step_modes(const Setup& setup, const AnyMethod& method, double dt_s);
 template <class Setup>
 Outcome timed_loop(const Setup& setup, const AnyMethod& method, double dt_s, const Horizon& horizon,
                    FinalState<typename Setup::SceneType::StateType>& last);
+
+/// The timing study's loop: as timed_loop, without the scene's event (a flight goes through the ground).
+/// Compiled once per scene beside it (the spring's, whose event is none, is the same code).
+template <class Setup>
+Outcome eventless_loop(const Setup& setup, const AnyMethod& method, double dt_s, const Horizon& horizon,
+                       FinalState<typename Setup::SceneType::StateType>& last);
 
 } // namespace odesim::cli

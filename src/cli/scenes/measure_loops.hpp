@@ -38,6 +38,12 @@ Outcome timed_loop(const Setup& setup, const AnyMethod& method, double dt_s, con
 }
 
 template <class Setup>
+Outcome eventless_loop(const Setup& setup, const AnyMethod& method, double dt_s, const Horizon& horizon,
+                       FinalState<typename Setup::SceneType::StateType>& last) {
+    return integrate(method, setup.scene, dt_s, horizon, NoEvent{}, last);
+}
+
+template <class Setup>
 Measured measure(const Setup& setup, const AnyMethod& method, double dt_s, std::int64_t max_steps,
                  Comparison<typename Setup::SceneType>& comparison,
                  RunOutput<typename Setup::SceneType>& output, double timing_s, double warn_above_pct,

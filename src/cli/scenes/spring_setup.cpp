@@ -68,5 +68,7 @@ template StabilityLimits stability_limits(const SpringSetup&, const AnyMethod&, 
 template StepStability step_stability(const SpringSetup&, const AnyMethod&, double);
 template Outcome timed_loop(const SpringSetup&, const AnyMethod&, double, const Horizon&,
                             FinalState<Spring::StateType>&);
+template Outcome eventless_loop(const SpringSetup&, const AnyMethod&, double, const Horizon&,
+                                FinalState<Spring::StateType>&);
 
 } // namespace odesim::cli
