@@ -15,8 +15,8 @@ namespace odesim {
 /// w = (x, v): w ↦ w + k·w + d·a0, its increment kept apart from the identity (k = M − I) so that the
 /// states can be summed as a run sums them, without the digits of I + k that k would lose.
 struct AffineStep {
-    Eigen::Matrix2d k;
-    Eigen::Vector2d d;
+    Eigen::Matrix2d k = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d d = Eigen::Vector2d::Zero();
 };
 
 /// The augmented system ŵ = (x, v, 1), ŵ' = Ĵ·ŵ with Ĵ = [[0, 1, 0], [−ω², −γ, 1], [0, 0, 0]] (a0 = 1):
@@ -44,8 +44,8 @@ namespace detail {
 /// next step), so that their own round-off does not grow with the steps and stays below a run's.
 template <int D>
 struct AxisStates {
-    Eigen::Matrix<double, 2, D> w;
-    Eigen::Matrix<double, 1, D> a0;
+    Eigen::Matrix<double, 2, D> w = Eigen::Matrix<double, 2, D>::Zero();
+    Eigen::Matrix<double, 1, D> a0 = Eigen::Matrix<double, 1, D>::Zero();
     Eigen::Matrix<double, 2, D> c = Eigen::Matrix<double, 2, D>::Zero();
 
     /// Axis by axis, each column (x_i, v_i) one register's pair of doubles: k·w + d·a0 − c as the matrix
