@@ -83,7 +83,7 @@ add_library(odesim_core STATIC
   src/io/progress.cpp
   src/io/summary.cpp
   src/io/tableau_file.cpp
-  src/analysis/tableau_methods.cpp
+  src/cli/base/tableau_methods.cpp
   src/cli/flags/validators.cpp
   src/cli/flags/flags.cpp
   src/cli/scenes/scene_setup.cpp

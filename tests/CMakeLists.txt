@@ -23,7 +23,7 @@ add_executable(odesim_tests
   cli/scenes/scene_flags_test.cpp
   cli/scenes/stability_limits_test.cpp
   cli/commands/study_test.cpp
-  analysis/tableau_methods_test.cpp
+  cli/base/tableau_methods_test.cpp
   cli/flags/validators_test.cpp
   cli/flags/words_test.cpp
   core/adaptive_test.cpp

@@ -2,7 +2,7 @@
 // or M(h), for every built-in and library method on the undamped spring.
 #include "analysis/drift.hpp"
 
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 
 #include "analysis/comparison.hpp"
 #include "analysis/tableau.hpp"
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 #include "methods/registry.hpp"
 #include "support.hpp"
 

@@ -2,7 +2,7 @@
 // velocity, and the predicted cannon error is the invariant's closed form (R(−k·h)ⁿ − e^(−k·tₙ))·(v0 − v∞)/k.
 #include "analysis/prediction.hpp"
 
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 #include "methods/registry.hpp"
 #include "scenes/cannon.hpp"
 

@@ -4,7 +4,7 @@
 // Im z = 2 and unbounded beyond it (ω·dt < 2, the leapfrog limit).
 #include "analysis/stability_map.hpp"
 
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 #include "support.hpp"
 
 #include <complex>

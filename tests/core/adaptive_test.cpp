@@ -4,7 +4,7 @@
 
 #include "analysis/comparison.hpp"
 #include "analysis/tableau.hpp"
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 #include "core/ground_impact.hpp"
 #include "scenes/cannon.hpp"
 #include "scenes/spring.hpp"

@@ -17,7 +17,7 @@ import re
 import sys
 
 BELOW = {"core": set(), "io": {"core"}, "methods": {"core"}, "scenes": {"core"},
-         "analysis": {"core", "io", "methods", "scenes"}}
+         "analysis": {"core", "methods", "scenes"}}
 DOMAIN = {"core", "methods", "scenes", "analysis", "io"}
 CLI = {"cli/base": set(), "cli/flags": {"cli/base"}, "cli/scenes": {"cli/base", "cli/flags"},
        "cli/commands": {"cli/base", "cli/flags", "cli/scenes"},

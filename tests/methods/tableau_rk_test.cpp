@@ -4,7 +4,7 @@
 // last step; its R(z) is the tableau's.
 #include "methods/tableau_rk.hpp"
 
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 #include "scenes/pendulum.hpp"
 #include "support.hpp"
 

@@ -4,7 +4,7 @@
 #include "cli/base/command.hpp"
 #include "cli/base/errors.hpp"
 #include "cli/flags/flags.hpp"
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 #include "methods/registry.hpp"
 
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 // What the studies share: their options, flags, bounds and the table they write.
 #include "cli/commands/study.hpp"
 
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 #include "cli/flags/flags.hpp"
 #include "cli/scenes/run_options.hpp"
 #include "io/output_file.hpp"

@@ -2,7 +2,7 @@
 #include "cli/flags/validators.hpp"
 
 #include "cli/base/errors.hpp"
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 
 #include "io/summary.hpp"
 #include "methods/registry.hpp"

@@ -2,7 +2,7 @@
 #include "cli/scenes/run_options.hpp"
 
 #include "analysis/tableau.hpp"
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 
 #include <fmt/format.h>
 

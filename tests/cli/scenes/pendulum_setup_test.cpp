@@ -7,7 +7,7 @@
 #include "cli/base/errors.hpp"
 #include "cli/scenes/cannon_setup.hpp"
 #include "cli/scenes/spring_setup.hpp"
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include "cli/scenes/cannon_setup.hpp"
 #include "cli/scenes/spring_setup.hpp"
 #include "cli/scenes/stability_limits.hpp"
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 
 #include "support.hpp"
 

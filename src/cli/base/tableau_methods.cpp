@@ -1,4 +1,4 @@
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 
 #include "methods/registry.hpp"
 #include "methods/tableau_library.hpp"

@@ -1,5 +1,5 @@
-// Methods given as Butcher tableaus: a tableau file, or the library's, read and checked against its order
-// conditions, as a method to run.
+// Methods given as Butcher tableaus: a tableau file, or the library's, read (io/) and checked against
+// its order conditions (analysis/), as a method to run.
 #pragma once
 
 #include "analysis/tableau.hpp"

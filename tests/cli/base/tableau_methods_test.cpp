@@ -1,7 +1,7 @@
 // Methods as tableaus: the library's files (src/methods/tableaus/) have their known orders, stability
 // functions and limits; the built-in Runge–Kutta methods' tableaus agree with what the methods declare;
 // a tableau file that declares a refuted order, or is not consistent, is refused.
-#include "analysis/tableau_methods.hpp"
+#include "cli/base/tableau_methods.hpp"
 
 #include "analysis/comparison.hpp"
 #include "core/ground_impact.hpp"
