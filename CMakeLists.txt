@@ -158,6 +158,12 @@ set_source_files_properties(src/cli/app.cpp src/cli/flags/flags.cpp src/cli/conf
 # change, the unit would simply use the header again.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_core.dir/Unity/unity_cli11_cxx.cxx
                             TARGET_DIRECTORY odesim_core PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+if(ODESIM_SANITIZE)
+  # Sanitized, that unit (the command line's parsing, once a process) is compiled unoptimised: CLI11's
+  # inline functions took 18 s of its -O2 compile.
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_core.dir/Unity/unity_cli11_cxx.cxx
+                              TARGET_DIRECTORY odesim_core PROPERTIES COMPILE_OPTIONS -O0)
+endif()
 target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 fmt::fmt Boost::headers
                       PRIVATE muparser::muparser tomlplusplus::tomlplusplus odesim_warnings)
 

@@ -1,16 +1,25 @@
 # Unit tests mirror the sources; CLI tests run the real executable through CTest.
 include(GoogleTest)
 
+# The unit tests, in two parts. The tests whose loops are compiled in their own files (every method run
+# against the closed form, the predicted error and its measurement, the measured maps, the closed form
+# along the run, the adaptive runs) are the executable's own sources, at the build's optimisation. The
+# others call the core's compiled code; they are an object library, which the sanitized build compiles
+# at -O0 (below).
 add_executable(odesim_tests
   support.cpp
-  analysis/comparison_test.cpp
-  analysis/convergence_test.cpp
-  analysis/drift_test.cpp
   analysis/error_coefficient_test.cpp
-  analysis/fire_control_test.cpp
   analysis/exact_path_test.cpp
   analysis/prediction_test.cpp
   analysis/stability_map_test.cpp
+  cli/scenes/measure_test.cpp
+  core/adaptive_test.cpp
+)
+add_library(odesim_unit_tests OBJECT
+  analysis/comparison_test.cpp
+  analysis/convergence_test.cpp
+  analysis/drift_test.cpp
+  analysis/fire_control_test.cpp
   analysis/stability_test.cpp
   analysis/tableau_test.cpp
   analysis/timing_test.cpp
@@ -18,7 +27,6 @@ add_executable(odesim_tests
   cli/app_test.cpp
   cli/commands_test.cpp
   cli/flags/flags_test.cpp
-  cli/scenes/measure_test.cpp
   cli/scenes/pendulum_setup_test.cpp
   cli/scenes/scene_flags_test.cpp
   cli/scenes/stability_limits_test.cpp
@@ -26,7 +34,6 @@ add_executable(odesim_tests
   cli/base/tableau_methods_test.cpp
   cli/flags/validators_test.cpp
   cli/flags/words_test.cpp
-  core/adaptive_test.cpp
   core/ground_impact_test.cpp
   core/integrate_test.cpp
   core/step_times_test.cpp
@@ -47,6 +54,7 @@ add_executable(odesim_tests
   scenes/spring_test.cpp
 )
 target_include_directories(odesim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(odesim_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The sweep's thread pool (io/ordered_rows.hpp) under ThreadSanitizer: its test alone, built with clang's
 # -fsanitize=thread in the Release build (ThreadSanitizer cannot share a build with AddressSanitizer);
 # any data race it reports fails the test.
@@ -84,19 +92,31 @@ if(NOT ODESIM_SANITIZE AND NOT ODESIM_COVERAGE)
   # -O3, for runs of a few thousand steps.
   set_source_files_properties(cli/scenes/pendulum_cli.cpp PROPERTIES COMPILE_OPTIONS -O0)
 endif()
-target_compile_definitions(odesim_tests PRIVATE ODESIM_TABLEAU_LIBRARY="${PROJECT_SOURCE_DIR}/src/methods/tableaus"
+target_compile_definitions(odesim_unit_tests PRIVATE ODESIM_TABLEAU_LIBRARY="${PROJECT_SOURCE_DIR}/src/methods/tableaus"
                            ODESIM_TEST_TABLEAUS="${CMAKE_CURRENT_SOURCE_DIR}/methods/tableaus")
-target_link_libraries(odesim_tests PRIVATE odesim_core odesim_warnings GTest::gtest_main)
+target_link_libraries(odesim_unit_tests PRIVATE odesim_core odesim_warnings GTest::gtest)
+target_link_libraries(odesim_tests PRIVATE odesim_unit_tests odesim_core odesim_warnings GTest::gtest_main)
 target_precompile_headers(odesim_tests PRIVATE ${ODESIM_HEAVY_HEADERS} <gtest/gtest.h>)
+target_precompile_headers(odesim_unit_tests PRIVATE ${ODESIM_HEAVY_HEADERS} <gtest/gtest.h>)
+if(ODESIM_SANITIZE)
+  # Sanitized, the object library is compiled at -O0, its precompiled header with it: the tests took 110 s
+  # of compiler CPU with all of them at -O2, 74 s so (clang 14, this 2-core machine; with src/'s CLI11 unit
+  # at -O0 too, the sanitized build's compiles went from 230 to 182 s), and they run as fast, their time
+  # being spent in the core. The numeric tests ran 30 times slower at -O0 (the
+  # predicted error's 27 s each), so they keep -O2; and since the executable's own objects come first on
+  # the link line, the optimised copy of every inline function or template both parts compile is the one
+  # linked (the linker keeps the first).
+  target_compile_options(odesim_unit_tests PRIVATE -O0)
+endif()
 # The tests that call CLI11 are compiled as one translation unit, as its includers in src/ are.
-set_target_properties(odesim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_target_properties(odesim_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(cli/flags/flags_test.cpp cli/scenes/scene_flags_test.cpp cli/commands/study_test.cpp cli/flags/words_test.cpp
                             PROPERTIES UNITY_GROUP cli11)
 # Without the precompiled header, as src/'s CLI11 unit: it compiles while the header does. And without
 # optimisation: these tests parse a few command lines each, and the optimiser and code generator spent
 # two thirds of the unit's compile on CLI11's inline functions (sanitized, 52 s at -O2, 50 at -O1, 16 at
 # -O0, one compile each on this 2-core machine); the tests of this unit take the same time either way.
-set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_tests.dir/Unity/unity_cli11_cxx.cxx
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_unit_tests.dir/Unity/unity_cli11_cxx.cxx
                             PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS -O0)
 if(ODESIM_SANITIZE)
   # Sanitized, a process costs about 100 ms to start and end (the runtime's set-up, the leak check): one
