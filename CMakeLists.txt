@@ -54,8 +54,7 @@ find_package(fmt 9 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(GTest REQUIRED CONFIG)
 # Tableau files (src/io/tableau_file.cpp): TOML read by toml++, each coefficient's arithmetic evaluated by
-# muParser. Debian ships both as shared libraries only, so odesim is linked dynamically (it was a static
-# PIE before tableau files; see the README's Performance section).
+# muParser, in a module loaded only when a coefficient is arithmetic (below).
 find_package(tomlplusplus 3 REQUIRED CONFIG)
 find_package(muparser 2.3 REQUIRED CONFIG)
 
@@ -158,14 +157,17 @@ set_source_files_properties(src/cli/app.cpp src/cli/flags/flags.cpp src/cli/conf
 # change, the unit would simply use the header again.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_core.dir/Unity/unity_cli11_cxx.cxx
                             TARGET_DIRECTORY odesim_core PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# It parses the command line, once a process, so it is compiled with less optimisation: -O1 (clang, 10.3
+# s at -O3, 8.2 at -O1), and sanitized -O0 (CLI11's inline functions took 18 s of its -O2 compile).
 if(ODESIM_SANITIZE)
-  # Sanitized, that unit (the command line's parsing, once a process) is compiled unoptimised: CLI11's
-  # inline functions took 18 s of its -O2 compile.
-  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_core.dir/Unity/unity_cli11_cxx.cxx
-                              TARGET_DIRECTORY odesim_core PROPERTIES COMPILE_OPTIONS -O0)
+  set(odesim_cli11_optimisation -O0)
+else()
+  set(odesim_cli11_optimisation -O1)
 endif()
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_core.dir/Unity/unity_cli11_cxx.cxx
+                            TARGET_DIRECTORY odesim_core PROPERTIES COMPILE_OPTIONS ${odesim_cli11_optimisation})
 target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 fmt::fmt Boost::headers
-                      PRIVATE muparser::muparser tomlplusplus::tomlplusplus odesim_warnings)
+                      PRIVATE tomlplusplus::tomlplusplus odesim_warnings ${CMAKE_DL_LIBS})
 
 include(GNUInstallDirs)
 # The commit odesim is built from, for --version: regenerated at every build, rewritten only when it changes.
@@ -180,8 +182,19 @@ add_dependencies(odesim_core odesim_commit)
 # any --prefix), or scenarios/ next to the binary in a build tree, where they are copied at configure time.
 file(RELATIVE_PATH odesim_scenarios_from_bin /prefix/${CMAKE_INSTALL_BINDIR}
      /prefix/${CMAKE_INSTALL_DATADIR}/odesim/scenarios)
+file(RELATIVE_PATH odesim_modules_from_bin /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR}/odesim)
 target_compile_definitions(odesim_core PRIVATE ODESIM_VERSION="${PROJECT_VERSION}"
-                           ODESIM_SCENARIOS_FROM_BIN="${odesim_scenarios_from_bin}")
+                           ODESIM_SCENARIOS_FROM_BIN="${odesim_scenarios_from_bin}"
+                           ODESIM_MODULES_FROM_BIN="${odesim_modules_from_bin}"
+                           ODESIM_BUILD_TREE="${CMAKE_BINARY_DIR}")
+# odesim-coefficients.so: muParser, loaded by odesim_core with dlopen (io/tableau_file.cpp), written
+# beside odesim in the build tree and installed in LIBDIR/odesim.
+add_library(odesim_coefficients MODULE src/io/coefficient_module.cpp)
+set_target_properties(odesim_coefficients PROPERTIES OUTPUT_NAME odesim-coefficients PREFIX ""
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(odesim_coefficients PRIVATE src)
+target_link_libraries(odesim_coefficients PRIVATE muparser::muparser odesim_warnings)
+install(TARGETS odesim_coefficients LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/odesim)
 file(GLOB odesim_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.toml)
 foreach(odesim_scenario IN LISTS odesim_scenarios)
   get_filename_component(odesim_scenario_file ${odesim_scenario} NAME)
@@ -195,6 +208,8 @@ endif()
 
 add_executable(odesim src/main.cpp)
 target_link_libraries(odesim PRIVATE odesim_core odesim_warnings)
+# Every odesim_core user needs the module at run time.
+add_dependencies(odesim_core odesim_coefficients)
 
 # The man page, from the --help of odesim and of every subcommand (help2man, through scripts/manpage):
 # one source for the help and the page. Left out, with a warning, where help2man is missing.

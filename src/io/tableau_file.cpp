@@ -1,8 +1,11 @@
 #include "io/tableau_file.hpp"
 
+#include "io/coefficient_module.h"
+
 #include <fmt/format.h>
-#include <muParserBase.h>
 #include <toml++/toml.h>
+
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <charconv>
@@ -17,77 +20,6 @@
 
 namespace odesim {
 namespace {
-
-double add(double x, double y) {
-    return x + y;
-}
-double subtract(double x, double y) {
-    return x - y;
-}
-double multiply(double x, double y) {
-    return x * y;
-}
-double divide(double x, double y) {
-    return x / y;
-}
-double negate(double x) {
-    return -x;
-}
-double identity(double x) {
-    return x;
-}
-double square_root(double x) {
-    return std::sqrt(x);
-}
-
-/// A number at the start of `text` (digits first: signs are the infix operators), as muParser asks a
-/// value recogniser: its value and length, or 0 when there is none.
-int read_number(const mu::char_type* text, int* pos, double* value) {
-    const char* start = text; // muParser passes the text from the current position
-    if (!((*start >= '0' && *start <= '9') || *start == '.')) {
-        return 0;
-    }
-    const char* end = start + std::strlen(start);
-    const auto [ptr, ec] = std::from_chars(start, end, *value);
-    if (ec == std::errc::result_out_of_range) {
-        *value = std::strtod(std::string(start, ptr).c_str(), nullptr); // ±HUGE_VAL (refused later) or 0
-    } else if (ec != std::errc() || ptr == start) {
-        return 0;
-    }
-    *pos += static_cast<int>(ptr - start);
-    return 1;
-}
-
-/// muParser with the grammar a coefficient may use and nothing more: numbers, + - * / (and signs),
-/// parentheses and sqrt. (mu::Parser would add variables, constants, ^, logic and twenty functions.)
-class CoefficientParser final : public mu::ParserBase {
-public:
-    CoefficientParser() {
-        EnableBuiltInOprt(false);
-        AddValIdent(read_number);
-        InitCharSets();
-        InitFun();
-        InitConst();
-        InitOprt();
-    }
-
-private:
-    void InitCharSets() override {
-        DefineNameChars("abcdefghijklmnopqrstuvwxyz");
-        DefineOprtChars("+-*/");
-        DefineInfixOprtChars("+-");
-    }
-    void InitFun() override { DefineFun("sqrt", square_root); }
-    void InitConst() override {}
-    void InitOprt() override {
-        DefineOprt("+", add, mu::prADD_SUB);
-        DefineOprt("-", subtract, mu::prADD_SUB);
-        DefineOprt("*", multiply, mu::prMUL_DIV);
-        DefineOprt("/", divide, mu::prMUL_DIV);
-        DefineInfixOprt("-", negate);
-        DefineInfixOprt("+", identity);
-    }
-};
 
 std::string_view type_name(const toml::node& node) {
     switch (node.type()) {
@@ -214,28 +146,49 @@ std::string summary_of(const toml::node& node, const std::string& source) {
 
 } // namespace
 
+namespace {
+
+/// The module's function, loaded once (thread-safe: a function-local static). Throws
+/// CoefficientReaderMissing, naming where it looked, when no module can be loaded.
+OdesimEvaluateCoefficient coefficient_reader() {
+    static const OdesimEvaluateCoefficient reader = [] {
+        std::string looked;
+        for (const std::filesystem::path& path : coefficient_module_paths()) {
+            if (void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+                if (void* f = dlsym(module, ODESIM_EVALUATE_COEFFICIENT)) {
+                    return reinterpret_cast<OdesimEvaluateCoefficient>(f);
+                }
+            }
+            looked += (looked.empty() ? "" : "; ") + std::string(dlerror());
+        }
+        throw CoefficientReaderMissing(fmt::format(
+            "tableau coefficients: cannot load {} ({}); reinstall odesim", coefficient_module, looked));
+    }();
+    return reader;
+}
+
+} // namespace
+
+std::vector<std::filesystem::path> coefficient_module_paths() {
+    std::vector<std::filesystem::path> paths;
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const std::filesystem::path bin = exe.parent_path();
+        paths.push_back((bin / ODESIM_MODULES_FROM_BIN / coefficient_module).lexically_normal());
+        paths.push_back(bin / coefficient_module);
+    }
+    paths.push_back(std::filesystem::path(ODESIM_BUILD_TREE) / coefficient_module);
+    return paths;
+}
+
 Coefficient evaluate_coefficient(const std::string& expression) {
-    // muParser keeps its ternary operator ?: whatever is disabled; nothing else outside these characters
-    // could be valid either.
-    const std::size_t bad = expression.find_first_not_of("0123456789.eE+-*/() \tsqrt");
-    if (bad != std::string::npos) {
-        return {std::nullopt, fmt::format("'{}' at position {}", expression[bad], bad)};
-    }
-    try {
-        CoefficientParser parser;
-        parser.SetExpr(expression);
-        const double value = parser.Eval();
-        if (parser.GetNumResults() != 1) {
-            return {std::nullopt, fmt::format("{} values separated by commas", parser.GetNumResults())};
-        }
+    double value = 0.0;
+    char problem[256];
+    if (coefficient_reader()(expression.c_str(), &value, problem, sizeof problem) != 0) {
         return {value, {}};
-    } catch (const mu::ParserError& e) {
-        std::string message = e.GetMsg(); // "Unexpected token ... at position 3."
-        while (!message.empty() && (message.back() == '.' || message.back() == ' ')) {
-            message.pop_back();
-        }
-        return {std::nullopt, message};
     }
+    return {std::nullopt, problem};
 }
 
 namespace {
