@@ -53,8 +53,8 @@ find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(fmt 9 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(GTest REQUIRED CONFIG)
-# Tableau files (src/io/tableau_file.cpp): TOML read by toml++, each coefficient's arithmetic evaluated by
-# muParser, in a module loaded only when a coefficient is arithmetic (below).
+# Tableau files: TOML read by toml++, each coefficient's arithmetic evaluated by muParser, both in the
+# module odesim-tableau.so (below).
 find_package(tomlplusplus 3 REQUIRED CONFIG)
 find_package(muparser 2.3 REQUIRED CONFIG)
 
@@ -167,7 +167,7 @@ endif()
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_core.dir/Unity/unity_cli11_cxx.cxx
                             TARGET_DIRECTORY odesim_core PROPERTIES COMPILE_OPTIONS ${odesim_cli11_optimisation})
 target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 fmt::fmt Boost::headers
-                      PRIVATE tomlplusplus::tomlplusplus odesim_warnings ${CMAKE_DL_LIBS})
+                      PRIVATE odesim_warnings ${CMAKE_DL_LIBS})
 
 include(GNUInstallDirs)
 # The commit odesim is built from, for --version: regenerated at every build, rewritten only when it changes.
@@ -187,14 +187,16 @@ target_compile_definitions(odesim_core PRIVATE ODESIM_VERSION="${PROJECT_VERSION
                            ODESIM_SCENARIOS_FROM_BIN="${odesim_scenarios_from_bin}"
                            ODESIM_MODULES_FROM_BIN="${odesim_modules_from_bin}"
                            ODESIM_BUILD_TREE="${CMAKE_BINARY_DIR}")
-# odesim-coefficients.so: muParser, loaded by odesim_core with dlopen (io/tableau_file.cpp), written
-# beside odesim in the build tree and installed in LIBDIR/odesim.
-add_library(odesim_coefficients MODULE src/io/coefficient_module.cpp)
-set_target_properties(odesim_coefficients PROPERTIES OUTPUT_NAME odesim-coefficients PREFIX ""
+# odesim-tableau.so: the tableau file reader (toml++ and muParser, linked as the system's shared
+# libraries), loaded by odesim_core with dlopen (io/tableau_file.cpp), written beside odesim in the build
+# tree and installed in LIBDIR/odesim.
+add_library(odesim_tableau MODULE src/io/tableau_module.cpp)
+set_target_properties(odesim_tableau PROPERTIES OUTPUT_NAME odesim-tableau PREFIX ""
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_include_directories(odesim_coefficients PRIVATE src)
-target_link_libraries(odesim_coefficients PRIVATE muparser::muparser odesim_warnings)
-install(TARGETS odesim_coefficients LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/odesim)
+target_include_directories(odesim_tableau PRIVATE src)
+target_link_libraries(odesim_tableau PRIVATE Eigen3::Eigen fmt::fmt tomlplusplus::tomlplusplus
+                      muparser::muparser odesim_warnings)
+install(TARGETS odesim_tableau LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/odesim)
 file(GLOB odesim_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.toml)
 foreach(odesim_scenario IN LISTS odesim_scenarios)
   get_filename_component(odesim_scenario_file ${odesim_scenario} NAME)
@@ -209,7 +211,7 @@ endif()
 add_executable(odesim src/main.cpp)
 target_link_libraries(odesim PRIVATE odesim_core odesim_warnings)
 # Every odesim_core user needs the module at run time.
-add_dependencies(odesim_core odesim_coefficients)
+add_dependencies(odesim_core odesim_tableau)
 
 # The man page, from the --help of odesim and of every subcommand (help2man, through scripts/manpage):
 # one source for the help and the page. Left out, with a warning, where help2man is missing.

@@ -351,7 +351,7 @@ int run_parsed(CLI::App& app, const AppSpec& spec, const std::map<std::string_vi
         return fail(exit_usage, fmt::format("{} ({})", e.what(), hint));
     } catch (const odesim::IoError& e) {
         return fail(exit_io, e.what());
-    } catch (const odesim::CoefficientReaderMissing& e) { // odesim not installed whole
+    } catch (const odesim::TableauReaderMissing& e) { // odesim not installed whole
         return fail(exit_io, e.what());
     } catch (const std::exception& e) {
         return fail(exit_io, std::string("internal error: ") + e.what());

@@ -1,336 +1,100 @@
 #include "io/tableau_file.hpp"
 
-#include "io/coefficient_module.h"
+#include "io/tableau_module.h"
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
+#include <Eigen/Core>
 #include <dlfcn.h>
 
-#include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
-#include <iterator>
-#include <limits>
 #include <sstream>
-#include <vector>
 
 namespace odesim {
 namespace {
 
-std::string_view type_name(const toml::node& node) {
-    switch (node.type()) {
-    case toml::node_type::table:
-        return "table";
-    case toml::node_type::array:
-        return "array";
-    case toml::node_type::string:
-        return "string";
-    case toml::node_type::integer:
-        return "integer";
-    case toml::node_type::floating_point:
-        return "float";
-    case toml::node_type::boolean:
-        return "boolean";
-    case toml::node_type::date:
-        return "date";
-    case toml::node_type::time:
-        return "time";
-    case toml::node_type::date_time:
-        return "date-time";
-    case toml::node_type::none:
-        break;
-    }
-    return "value";
-}
+/// The module's two functions.
+struct TableauModule {
+    OdesimReadTableau read = nullptr;
+    OdesimEvaluateCoefficient evaluate = nullptr;
+};
 
-/// "FILE: KEY: PROBLEM"; the reader's every refusal.
-[[noreturn]] void refuse(const std::string& source, std::string_view key, std::string_view problem) {
-    throw TableauFileError(fmt::format("{}: {}: {}", source, key, problem));
-}
-
-/// The value of a coefficient node: a TOML number, or a string of arithmetic.
-double coefficient(const toml::node& node, const std::string& source, const std::string& key) {
-    double value = 0.0;
-    if (const auto* text = node.as_string()) {
-        const Coefficient c = evaluate_coefficient(text->get());
-        if (!c.value) {
-            refuse(source, key,
-                   fmt::format("'{}': {}; allowed: a number, or arithmetic of numbers with "
-                               "+ - * /, parentheses and sqrt",
-                               text->get(), c.problem));
-        }
-        value = *c.value;
-    } else if (const auto* integer = node.as_integer()) {
-        value = static_cast<double>(integer->get());
-    } else if (const auto* floating = node.as_floating_point()) {
-        value = floating->get();
-    } else {
-        refuse(source, key,
-               fmt::format("a TOML {}; allowed: a number, or a string of arithmetic (\"1/3\")",
-                           type_name(node)));
-    }
-    if (!std::isfinite(value)) {
-        const auto* text = node.as_string();
-        refuse(source, key,
-               text != nullptr ? fmt::format("'{}' is {}; allowed: a finite number", text->get(), value)
-                               : fmt::format("{}; allowed: a finite number", value));
-    }
-    return value;
-}
-
-const toml::array& array_of(const toml::node& node, const std::string& source, const std::string& key,
-                            std::string_view allowed) {
-    const auto* array = node.as_array();
-    if (array == nullptr) {
-        refuse(source, key, fmt::format("a TOML {}; allowed: {}", type_name(node), allowed));
-    }
-    return *array;
-}
-
-/// A vector of s coefficients (b, c).
-Eigen::VectorXd vector_of(const toml::node& node, const std::string& source, const std::string& key, int s) {
-    const toml::array& array = array_of(node, source, key, fmt::format("an array of {} coefficients", s));
-    if (static_cast<int>(array.size()) != s) {
-        refuse(source, key,
-               fmt::format("{} coefficients; allowed: {} (s, the length of b)", array.size(), s));
-    }
-    Eigen::VectorXd v(s);
-    for (int i = 0; i < s; ++i) {
-        v(i) =
-            coefficient(*array.get(static_cast<std::size_t>(i)), source, fmt::format("{}[{}]", key, i + 1));
-    }
-    return v;
-}
-
-bool is_name_char(char ch) {
-    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '-' ||
-           ch == '_' || ch == '.';
-}
-
-std::string name_of(const toml::node& node, const std::string& source) {
-    const auto* text = node.as_string();
-    if (text == nullptr) {
-        refuse(source, "tableau.name", fmt::format("a TOML {}; allowed: a string", type_name(node)));
-    }
-    const std::string& name = text->get();
-    const bool chars_ok = !name.empty() && name.size() <= 64 && name.front() != '-' && name.front() != '.' &&
-                          std::all_of(name.begin(), name.end(), is_name_char);
-    const bool toml_suffix = name.size() >= 5 && name.compare(name.size() - 5, 5, ".toml") == 0;
-    if (!chars_ok || toml_suffix) {
-        refuse(source, "tableau.name",
-               fmt::format("'{}'; allowed: 1 to 64 letters, digits, '-', '_' or '.', starting with a letter "
-                           "or digit, not ending in .toml",
-                           name));
-    }
-    return name;
-}
-
-std::string summary_of(const toml::node& node, const std::string& source) {
-    const auto* text = node.as_string();
-    if (text == nullptr) {
-        refuse(source, "tableau.summary", fmt::format("a TOML {}; allowed: a string", type_name(node)));
-    }
-    const std::string& summary = text->get();
-    for (const char ch : summary) {
-        if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f || ch == '"') {
-            refuse(source, "tableau.summary",
-                   "a control character or '\"' in it; allowed: one line of text without double quotes");
-        }
-    }
-    return summary;
-}
-
-} // namespace
-
-namespace {
-
-/// The module's function, loaded once (thread-safe: a function-local static). Throws
-/// CoefficientReaderMissing, naming where it looked, when no module can be loaded.
-OdesimEvaluateCoefficient coefficient_reader() {
-    static const OdesimEvaluateCoefficient reader = [] {
+/// The module, loaded once (thread-safe: a function-local static). Throws TableauReaderMissing, naming
+/// where it looked, when none can be loaded.
+const TableauModule& tableau_module() {
+    static const TableauModule module = [] {
         std::string looked;
-        for (const std::filesystem::path& path : coefficient_module_paths()) {
-            if (void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
-                if (void* f = dlsym(module, ODESIM_EVALUATE_COEFFICIENT)) {
-                    return reinterpret_cast<OdesimEvaluateCoefficient>(f);
+        for (const std::filesystem::path& path : tableau_module_paths()) {
+            if (void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+                TableauModule m;
+                m.read = reinterpret_cast<OdesimReadTableau>(dlsym(handle, ODESIM_READ_TABLEAU));
+                m.evaluate = reinterpret_cast<OdesimEvaluateCoefficient>(dlsym(handle, ODESIM_EVALUATE_COEFFICIENT));
+                if (m.read != nullptr && m.evaluate != nullptr) {
+                    return m;
                 }
+                looked += (looked.empty() ? "" : "; ") + path.string() + ": not odesim's tableau reader";
+                continue;
             }
             looked += (looked.empty() ? "" : "; ") + std::string(dlerror());
         }
-        throw CoefficientReaderMissing(fmt::format(
-            "tableau coefficients: cannot load {} ({}); reinstall odesim", coefficient_module, looked));
+        throw TableauReaderMissing(
+            fmt::format("tableau files: cannot load {} ({}); reinstall odesim", tableau_module_file, looked));
     }();
-    return reader;
+    return module;
 }
 
 } // namespace
 
-std::vector<std::filesystem::path> coefficient_module_paths() {
+std::vector<std::filesystem::path> tableau_module_paths() {
     std::vector<std::filesystem::path> paths;
     std::error_code ec;
     const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (!ec) {
         const std::filesystem::path bin = exe.parent_path();
-        paths.push_back((bin / ODESIM_MODULES_FROM_BIN / coefficient_module).lexically_normal());
-        paths.push_back(bin / coefficient_module);
+        paths.push_back((bin / ODESIM_MODULES_FROM_BIN / tableau_module_file).lexically_normal());
+        paths.push_back(bin / tableau_module_file);
     }
-    paths.push_back(std::filesystem::path(ODESIM_BUILD_TREE) / coefficient_module);
+    paths.push_back(std::filesystem::path(ODESIM_BUILD_TREE) / tableau_module_file);
     return paths;
 }
 
 Coefficient evaluate_coefficient(const std::string& expression) {
     double value = 0.0;
     char problem[256];
-    if (coefficient_reader()(expression.c_str(), &value, problem, sizeof problem) != 0) {
+    if (tableau_module().evaluate(expression.c_str(), &value, problem, sizeof problem) != 0) {
         return {value, {}};
     }
     return {std::nullopt, problem};
 }
 
-namespace {
-
-/// The file's [tableau] table, parsed: refused unless it is TOML with that one table, of known keys,
-/// giving name, a and b.
-toml::table tableau_table(std::string_view text, const std::string& source) {
-    toml::table root;
-    try {
-        root = toml::parse(text, source);
-    } catch (const toml::parse_error& e) {
-        const auto& where = e.source().begin;
-        refuse(source, fmt::format("line {}, column {}", where.line, where.column),
-               fmt::format("not TOML: {}", e.description()));
-    }
-    for (const auto& [key, node] : root) {
-        if (key.str() != "tableau") {
-            refuse(source, key.str(), "unknown key; allowed: the table [tableau] only");
-        }
-    }
-    const toml::table* table = root["tableau"].as_table();
-    if (table == nullptr) {
-        refuse(source, "[tableau]",
-               root.contains("tableau") ? "not a table; allowed: [tableau] with name, a and b"
-                                        : "missing; allowed: a table [tableau] with name, a and b");
-    }
-    for (const auto& [key, node] : *table) {
-        static constexpr std::string_view known[] = {"name", "summary", "a", "b", "b_hat", "c", "order"};
-        if (std::find(std::begin(known), std::end(known), key.str()) == std::end(known)) {
-            refuse(source, fmt::format("tableau.{}", key.str()),
-                   "unknown key; allowed: name, summary, a, b, b_hat, c, order");
-        }
-    }
-    for (const char* required : {"name", "a", "b"}) {
-        if (!table->contains(required)) {
-            refuse(source, fmt::format("tableau.{}", required),
-                   "missing; allowed: a file giving name, a and b");
-        }
-    }
-    return *table;
-}
-
-/// b, the weights: 1 to max_tableau_stages coefficients.
-Eigen::VectorXd weights_of(const toml::node& node, const std::string& source) {
-    const toml::array& b = array_of(node, source, "tableau.b", "an array of s coefficients");
-    const int s = static_cast<int>(b.size());
-    if (s < 1 || s > max_tableau_stages) {
-        refuse(source, "tableau.b",
-               fmt::format("{} stages; allowed: 1 to {} (s, the length of b)", s, max_tableau_stages));
-    }
-    return vector_of(node, source, "tableau.b", s);
-}
-
-/// a, s rows of s coefficients.
-Eigen::MatrixXd matrix_of(const toml::node& node, const std::string& source, int s) {
-    const toml::array& rows =
-        array_of(node, source, "tableau.a", fmt::format("an array of {} rows of {} coefficients", s, s));
-    if (static_cast<int>(rows.size()) != s) {
-        refuse(source, "tableau.a",
-               fmt::format("{} rows; allowed: {} (a is s × s, s = {} the length of b)", rows.size(), s, s));
-    }
-    Eigen::MatrixXd a(s, s);
-    for (int i = 0; i < s; ++i) {
-        const std::string row_key = fmt::format("tableau.a[{}]", i + 1);
-        const toml::array& row = array_of(*rows.get(static_cast<std::size_t>(i)), source, row_key,
-                                          fmt::format("a row of {} coefficients", s));
-        if (static_cast<int>(row.size()) != s) {
-            refuse(source, row_key,
-                   fmt::format("{} coefficients; allowed: {} (a is s × s, s = {} the length of b)",
-                               row.size(), s, s));
-        }
-        for (int j = 0; j < s; ++j) {
-            a(i, j) = coefficient(*row.get(static_cast<std::size_t>(j)), source,
-                                  fmt::format("{}[{}]", row_key, j + 1));
-        }
-    }
-    return a;
-}
-
-/// c as the file gives it, which must be a's row sums.
-Eigen::VectorXd nodes_of(const toml::node& node, const std::string& source, const Eigen::MatrixXd& a) {
-    // The scenes are autonomous: a stage's time is never read, and the method a run takes is the one whose
-    // c is A's row sums. A c that says otherwise would have the analysis (the order conditions) judge
-    // another method than the one run, so it is refused, to a few ulps of each row's size.
-    const Eigen::VectorXd sums = a.rowwise().sum();
-    const Eigen::VectorXd given = vector_of(node, source, "tableau.c", static_cast<int>(a.rows()));
-    for (int i = 0; i < given.size(); ++i) {
-        const double size = a.row(i).cwiseAbs().sum();
-        if (std::abs(given(i) - sums(i)) >
-            16.0 * std::numeric_limits<double>::epsilon() * std::max(size, 1.0)) {
-            refuse(source, fmt::format("tableau.c[{}]", i + 1),
-                   fmt::format("{} is not the sum of row {} of a, {}; allowed: c = the row sums of a (the "
-                               "scenes are autonomous: a stage's time is that sum), or no c key",
-                               given(i), i + 1, sums(i)));
-        }
-    }
-    return given;
-}
-
-/// b̂, a pair's embedded weights: s coefficients that are not b's.
-Eigen::VectorXd embedded_weights_of(const toml::node& node, const std::string& source,
-                                    const Eigen::VectorXd& b) {
-    Eigen::VectorXd b_hat = vector_of(node, source, "tableau.b_hat", static_cast<int>(b.size()));
-    if (b_hat == b) {
-        refuse(source, "tableau.b_hat",
-               "the same weights as b, which would estimate every error as 0; allowed: the embedded "
-               "method's weights, which differ from b");
-    }
-    return b_hat;
-}
-
-/// The order the file declares, which the conditions must confirm.
-int order_of(const toml::node& node, const std::string& source) {
-    const auto* integer = node.as_integer();
-    if (integer == nullptr || integer->get() < 1 || integer->get() > 100) {
-        refuse(source, "tableau.order",
-               fmt::format("{}; allowed: a whole number >= 1 (the order the conditions must confirm)",
-                           integer != nullptr ? fmt::to_string(integer->get())
-                                              : fmt::format("a TOML {}", type_name(node))));
-    }
-    return static_cast<int>(integer->get());
-}
-
-} // namespace
-
 TableauFile parse_tableau_file(std::string_view text, const std::string& source) {
-    const toml::table table = tableau_table(text, source);
+    OdesimTableauRecord record{};
+    const int ok = tableau_module().read(text.data(), text.size(), source.c_str(), &record);
+    // The module's strings are malloc'd by the same libc: freed here whatever the outcome.
+    const auto take = [](char*& s) {
+        std::string taken = s != nullptr ? s : "";
+        std::free(s);
+        s = nullptr;
+        return taken;
+    };
+    std::string name = take(record.name), summary = take(record.summary), error = take(record.error);
+    if (ok == 0) {
+        throw TableauFileError(error);
+    }
     TableauFile file;
     Tableau& t = file.tableau;
-    t.name = name_of(*table.get("name"), source);
-    if (const toml::node* summary = table.get("summary")) {
-        t.summary = summary_of(*summary, source);
+    t.name = std::move(name);
+    t.summary = std::move(summary);
+    const int s = record.stages;
+    t.a = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(record.a, s, s);
+    t.b = Eigen::Map<const Eigen::VectorXd>(record.b, s);
+    t.c = Eigen::Map<const Eigen::VectorXd>(record.c, s);
+    if (record.has_b_hat != 0) {
+        t.b_hat = Eigen::Map<const Eigen::VectorXd>(record.b_hat, s);
     }
-    t.b = weights_of(*table.get("b"), source);
-    t.a = matrix_of(*table.get("a"), source, static_cast<int>(t.b.size()));
-    const toml::node* c = table.get("c");
-    t.c = c != nullptr ? nodes_of(*c, source, t.a) : Eigen::VectorXd(t.a.rowwise().sum());
-    if (const toml::node* b_hat = table.get("b_hat")) {
-        t.b_hat = embedded_weights_of(*b_hat, source, t.b);
-    }
-    if (const toml::node* order = table.get("order")) {
-        file.declared_order = order_of(*order, source);
+    if (record.has_order != 0) {
+        file.declared_order = record.order;
     }
     return file;
 }

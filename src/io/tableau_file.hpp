@@ -8,9 +8,9 @@
 //   c = ["0", "2/3"]   # optional; when absent, the row sums of a
 //   order = 2          # optional; the caller checks it against the order conditions
 //
-// The TOML is read by toml++; a coefficient given as a string is evaluated by muParser with a
-// grammar of numbers, + - * /, parentheses and sqrt only, in the module odesim-coefficients.so
-// (io/coefficient_module.cpp), loaded the first time one is.
+// The TOML is read by toml++, and a coefficient given as a string is evaluated by muParser with a grammar of
+// numbers, + - * /, parentheses and sqrt only, in the module odesim-tableau.so (io/tableau_module.cpp),
+// which odesim loads the first time it reads a tableau file, so that other runs never load either library.
 #pragma once
 
 #include "core/tableau.hpp"
@@ -45,17 +45,18 @@ TableauFile parse_tableau_file(std::string_view text, const std::string& source)
 /// Reads and parses the file at `path` (TableauFileError also when it cannot be read).
 TableauFile read_tableau_file(const std::string& path);
 
-/// odesim-coefficients.so cannot be loaded: odesim is not installed whole. Not the file's fault, so not a
+/// odesim-tableau.so cannot be loaded: odesim is not installed whole. Not the file's fault, so not a
 /// TableauFileError; the message is one line.
-struct CoefficientReaderMissing : std::runtime_error {
+struct TableauReaderMissing : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// The module's file name, and where it is looked for, in order: the installed module relative to the
-/// executable (ODESIM_MODULES_FROM_BIN), the executable's own folder (a build tree's odesim), and the
-/// build tree this odesim was built in (its test executables, in folders below it).
-inline constexpr const char* coefficient_module = "odesim-coefficients.so";
-std::vector<std::filesystem::path> coefficient_module_paths();
+/// The module that reads tableau files (io/tableau_module.cpp), its file name, and where it is looked for,
+/// in order: the installed module relative to the executable (ODESIM_MODULES_FROM_BIN), the executable's
+/// own folder (a build tree's odesim), and the build tree this odesim was built in (its test executables,
+/// in folders below it).
+inline constexpr const char* tableau_module_file = "odesim-tableau.so";
+std::vector<std::filesystem::path> tableau_module_paths();
 
 /// The value of one coefficient's arithmetic ("1/2 - sqrt(3)/6"), or a one-line reason it has none.
 struct Coefficient {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # install_test.sh BUILD ODESIM SOURCE VERSION: odesim as a user installs it, from the build folder BUILD
 # (whose binary is ODESIM, built from SOURCE at VERSION):
-#   1. `cmake --install BUILD --prefix P` installs the binary, its coefficient module, the man page, the
+#   1. `cmake --install BUILD --prefix P` installs the binary, its tableau reader module, the man page, the
 #      completion, the scenarios and the plot scripts, and nothing else;
 #   2. P/bin/odesim, run from another folder, reads a scenario by name (--config cannon-drag-free) exactly as
 #      the build's binary reads the file, and refuses an unknown name, listing the installed ones; it runs
@@ -26,7 +26,7 @@ cmake --install "$build" --prefix "$prefix" >"$tmp/install.log"
 expected_files() { # expected_files ROOT: the files an install under ROOT must hold, sorted
     {
         echo "$1/bin/odesim"
-        echo "$1/lib/odesim/odesim-coefficients.so"
+        echo "$1/lib/odesim/odesim-tableau.so"
         echo "$1/share/man/man1/odesim.1"
         echo "$1/share/bash-completion/completions/odesim"
         for f in "$source"/scenarios/*.toml; do echo "$1/share/odesim/scenarios/${f##*/}"; done
@@ -55,12 +55,12 @@ by-path.csv
 err.txt
 out.txt
 spring.csv" ] || fail "the runs left files behind: $(ls -A)"
-# A library tableau: its coefficients are evaluated by the installed module (the dynamic loader names the
-# file it loads), as the build's odesim evaluates them.
+# A library tableau: the installed module reads it (the dynamic loader names the file it loads), as the
+# build's odesim does.
 LD_DEBUG=files "$prefix/bin/odesim" cannon --method dopri5 -q -o "$tmp/dopri5-installed.csv" 2>"$tmp/ld.log" ||
     fail "installed odesim: --method dopri5 failed"
-grep -qF "file=$prefix/lib/odesim/odesim-coefficients.so " "$tmp/ld.log" ||
-    fail "installed odesim did not load $prefix/lib/odesim/odesim-coefficients.so: $(grep -F coefficients "$tmp/ld.log")"
+grep -qF "file=$prefix/lib/odesim/odesim-tableau.so " "$tmp/ld.log" ||
+    fail "installed odesim did not load $prefix/lib/odesim/odesim-tableau.so: $(grep -F odesim-tableau "$tmp/ld.log")"
 "$odesim" cannon --method dopri5 -q -o "$tmp/dopri5-build.csv"
 cmp -s "$tmp/dopri5-installed.csv" "$tmp/dopri5-build.csv" || fail "--method dopri5: the installed and built odesim differ"
 grep -qF "(commit " <("$prefix/bin/odesim" --version) || fail "installed odesim --version does not name its commit"
@@ -159,7 +159,7 @@ diff <(expected_files ./usr) <(dpkg-deb -c "$deb" | awk '$1 !~ /^d/ { print $6 }
 [ "$(dpkg-deb -f "$deb" Architecture)" = amd64 ] || fail "Architecture: $(dpkg-deb -f "$deb" Architecture)"
 [ "$(dpkg-deb -f "$deb" Suggests)" = "gnuplot, parallel" ] || fail "Suggests: $(dpkg-deb -f "$deb" Suggests)"
 depends=$(dpkg-deb -f "$deb" Depends)
-for elf in "$odesim" "$build/odesim-coefficients.so"; do
+for elf in "$odesim" "$build/odesim-tableau.so"; do
     for needed in $(readelf -d "$elf" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p'); do
         # (ldd writes "NAME => PATH (ADDRESS)", or "PATH (ADDRESS)" for the dynamic loader itself)
         lib=$(ldd "$elf" | awk -v n="$needed" '$1 == n { print $3 } $2 != "=>" && $1 ~ ("/" n "$") { print $1 }')
