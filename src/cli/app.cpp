@@ -321,6 +321,8 @@ std::optional<int> parse(CLI::App& app, int argc, const char* const* argv, const
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         return fail(exit_usage, fmt::format("{} ({})", e.what(), hint));
+    } catch (const odesim::TableauReaderMissing& e) { // --method NAME of the library, checked as parsed
+        return fail(exit_io, e.what());
     }
     return std::nullopt;
 }

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -55,7 +56,10 @@ std::vector<std::filesystem::path> tableau_module_paths() {
         paths.push_back((bin / ODESIM_MODULES_FROM_BIN / tableau_module_file).lexically_normal());
         paths.push_back(bin / tableau_module_file);
     }
-    paths.push_back(std::filesystem::path(ODESIM_BUILD_TREE) / tableau_module_file);
+    const std::filesystem::path built = std::filesystem::path(ODESIM_BUILD_TREE) / tableau_module_file;
+    if (std::find(paths.begin(), paths.end(), built) == paths.end()) {
+        paths.push_back(built);
+    }
     return paths;
 }
 

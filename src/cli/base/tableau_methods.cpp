@@ -71,11 +71,12 @@ TableauRk load_tableau(const std::string& path) {
 std::optional<TableauRk> library_tableau(std::string_view name) {
     for (const LibraryTableau& entry : tableau_library()) {
         if (entry.name == name) {
-            // A library file that fails its checks is a bug of the build, not of the command line.
+            // A library file that fails its checks is a bug of the build, not of the command line. (A
+            // missing reader module, TableauReaderMissing, goes on as it is: odesim is not installed whole.)
             const std::string source = fmt::format("src/methods/tableaus/{}.toml", entry.name);
             try {
                 return checked(parse_tableau_file(entry.text, source), source, {});
-            } catch (const std::exception& e) {
+            } catch (const TableauFileError& e) {
                 throw std::logic_error(e.what());
             }
         }
