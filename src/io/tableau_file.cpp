@@ -51,14 +51,17 @@ std::vector<std::filesystem::path> tableau_module_paths() {
     std::vector<std::filesystem::path> paths;
     std::error_code ec;
     const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        const std::filesystem::path bin = exe.parent_path();
-        paths.push_back((bin / ODESIM_MODULES_FROM_BIN / tableau_module_file).lexically_normal());
-        paths.push_back(bin / tableau_module_file);
+    if (ec) {
+        return paths;
     }
-    const std::filesystem::path built = std::filesystem::path(ODESIM_BUILD_TREE) / tableau_module_file;
-    if (std::find(paths.begin(), paths.end(), built) == paths.end()) {
-        paths.push_back(built);
+    const std::filesystem::path bin = exe.parent_path();
+    paths.push_back((bin / ODESIM_MODULES_FROM_BIN / tableau_module_file).lexically_normal());
+    paths.push_back(bin / tableau_module_file);
+    // The build tree's module, for an executable inside that tree only: an installed odesim never loads it.
+    const std::filesystem::path tree = ODESIM_BUILD_TREE;
+    const bool in_tree = std::mismatch(tree.begin(), tree.end(), bin.begin(), bin.end()).first == tree.end();
+    if (in_tree && bin != tree) {
+        paths.push_back(tree / tableau_module_file);
     }
     return paths;
 }

@@ -53,8 +53,8 @@ struct TableauReaderMissing : std::runtime_error {
 
 /// The module that reads tableau files (io/tableau_module.cpp), its file name, and where it is looked for,
 /// in order: the installed module relative to the executable (ODESIM_MODULES_FROM_BIN), the executable's
-/// own folder (a build tree's odesim), and the build tree this odesim was built in (its test executables,
-/// in folders below it).
+/// own folder (a build tree's odesim), and, for an executable in a folder below the build tree it was
+/// built in (the test executables), that tree's.
 inline constexpr const char* tableau_module_file = "odesim-tableau.so";
 std::vector<std::filesystem::path> tableau_module_paths();
 

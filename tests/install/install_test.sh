@@ -63,6 +63,17 @@ grep -qF "file=$prefix/lib/odesim/odesim-tableau.so " "$tmp/ld.log" ||
     fail "installed odesim did not load $prefix/lib/odesim/odesim-tableau.so: $(grep -F odesim-tableau "$tmp/ld.log")"
 "$odesim" cannon --method dopri5 -q -o "$tmp/dopri5-build.csv"
 cmp -s "$tmp/dopri5-installed.csv" "$tmp/dopri5-build.csv" || fail "--method dopri5: the installed and built odesim differ"
+# Without its module (the binary alone, elsewhere): a built-in method runs; a library tableau stops with one
+# line naming the module, exit 1, and no output file.
+mkdir -p "$tmp/lone/bin"
+cp "$prefix/bin/odesim" "$tmp/lone/bin/"
+"$tmp/lone/bin/odesim" cannon -q -o "$tmp/lone/rk4.csv" || fail "odesim without its module: the default run failed"
+rc=0
+"$tmp/lone/bin/odesim" cannon --method dopri5 -q -o "$tmp/lone/dopri5.csv" 2>"$tmp/lone/err" || rc=$?
+[ "$rc" = 1 ] || fail "odesim without its module, --method dopri5: exit code $rc, expected 1"
+[ "$(wc -l <"$tmp/lone/err")" = 1 ] && grep -qF "cannot load odesim-tableau.so" "$tmp/lone/err" ||
+    fail "odesim without its module, --method dopri5: '$(cat "$tmp/lone/err")'"
+[ ! -e "$tmp/lone/dopri5.csv" ] || fail "odesim without its module left dopri5.csv"
 grep -qF "(commit " <("$prefix/bin/odesim" --version) || fail "installed odesim --version does not name its commit"
 
 # 3. The man page: every subcommand, each with its flags.
