@@ -102,10 +102,10 @@ if(ODESIM_SANITIZE)
   # Sanitized, the object library is compiled at -O0, its precompiled header with it: the tests took 110 s
   # of compiler CPU with all of them at -O2, 74 s so (clang 14, this 2-core machine; with src/'s CLI11 unit
   # at -O0 too, the sanitized build's compiles went from 230 to 182 s), and they run as fast, their time
-  # being spent in the core. The numeric tests ran 30 times slower at -O0 (the
-  # predicted error's 27 s each), so they keep -O2; and since the executable's own objects come first on
-  # the link line, the optimised copy of every inline function or template both parts compile is the one
-  # linked (the linker keeps the first).
+  # being spent in the core. The numeric tests ran 30 times slower at -O0 (the predicted error's 27 s
+  # each), so they keep -O2. The executable's own objects come first on the link line, and the linker
+  # keeps the first copy of an inline function or template that both parts compile: the optimised one.
+  # (With the -O0 objects first, the -O2 tests ran as slowly, through their -O0 copies.)
   target_compile_options(odesim_unit_tests PRIVATE -O0)
 endif()
 # The tests that call CLI11 are compiled as one translation unit, as its includers in src/ are.
