@@ -48,13 +48,8 @@ struct Controller {
     double grow_max = 5.0;
     double shrink_min = 0.2;
 
-    /// The factor, from the logarithms of err and err_prev (one exp a step instead of two powers).
-    double factor(double err, double err_prev, bool after_rejection) const {
-        return factor_of_logs(log_of_error(err), log_of_previous(err_prev), after_rejection);
-    }
-
-    /// The same from log_of_error(err) and log_of_previous(err_prev): the loop keeps the last accepted
-    /// step's, so that a step takes one log, not two.
+    /// The factor, from log_e = log_of_error(err) and log_prev = previous_from_log(log_of_error(err_prev)):
+    /// the loop keeps the last accepted step's, so that a step takes one log and one exp, not two powers.
     double factor_of_logs(double log_e, double log_prev, bool after_rejection) const {
         const double k = q + 1.0;
         const double exponent = kind == ControllerKind::i ? -log_e / k : (-0.7 * log_e + 0.4 * log_prev) / k;
@@ -62,9 +57,8 @@ struct Controller {
     }
     /// log err, err at least 10⁻¹⁰: an exact step may grow by grow_max, no more.
     static double log_of_error(double err) { return std::log(std::max(err, 1e-10)); }
-    /// log err_prev, err_prev at least 10⁻⁴.
-    static double log_of_previous(double err_prev) { return std::log(std::max(err_prev, 1e-4)); }
-    /// log_of_previous(err) from log_of_error(err), without a second log (log is monotonic).
+    /// log err_prev, err_prev at least 10⁻⁴, from log_of_error(err_prev), without a second log (log is
+    /// monotonic).
     static double previous_from_log(double log_e) {
         static const double floor = std::log(1e-4);
         return std::max(log_e, floor);
@@ -236,7 +230,7 @@ private:
     Outcome out_;
     double t_ = 0.0;
     double h_ = 0.0;
-    double log_prev_ = 0.0; ///< Controller::log_of_previous of the last accepted step's norm (1 before any)
+    double log_prev_ = 0.0; ///< Controller::previous_from_log of the last accepted step's norm (1 before any)
     bool after_rejection_ = false;
     bool ended_ = false;
     double t_unbounded_ = -1.0; ///< the time of the first unbounded state, when there is one

@@ -552,32 +552,11 @@ void print_cost_model(std::ostream& out, const RatioReporter& reporter) {
 // --- the CLI's own figure
 // ------------------------------------------------------------------------------------
 
-/// ns_per_step from the summary of one run of `odesim cannon --dt 1e-5 --method NAME` (the executable this
-/// program was built with); nothing if the run failed.
-std::optional<double> cli_ns_per_step(std::string_view method) {
-    const std::filesystem::path summary =
-        std::filesystem::temp_directory_path() / fmt::format("odesim_bench_{}.json", ::getpid());
-    const std::string command = fmt::format("'{}' cannon --dt {} --method {} -q -o /dev/null --summary '{}'",
-                                            ODESIM_EXECUTABLE, dt_s, method, summary.string());
-    const int status = std::system(command.c_str());
-    std::ifstream in(summary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    std::filesystem::remove(summary);
-    const std::string json = text.str();
-    const std::string key = "\"ns_per_step\":";
-    const std::size_t at = json.find(key);
-    if (status != 0 || at == std::string::npos) {
-        return std::nullopt;
-    }
-    return std::strtod(json.c_str() + at + key.size(), nullptr);
-}
-
 /// The summary of one run of `odesim cannon ARGS -q -o /dev/null --summary F.json` as JSON text; empty if the
 /// run failed.
 std::string cli_summary(const std::string& args) {
     const std::filesystem::path summary =
-        std::filesystem::temp_directory_path() / fmt::format("odesim_bench_adaptive_{}.json", ::getpid());
+        std::filesystem::temp_directory_path() / fmt::format("odesim_bench_{}.json", ::getpid());
     const std::string command = fmt::format("'{}' cannon {} -q -o /dev/null --summary '{}'", ODESIM_EXECUTABLE,
                                             args, summary.string());
     const int status = std::system(command.c_str());
@@ -596,6 +575,12 @@ std::optional<double> json_number(const std::string& json, std::string_view key)
         return std::nullopt;
     }
     return std::strtod(json.c_str() + at + quoted.size(), nullptr);
+}
+
+/// ns_per_step from the summary of one run of `odesim cannon --dt 1e-5 --method NAME` (the executable this
+/// program was built with); nothing if the run failed.
+std::optional<double> cli_ns_per_step(std::string_view method) {
+    return json_number(cli_summary(fmt::format("--dt {} --method {}", dt_s, method)), "ns_per_step");
 }
 
 /// Our controlled dopri5 against odeint's (make_controlled + integrate_adaptive, its runge_kutta_dopri5) on

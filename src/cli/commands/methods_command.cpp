@@ -3,8 +3,8 @@
 // `odesim methods --check FILE`: that analysis of a tableau file.
 #include "cli/base/command.hpp"
 #include "cli/base/errors.hpp"
-#include "cli/flags/flags.hpp"
 #include "cli/base/tableau_methods.hpp"
+#include "cli/flags/flags.hpp"
 #include "methods/registry.hpp"
 
 #include <fmt/format.h>
