@@ -19,14 +19,22 @@ struct Tolerance {
     double atol = 1e-9;
 };
 
+/// The square of the error norm of a step from y0 to y1 with error estimate err: the mean over the 2·dim
+/// components of (err_i / (atol + rtol·max(|y0_i|, |y1_i|)))². The loop compares it with 1 and takes its
+/// log, so that no square root lies between a step and the next step's size.
+template <int D>
+double squared_error_norm(const State<D>& err, const State<D>& y0, const State<D>& y1, const Tolerance& tol) {
+    const Vec<D> sx = tol.atol + tol.rtol * y0.x.cwiseAbs().cwiseMax(y1.x.cwiseAbs()).array();
+    const Vec<D> sv = tol.atol + tol.rtol * y0.v.cwiseAbs().cwiseMax(y1.v.cwiseAbs()).array();
+    const double sum = err.x.cwiseQuotient(sx).squaredNorm() + err.v.cwiseQuotient(sv).squaredNorm();
+    return sum / (2.0 * D);
+}
+
 /// The error norm of a step from y0 to y1 with error estimate err: the RMS over the 2·dim components of
 /// err_i / (atol + rtol·max(|y0_i|, |y1_i|)). A step is accepted when it is at most 1.
 template <int D>
 double error_norm(const State<D>& err, const State<D>& y0, const State<D>& y1, const Tolerance& tol) {
-    const Vec<D> sx = tol.atol + tol.rtol * y0.x.cwiseAbs().cwiseMax(y1.x.cwiseAbs()).array();
-    const Vec<D> sv = tol.atol + tol.rtol * y0.v.cwiseAbs().cwiseMax(y1.v.cwiseAbs()).array();
-    const double sum = err.x.cwiseQuotient(sx).squaredNorm() + err.v.cwiseQuotient(sv).squaredNorm();
-    return std::sqrt(sum / (2.0 * D));
+    return std::sqrt(squared_error_norm(err, y0, y1, tol));
 }
 
 enum class ControllerKind { i, pi };
@@ -38,8 +46,12 @@ constexpr const char* to_string(ControllerKind k) {
 /// The step-size controller: the factor the next step is the last one's. With k = q + 1, q the lower of
 /// the pair's two orders (the estimate is O(h^k)) and err the error norm:
 ///   I:  safety · err^(−1/k)
-///   PI: safety · err^(−0.7/k) · err_prev^(0.4/k)   (Gustafsson's PI controller, as in Hairer & Wanner
-///       Vol. II, IV.2, and Söderlind's recommended gains; err_prev the last accepted step's norm)
+///   PI: safety · err^(−0.85/k) · err_prev^(0.2/k)   (the stabilised controller of Hairer & Wanner's
+///       DOPRI5 code, err^(−(1/k − 0.75β))·err_prev^β with its β = 0.04 at k = 5, written per 1/k for any
+///       pair; Hairer, Nørsett & Wanner Vol. I, II.4; err_prev the last accepted step's norm). A run at a
+///       steady error settles where the factor is 1, err = safety^(k/0.65) ≈ 0.44 at k = 5: Gustafsson's
+///       gains 0.7/k and 0.4/k settle at 0.17, and took a third more steps than the I controller on the
+///       cannon
 /// limited to [shrink_min, grow_max], and to at most 1 right after a rejected step.
 struct Controller {
     ControllerKind kind = ControllerKind::pi;
@@ -48,31 +60,23 @@ struct Controller {
     double grow_max = 5.0;
     double shrink_min = 0.2;
 
-    /// The factor, from log_e = log_of_error(err) and log_prev = previous_from_log(log_of_error(err_prev)):
+    /// The factor, from log_e = log err and log_prev = previous_from_log(log err_prev):
     /// the loop keeps the last accepted step's, so that a step takes one log and one exp, not two powers.
     double factor_of_logs(double log_e, double log_prev, bool after_rejection) const {
         const double k = q + 1.0;
-        const double exponent = kind == ControllerKind::i ? -log_e / k : (-0.7 * log_e + 0.4 * log_prev) / k;
+        const double exponent = kind == ControllerKind::i ? -log_e / k : (-0.85 * log_e + 0.2 * log_prev) / k;
         return std::clamp(safety * std::exp(exponent), shrink_min, after_rejection ? 1.0 : grow_max);
     }
-    /// log err, err at least 10⁻¹⁰: an exact step may grow by grow_max, no more.
-    static double log_of_error(double err) { return std::log(std::max(err, 1e-10)); }
-    /// log err_prev, err_prev at least 10⁻⁴, from log_of_error(err_prev), without a second log (log is
-    /// monotonic).
+    /// log err from err² (squared_error_norm), err at least 10⁻¹⁰: an exact step may grow by grow_max, no
+    /// more.
+    static double log_of_squared_error(double err2) { return 0.5 * std::log(std::max(err2, 1e-20)); }
+    /// log err_prev, err_prev at least 10⁻⁴, from log_of_squared_error(err_prev²), without a second log
+    /// (log is monotonic).
     static double previous_from_log(double log_e) {
-        static const double floor = std::log(1e-4);
+        constexpr double floor = -9.210340371976182; // log 10⁻⁴, to the double
         return std::max(log_e, floor);
     }
 };
-
-/// f(y) = (v, a(x, v)) as a state.
-template <Scene S>
-typename S::StateType derivative(const S& scene, const typename S::StateType& y) {
-    typename S::StateType f;
-    f.x = y.v;
-    f.v = scene.acceleration(y.x, y.v);
-    return f;
-}
 
 /// The starting step of Hairer, Nørsett & Wanner, Vol. I, II.4 ("Automatic step size control", the
 /// algorithm after (4.14)), for a method of order p, in the norm of error_norm with y1 = y0 (sc_i = atol +
@@ -127,9 +131,9 @@ class AdaptiveRun {
 public:
     using St = typename S::StateType;
 
-    AdaptiveRun(const S& scene, const Stepper& stepper, const AdaptivePlan& plan, const Horizon& horizon,
-                const Event& event, Observer& observer, AdaptiveStats& stats)
-        : scene_(scene), stepper_(stepper), plan_(plan), horizon_(horizon), event_(event),
+    AdaptiveRun(const S& scene, const Stepper& stepper, int stages, const AdaptivePlan& plan,
+                const Horizon& horizon, const Event& event, Observer& observer, AdaptiveStats& stats)
+        : scene_(scene), stepper_(stepper), stages_(stages), plan_(plan), horizon_(horizon), event_(event),
           observer_(observer), stats_(stats), s_(scene.initial_state()) {
         shown_ = s_;
         observer_(std::int64_t{0}, 0.0, shown_);
@@ -147,16 +151,23 @@ public:
         }
         const bool last = closed() && t_ + h_ >= horizon_.t_end_s * (1.0 - 1e-12);
         const double step = last ? horizon_.t_end_s - t_ : h_;
+        if (!f_known_) {
+            f_ = derivative(scene_, s_);
+            ++out_.rhs_evals;
+            f_known_ = true;
+        }
         St next = s_;
         St err;
-        stepper_.step(scene_, step, next, err);
-        ++evaluations_;
-        const double e = error_norm(err, s_, next, plan_.tol);
-        if (!(e <= 1.0)) { // rejected (a NaN norm too): a smaller step
+        St f_next;
+        stepper_.step(scene_, step, next, f_, err, f_next);
+        out_.rhs_evals += stages_ - 1;
+        const double e2 = squared_error_norm(err, s_, next, plan_.tol);
+        if (!(e2 <= 1.0)) { // rejected (a NaN norm too): a smaller step
             ++stats_.rejected;
-            h_ = step * (std::isfinite(e)
-                             ? plan_.controller.factor_of_logs(Controller::log_of_error(e), log_prev_, true)
-                             : plan_.controller.shrink_min);
+            h_ = step *
+                 (std::isfinite(e2)
+                      ? plan_.controller.factor_of_logs(Controller::log_of_squared_error(e2), log_prev_, true)
+                      : plan_.controller.shrink_min);
             after_rejection_ = true;
             return true;
         }
@@ -165,16 +176,15 @@ public:
             t_unbounded_ = t_ + step;
             return false;
         }
-        return accept(next, step, e, last);
+        return accept(next, f_next, step, e2, last);
     }
 
     /// As the fixed-step loop reports it: a diverged run's steps and time are its first unbounded state's,
     /// which no observer sees; a run out of steps is diverged.
-    Outcome finish(int stages) {
+    Outcome finish() {
         const bool unbounded = t_unbounded_ >= 0.0;
         out_.steps = stats_.accepted + (unbounded ? 1 : 0);
         out_.t_end_s = unbounded ? t_unbounded_ : t_;
-        out_.rhs_evals += evaluations_ * stages;
         if (!ended_ && out_.status != Status::diverged) {
             out_.status = Status::diverged;
             out_.out_of_steps = true;
@@ -187,9 +197,10 @@ public:
 private:
     bool closed() const { return std::isfinite(horizon_.t_end_s); }
 
-    /// An accepted step to `next`: counted, the event located inside it if it crossed, observed, and the
-    /// next step chosen. False when it ended the run.
-    bool accept(const St& next, double step, double e, bool last) {
+    /// An accepted step to `next` (f_next its derivative, if the stepper is first-same-as-last): counted,
+    /// the event located inside it if it crossed, observed, and the next step chosen. False when it ended
+    /// the run.
+    bool accept(const St& next, const St& f_next, double step, double e2, bool last) {
         ++stats_.accepted;
         stats_.dt_min_s = std::min(stats_.dt_min_s, step);
         stats_.dt_max_s = std::max(stats_.dt_max_s, step);
@@ -207,10 +218,12 @@ private:
             s_ = next;
             t_ = last ? horizon_.t_end_s : t_ + step;
             ended_ = last;
+            f_ = f_next;
+            f_known_ = stepper_.fsal;
         }
         shown_ = s_;
         observer_(stats_.accepted, t_, shown_);
-        const double log_e = Controller::log_of_error(e);
+        const double log_e = Controller::log_of_squared_error(e2);
         h_ = std::min(step * plan_.controller.factor_of_logs(log_e, log_prev_, after_rejection_),
                       plan_.dt_max_s);
         log_prev_ = Controller::previous_from_log(log_e);
@@ -220,12 +233,15 @@ private:
 
     const S& scene_;
     const Stepper& stepper_;
+    int stages_;
     const AdaptivePlan& plan_;
     const Horizon& horizon_;
     const Event& event_;
     Observer& observer_;
     AdaptiveStats& stats_;
     St s_;
+    St f_; ///< f(s_), when f_known_: kept across a rejected step, and a first-same-as-last pair's last stage
+    bool f_known_ = false;
     St shown_; ///< what the observer is handed: a copy, as in the fixed-step loop
     Outcome out_;
     double t_ = 0.0;
@@ -234,7 +250,6 @@ private:
     bool after_rejection_ = false;
     bool ended_ = false;
     double t_unbounded_ = -1.0; ///< the time of the first unbounded state, when there is one
-    std::int64_t evaluations_ = 0;
 };
 
 /// The adaptive time loop: steps of the pair's `stepper` (step(scene, h, y, err): y advanced by the
@@ -246,12 +261,13 @@ template <Scene S, class Stepper, class Event, class Observer>
 [[gnu::noinline]] Outcome integrate_adaptive(const S& scene, const Stepper& stepper, int stages,
                                              const AdaptivePlan& plan, const Horizon& horizon,
                                              const Event& event, Observer& observer, AdaptiveStats& stats) {
-    AdaptiveRun<S, Stepper, Event, Observer> run(scene, stepper, plan, horizon, event, observer, stats);
+    AdaptiveRun<S, Stepper, Event, Observer> run(scene, stepper, stages, plan, horizon, event, observer,
+                                                 stats);
     if (horizon.max_steps > 0) {
         while (run.attempt()) {
         }
     }
-    return run.finish(stages);
+    return run.finish();
 }
 
 } // namespace odesim

@@ -1,4 +1,5 @@
-// The cubic Hermite interpolant of a step: values and derivatives at both ends.
+// The Hermite interpolants of a step: cubic from values and derivatives at both ends, quintic with the
+// second derivatives too.
 #pragma once
 
 namespace odesim {
@@ -14,6 +15,25 @@ T hermite(const T& p0, const T& d0, const T& p1, const T& d1, double h, double s
     const double s3 = s2 * s;
     return (2 * s3 - 3 * s2 + 1) * p0 + ((s3 - 2 * s2 + s) * h) * d0 + (-2 * s3 + 3 * s2) * p1 +
            ((s3 - s2) * h) * d1;
+}
+
+/// Quintic Hermite interpolant on s ∈ [0, 1] of a quantity with values p0, p1, derivatives d0, d1 and second
+/// derivatives c0, c1 (per second, per second²) at the ends of a step of h seconds:
+///   p(s) = H0·p0 + H1·h·d0 + H2·h²·c0 + H3·p1 + H4·h·d1 + H5·h²·c1,
+///   H0 = 1 − 10s³ + 15s⁴ − 6s⁵,  H1 = s − 6s³ + 8s⁴ − 3s⁵,  H2 = (s² − 3s³ + 3s⁴ − s⁵)/2,
+///   H3 = 10s³ − 15s⁴ + 6s⁵,      H4 = −4s³ + 7s⁴ − 3s⁵,     H5 = (s³ − 2s⁴ + s⁵)/2.
+/// Exact for quintics; for a smooth p its error is p⁽⁶⁾(ξ)/720·h⁶·s³(1 − s)³: at most h⁶/46080·max|p⁽⁶⁾|.
+template <class T>
+T quintic_hermite(const T& p0, const T& d0, const T& c0, const T& p1, const T& d1, const T& c1, double h,
+                  double s) {
+    const double s2 = s * s;
+    const double s3 = s2 * s;
+    const double s4 = s3 * s;
+    const double s5 = s4 * s;
+    const double hh = h * h;
+    return (1 - 10 * s3 + 15 * s4 - 6 * s5) * p0 + ((s - 6 * s3 + 8 * s4 - 3 * s5) * h) * d0 +
+           ((s2 - 3 * s3 + 3 * s4 - s5) * 0.5 * hh) * c0 + (10 * s3 - 15 * s4 + 6 * s5) * p1 +
+           ((-4 * s3 + 7 * s4 - 3 * s5) * h) * d1 + ((s3 - 2 * s4 + s5) * 0.5 * hh) * c1;
 }
 
 } // namespace odesim

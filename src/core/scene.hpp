@@ -25,4 +25,13 @@ concept AffineScene = Scene<S> && requires(const S& scene) {
     { scene.linearisation() } -> std::same_as<Linearisation<S::dim>>;
 };
 
+/// f(y) = (v, a(x, v)) as a state.
+template <Scene S>
+typename S::StateType derivative(const S& scene, const typename S::StateType& y) {
+    typename S::StateType f;
+    f.x = y.v;
+    f.v = scene.acceleration(y.x, y.v);
+    return f;
+}
+
 } // namespace odesim

@@ -165,7 +165,11 @@ public:
     };
 
     /// A pair's step of any size h (core/adaptive.hpp's loop): the stages as ExplicitStepper's, y advanced
-    /// by the b weights, and err = h·Σ_i (b_i − b̂_i)·k_i, the difference of the two solutions. A diagonally
+    /// by the b weights, and err = h·Σ_i (b_i − b̂_i)·k_i, the difference of the two solutions. The first
+    /// stage is handed in, f0 = f(y): the loop keeps it across a rejected step, and a first-same-as-last
+    /// pair (fsal: explicit, its last row of A equal to b, as dopri5's) hands back f1 = f(y_new) from its
+    /// last stage, whose argument is then the new state itself — so an attempt costs stages − 1
+    /// evaluations. A diagonally
     /// implicit pair (a_ii ≠ 0, on an AffineScene) solves each implicit stage directly: with z the stage's
     /// explicit part y + h·Σ_{j<i} a_ij·k_j and f affine, k_i = f(z + h·a_ii·k_i) = f(z) + h·a_ii·J·k_i, and
     /// J = [[0, I], [Ax, Av]] leaves, for g = h·a_ii and f(z) = (F_x, F_v),
@@ -180,28 +184,41 @@ public:
         std::array<double, max_stages> e{};   ///< b_i − b̂_i
         Mat<S::dim> ax = Mat<S::dim>::Zero(); ///< an implicit pair's scene linearisation: ∂a/∂x
         Mat<S::dim> av = Mat<S::dim>::Zero(); ///< and ∂a/∂v
+        bool fsal = false;                    ///< the last stage is f at the new state
 
+        /// y advanced by h, err its estimate; f0 = f(y) on entry, f1 = f(y_new) on return when fsal.
         ODESIM_PREPARED_STEP void step(const S& scene, double h, typename S::StateType& s,
-                                       typename S::StateType& err) const {
+                                       const typename S::StateType& f0, typename S::StateType& err,
+                                       typename S::StateType& f1) const {
             // As ExplicitStepper: the library's stage counts known to the compiler, any other read at run
             // time.
             switch (n) {
             case 2:
-                return stages<2>(scene, h, s, err, 2);
+                return stages<2, false>(scene, h, s, f0, err, f1, 2);
             case 4:
-                return stages<4>(scene, h, s, err, 4);
+                return fsal ? stages<4, true>(scene, h, s, f0, err, f1, 4)
+                            : stages<4, false>(scene, h, s, f0, err, f1, 4);
             case 6:
-                return stages<6>(scene, h, s, err, 6);
+                return stages<6, false>(scene, h, s, f0, err, f1, 6);
             case 7:
-                return stages<7>(scene, h, s, err, 7);
+                return fsal ? stages<7, true>(scene, h, s, f0, err, f1, 7)
+                            : stages<7, false>(scene, h, s, f0, err, f1, 7);
             default:
-                return stages<max_stages>(scene, h, s, err, n);
+                return fsal ? stages<max_stages, true>(scene, h, s, f0, err, f1, n)
+                            : stages<max_stages, false>(scene, h, s, f0, err, f1, n);
             }
         }
 
-        template <int N>
+        /// The step on its own: f0 evaluated here, f1 dropped.
+        void step(const S& scene, double h, typename S::StateType& s, typename S::StateType& err) const {
+            typename S::StateType f1;
+            step(scene, h, s, derivative(scene, s), err, f1);
+        }
+
+        template <int N, bool Fsal>
         ODESIM_PREPARED_STEP void stages(const S& scene, double h, typename S::StateType& s,
-                                         typename S::StateType& err, int count) const {
+                                         const typename S::StateType& f0, typename S::StateType& err,
+                                         typename S::StateType& f1, int count) const {
             constexpr int d = S::dim;
             std::array<Vec<d>, N> kx;
             std::array<Vec<d>, N> kv;
@@ -210,18 +227,35 @@ public:
             Vec<d> ex = Vec<d>::Zero();
             Vec<d> ev = Vec<d>::Zero();
             for (int i = 0; i < count; ++i) {
-                Vec<d> xi = s.x;
-                Vec<d> vi = s.v;
-                for (int j = 0; j < i; ++j) {
-                    const double c = a[static_cast<std::size_t>(i * max_stages + j)];
-                    if (c != 0.0) {
-                        xi += (h * c) * kx[static_cast<std::size_t>(j)];
-                        vi += (h * c) * kv[static_cast<std::size_t>(j)];
+                const auto k = static_cast<std::size_t>(i);
+                if (i == 0) {
+                    kx[0] = f0.x;
+                    kv[0] = f0.v;
+                } else {
+                    Vec<d> xi = s.x;
+                    Vec<d> vi = s.v;
+                    for (int j = 0; j < i; ++j) {
+                        const double c = a[static_cast<std::size_t>(i * max_stages + j)];
+                        if (c != 0.0) {
+                            xi += (h * c) * kx[static_cast<std::size_t>(j)];
+                            vi += (h * c) * kv[static_cast<std::size_t>(j)];
+                        }
+                    }
+                    kx[k] = vi;
+                    kv[k] = scene.acceleration(xi, vi);
+                    if (Fsal && i == count - 1) {
+                        // The last stage's argument is y + h·Σ_j b_j·k_j: the new state, evaluated.
+                        ex += e[k] * kx[k];
+                        ev += e[k] * kv[k];
+                        s.x = xi;
+                        s.v = vi;
+                        f1.x = kx[k];
+                        f1.v = kv[k];
+                        err.x = h * ex;
+                        err.v = h * ev;
+                        return;
                     }
                 }
-                const auto k = static_cast<std::size_t>(i);
-                kx[k] = vi;
-                kv[k] = scene.acceleration(xi, vi);
                 if constexpr (AffineScene<S>) {
                     if (diag[k] != 0.0) [[unlikely]] {
                         const double g = h * diag[k];
@@ -230,7 +264,7 @@ public:
                         kx[k] += g * kv[k];
                     }
                 }
-                if (b[k] != 0.0) {
+                if (!Fsal && b[k] != 0.0) {
                     dx += b[k] * kx[k];
                     dv += b[k] * kv[k];
                 }
@@ -262,7 +296,19 @@ public:
             st.b[static_cast<std::size_t>(i)] = t.b(i);
             st.e[static_cast<std::size_t>(i)] = t.b(i) - t.b_hat(i);
         }
+        st.fsal = first_same_as_last(t);
         return st;
+    }
+
+    /// Whether an explicit tableau's last stage is evaluated at the new state: its row of A is b, and its
+    /// own weight 0 (dopri5, tsitouras5, bogacki-shampine). Then the next step's first stage is this one.
+    static bool first_same_as_last(const Tableau& t) {
+        const int last = t.stages() - 1;
+        bool same = last > 0 && t.b(last) == 0.0;
+        for (int j = 0; j < last; ++j) {
+            same = same && t.a(last, j) == t.b(j);
+        }
+        return same;
     }
 
     /// Whether the pair can step adaptive: explicit, or diagonally implicit (A lower triangular, solved a

@@ -7,12 +7,12 @@ source "$(dirname "${BASH_SOURCE[0]}")/harness.sh" || exit 1
 case_adaptive_spring_summary() {
     run spring --method dopri5 --rtol 1e-6 --damping 1 -o out.csv --summary s.json
     assert_rc 0
-    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 7 1e-6
+    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 7 1e-6 fsal
 }
 case_adaptive_cannon_lands() {
     run cannon --method tsitouras5 --rtol 1e-8 --atol 1e-10 --controller i -o out.csv --summary s.json
     assert_rc 0
-    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 7 1e-8
+    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 7 1e-8 fsal
 }
 case_adaptive_tighter_takes_more_steps() {
     run spring --method bogacki-shampine --rtol 1e-4 -q -o /dev/null --summary a.json
@@ -34,10 +34,10 @@ case_adaptive_refuses_a_method_without_b_hat() {
 case_adaptive_diagonally_implicit_pair() {
     run spring --method tr-bdf2 --rtol 1e-6 --damping 1 -o out.csv --summary s.json
     assert_rc 0
-    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 3 1e-6
+    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 3 1e-6 no-fsal
     run cannon --method tr-bdf2 --rtol 1e-6 -o out.csv --summary s.json
     assert_rc 0
-    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 3 1e-6
+    py adaptive_summary "$RUN/out.csv" "$RUN/s.json" 3 1e-6 no-fsal
     run cannon --method dopri5 --rtol 1e-3 --drag 500 -q -o /dev/null --summary explicit.json
     assert_rc 0
     run cannon --method tr-bdf2 --rtol 1e-3 --drag 500 -o out.csv --summary s.json

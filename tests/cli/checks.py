@@ -570,16 +570,19 @@ def help_lists_flags(help_path, *flags):
 
 
 @cli_check
-def adaptive_summary(csv_path, json_path, stages, rtol):
+def adaptive_summary(csv_path, json_path, stages, rtol, fsal):
     """An adaptive run's summary (adaptive_test.sh): dt_s empty, its own keys, a row per accepted step, the
-    evaluations of its steps tried (and the starting step's two), its steps' range, an error of the
-    tolerance's size."""
+    evaluations of its steps tried (the starting step's two, f at the start, stages − 1 for each step tried,
+    since a rejected step keeps its first stage, and one more after each accepted step but the last unless
+    the pair is first-same-as-last; two for the impact), its steps' range, an error of the tolerance's
+    size."""
     s = load_json(json_path)
     check(s["dt_s"] is None and s["rtol"] == float(rtol), f"dt_s {s['dt_s']}, rtol {s['rtol']}")
     acc, rej = s["accepted_steps"], s["rejected_steps"]
     check(s["steps"] == acc > 10, f"steps {s['steps']}, accepted {acc}")
-    check(s["rhs_evals"] == 2 + (acc + rej) * int(stages) + (2 if s["status"] == "landed" else 0),
-          f"rhs_evals {s['rhs_evals']} for {acc} accepted and {rej} rejected steps of {stages} stages")
+    first_stages = 1 if fsal == "fsal" else acc
+    check(s["rhs_evals"] == 2 + first_stages + (acc + rej) * (int(stages) - 1) + (2 if s["status"] == "landed" else 0),
+          f"rhs_evals {s['rhs_evals']} for {acc} accepted and {rej} rejected steps of {stages} stages ({fsal})")
     check(0 < s["dt_min_s"] <= s["dt_mean_s"] <= s["dt_max_s"], f"steps {s['dt_min_s']} {s['dt_mean_s']} {s['dt_max_s']}")
     header, rows = read_csv(csv_path)
     check(len(rows) == acc + 1, f"{len(rows)} rows for {acc} accepted steps")
@@ -729,9 +732,11 @@ def stability_limited(csv_path, json_path, expected, settles):
         check(ratios[len(ratios) // 2] < 0.5, f"median step / limit {ratios[len(ratios) // 2]}")
 
 
-def _hermite_basis(s):
-    """The cubic Hermite basis at s: h00, h10, h01, h11 (core/hermite.hpp)."""
-    return 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s, -2 * s**3 + 3 * s**2, s**3 - s**2
+def _quintic_basis(s):
+    """The quintic Hermite basis at s: H0 … H5 (core/hermite.hpp), for p0, h·d0, h²·c0, p1, h·d1, h²·c1."""
+    return (1 - 10 * s**3 + 15 * s**4 - 6 * s**5, s - 6 * s**3 + 8 * s**4 - 3 * s**5,
+            (s**2 - 3 * s**3 + 3 * s**4 - s**5) / 2, 10 * s**3 - 15 * s**4 + 6 * s**5,
+            -4 * s**3 + 7 * s**4 - 3 * s**5, (s**3 - 2 * s**4 + s**5) / 2)
 
 
 @cli_check
@@ -740,8 +745,10 @@ def output_dt_spring(accepted_path, timed_path, json_path, output_dt):
     k/m, computed here): the timed rows (timed_path) are at exactly the decimal multiples of T, and the last at
     the run's end; each row's position and velocity lie within what the run's own errors at the accepted
     steps that bracket it (accepted_path, the same run's rows at its accepted steps) and the interpolation's
-    remainder allow: |H(e) + remainder| ≤ |h00·e0| + |h10·h·e0'| + |h01·e1| + |h11·h·e1'| + h⁴/384·max|y⁗|,
-    with |y⁗| ≤ ω⁴·A and |v⁗| ≤ ω⁵·A, A = m·g/k; and within 100 × rtol × A (item 1's modest factor)."""
+    remainder allow. The rows are quintic Hermite interpolants, y from y, v, a and v from v, a, a' at both
+    ends, where the errors of a = -ω²·(y - y_eq) and a' = -ω²·v are -ω²·e_y and -ω²·e_v:
+    |error| ≤ Σ |H_i|·|h^j·e_i| + h⁶/46080·max|y⁽⁶⁾|, with |y⁽⁶⁾| ≤ ω⁶·A and |v⁽⁶⁾| ≤ ω⁷·A, A = m·g/k; and
+    within 100 × rtol × A (item 1's modest factor)."""
     from decimal import Decimal
     m, k, g = 5.0, 15.0, 9.81
     w, amp = math.sqrt(k / m), m * g / k
@@ -766,14 +773,15 @@ def output_dt_spring(accepted_path, timed_path, json_path, output_dt):
             j += 1
         (t0, y0, v0, *_), (t1, y1, v1, *_) = acc[j], acc[j + 1]
         h, sv = t1 - t0, (t - t0) / (t1 - t0)
-        h00, h10, h01, h11 = (abs(b) for b in _hermite_basis(sv))
+        b = [abs(x) for x in _quintic_basis(sv)]
         ey0, ey1 = y0 - exact_y(t0), y1 - exact_y(t1)
         ev0, ev1 = v0 - exact_v(t0), v1 - exact_v(t1)
+        w2 = w * w
         slack = 1e-14 * amp  # the rows' own rounding
-        bound_y = h00 * abs(ey0) + h10 * h * abs(ev0) + h01 * abs(ey1) + h11 * h * abs(ev1) + h**4 / 384 * w**4 * amp
-        # v's derivative is a = -ω²·(y - y_eq): its error is -ω²·e_y
-        bound_v = (h00 * abs(ev0) + h10 * h * w * w * abs(ey0) + h01 * abs(ev1) + h11 * h * w * w * abs(ey1)
-                   + h**4 / 384 * w**5 * amp)
+        bound_y = (b[0] * abs(ey0) + b[1] * h * abs(ev0) + b[2] * h * h * w2 * abs(ey0) + b[3] * abs(ey1)
+                   + b[4] * h * abs(ev1) + b[5] * h * h * w2 * abs(ey1) + h**6 / 46080 * w**6 * amp)
+        bound_v = (b[0] * abs(ev0) + b[1] * h * w2 * abs(ey0) + b[2] * h * h * w2 * abs(ev0) + b[3] * abs(ev1)
+                   + b[4] * h * w2 * abs(ey1) + b[5] * h * h * w2 * abs(ev1) + h**6 / 46080 * w**7 * amp)
         check(abs(y - exact_y(t)) <= bound_y + slack, f"y at {t}: error {abs(y - exact_y(t))}, bound {bound_y}")
         check(abs(v - exact_v(t)) <= bound_v + slack * w, f"v at {t}: error {abs(v - exact_v(t))}, bound {bound_v}")
         worst = max(worst, abs(y - exact_y(t)))

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace odesim {
@@ -49,6 +50,51 @@ void expect_estimate_is_the_difference(const TableauRk& pair, const S& scene, do
     EXPECT_LE((err.x - (by_b.x - by_b_hat.x)).norm() + (err.v - (by_b.v - by_b_hat.v)).norm(), 1e-13 * scale)
         << pair.name();
     EXPECT_GT(err.x.norm() + err.v.norm(), 0.0) << pair.name();
+}
+
+// First-same-as-last: the library's pairs whose last row of A is b are found so, and the last stage they
+// hand back is f at the state they step to, bit for bit (the stage's argument is that state).
+TEST(EmbeddedPair, AFirstSameAsLastPairHandsOnFAtTheNewState) {
+    std::vector<std::string> fsal;
+    CannonParams cp;
+    cp.drag_kg_per_s = 50.0;
+    const Cannon cannon(cp);
+    for (const TableauRk& pair : adaptive_pairs()) {
+        const auto stepper = pair.pair_stepper(cannon);
+        if (!stepper.fsal) {
+            continue;
+        }
+        fsal.emplace_back(pair.name());
+        Cannon::StateType y = cannon.initial_state();
+        Cannon::StateType err;
+        Cannon::StateType f1;
+        stepper.step(cannon, 0.01, y, derivative(cannon, cannon.initial_state()), err, f1);
+        const Cannon::StateType f = derivative(cannon, y);
+        EXPECT_EQ(f1.x, f.x) << pair.name();
+        EXPECT_EQ(f1.v, f.v) << pair.name();
+    }
+    std::sort(fsal.begin(), fsal.end());
+    EXPECT_EQ(fsal, (std::vector<std::string>{"bogacki-shampine", "dopri5", "tsitouras5"}));
+}
+
+// The PI factor by hand, k = 5 (q = 4): err = 0.5, err_prev = 0.25: 0.9·0.5^(−0.17)·0.25^(0.04)
+// = 0.9·1.125058·0.946058 = 0.957933; the I factor 0.9·0.5^(−0.2) = 1.033829; within the limits, and at
+// most 1 after a rejection.
+TEST(Controller, FactorsByHand) {
+    Controller c;
+    c.q = 4;
+    const double log_e = std::log(0.5);
+    const double log_prev = Controller::previous_from_log(std::log(0.25));
+    EXPECT_NEAR(c.factor_of_logs(log_e, log_prev, false), 0.9 * std::pow(0.5, -0.17) * std::pow(0.25, 0.04),
+                1e-15);
+    EXPECT_NEAR(c.factor_of_logs(log_e, log_prev, false), 0.957933, 1e-6);
+    c.kind = ControllerKind::i;
+    EXPECT_NEAR(c.factor_of_logs(log_e, log_prev, false), 1.033829, 1e-6);
+    EXPECT_EQ(c.factor_of_logs(log_e, log_prev, true), 1.0);
+    EXPECT_EQ(c.factor_of_logs(std::log(1e-10), 0.0, false), 5.0);
+    EXPECT_EQ(c.factor_of_logs(std::log(1e10), 0.0, false), 0.2);
+    EXPECT_NEAR(Controller::log_of_squared_error(0.25), std::log(0.5), 1e-15);
+    EXPECT_EQ(Controller::previous_from_log(std::log(1e-9)), std::log(1e-4));
 }
 
 TEST(EmbeddedPair, TheEstimateIsTheDifferenceOfTheTwoSolutions) {
@@ -121,8 +167,12 @@ TEST(Adaptive, TighterToleranceTakesMoreStepsForLessError) {
             EXPECT_GT(tight.stats.accepted, loose.stats.accepted) << pair.name();
             EXPECT_LT(tight.stats.dt_mean_s(), loose.stats.dt_mean_s()) << pair.name();
             EXPECT_LT(tight.max_error_m, loose.max_error_m) << pair.name();
+            // The starting step's two, f at the start, stages − 1 for every step tried (a rejected step
+            // keeps its first stage), and f at each accepted state but the last unless the pair hands it
+            // on from its last stage.
+            const std::int64_t first_stages = pair.pair_stepper(spring).fsal ? 1 : tight.stats.accepted;
             EXPECT_EQ(tight.outcome.rhs_evals,
-                      2 + (tight.stats.accepted + tight.stats.rejected) * pair.stages())
+                      2 + first_stages + (tight.stats.accepted + tight.stats.rejected) * (pair.stages() - 1))
                 << pair.name();
         }
     }

@@ -1,6 +1,8 @@
 // Ground impact: the Hermite-located impact row, and the drag-free flight landing where the closed form says.
+#include "core/hermite.hpp"
 #include "support.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace odesim::test {
@@ -30,6 +32,33 @@ TEST(Hermite, IsExactForCubics) {
     for (double s : {0.0, 0.25, 0.6, 1.0}) {
         EXPECT_NEAR(hermite(p(t0), dp(t0), p(t0 + h), dp(t0 + h), h, s), p(t0 + s * h), 1e-14);
     }
+}
+
+TEST(Hermite, QuinticIsExactForQuinticsAndSixthOrderOnASine) {
+    // p(t) = 1 + 2t − t² + 0.5t³ − 2t⁴ + t⁵ on [0.5, 0.9]
+    auto p = [](double t) { return 1 + t * (2 + t * (-1 + t * (0.5 + t * (-2 + t)))); };
+    auto dp = [](double t) { return 2 + t * (-2 + t * (1.5 + t * (-8 + 5 * t))); };
+    auto ddp = [](double t) { return -2 + t * (3 + t * (-24 + 20 * t)); };
+    const double t0 = 0.5;
+    const double h = 0.4;
+    for (double s : {0.0, 0.25, 0.6, 1.0}) {
+        EXPECT_NEAR(quintic_hermite(p(t0), dp(t0), ddp(t0), p(t0 + h), dp(t0 + h), ddp(t0 + h), h, s),
+                    p(t0 + s * h), 1e-14);
+    }
+    // sin on steps of h: the error at mid-step is sin⁽⁶⁾(ξ)/720·h⁶/64, within h⁶/46080 and above a third
+    // of it (|sin ξ| near 1 around t = 1.5); halving h divides it by about 2⁶.
+    auto mid_error = [](double step) {
+        const double a = 1.5 - step / 2;
+        const double b = a + step;
+        return std::abs(quintic_hermite(std::sin(a), std::cos(a), -std::sin(a), std::sin(b), std::cos(b),
+                                        -std::sin(b), step, 0.5) -
+                        std::sin(1.5));
+    };
+    for (double step : {0.4, 0.2}) {
+        EXPECT_LE(mid_error(step), std::pow(step, 6) / 46080);
+        EXPECT_GE(mid_error(step), std::pow(step, 6) / 46080 / 3);
+    }
+    EXPECT_NEAR(mid_error(0.4) / mid_error(0.2), 64.0, 2.0);
 }
 
 TEST(GroundImpact, ImpactRowIsOnTheGroundInsideTheLastStep) {

@@ -32,7 +32,7 @@ void add_run_options(CLI::App& app, RunOptions& opt) {
                         "with an embedded_order), --dt its first step",
                         between(min_rtol, 1.0));
     add_number(app, "--atol", opt.atol, "absolute tolerance of each component (m, m/s)", between(0.0, 1e6));
-    add_choice(app, "--controller", opt.controller, "step-size controller: i, or pi (Gustafsson's)",
+    add_choice(app, "--controller", opt.controller, "step-size controller: i, or pi (Hairer's DOPRI5 gains)",
                {"i", "pi"});
     add_number(app, "--dt-min", opt.dt_min_s, "smallest step: a run that needs a smaller one fails (s)",
                between(0.0, max_step_s));
