@@ -200,7 +200,7 @@ private:
     /// An accepted step to `next` (f_next its derivative, if the stepper is first-same-as-last): counted,
     /// the event located inside it if it crossed, observed, and the next step chosen. False when it ended
     /// the run.
-    bool accept(const St& next, const St& f_next, double step, double e2, bool last) {
+    [[gnu::always_inline]] bool accept(const St& next, const St& f_next, double step, double e2, bool last) {
         ++stats_.accepted;
         stats_.dt_min_s = std::min(stats_.dt_min_s, step);
         stats_.dt_max_s = std::max(stats_.dt_max_s, step);
