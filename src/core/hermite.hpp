@@ -17,6 +17,14 @@ T hermite(const T& p0, const T& d0, const T& p1, const T& d1, double h, double s
            ((s3 - s2) * h) * d1;
 }
 
+/// The cubic Hermite interpolant's derivative in s (per unit of s, not per second).
+template <class T>
+T hermite_slope(const T& p0, const T& d0, const T& p1, const T& d1, double h, double s) {
+    const double s2 = s * s;
+    return (6 * s2 - 6 * s) * p0 + ((3 * s2 - 4 * s + 1) * h) * d0 + (-6 * s2 + 6 * s) * p1 +
+           ((3 * s2 - 2 * s) * h) * d1;
+}
+
 /// Quintic Hermite interpolant on s ∈ [0, 1] of a quantity with values p0, p1, derivatives d0, d1 and second
 /// derivatives c0, c1 (per second, per second²) at the ends of a step of h seconds:
 ///   p(s) = H0·p0 + H1·h·d0 + H2·h²·c0 + H3·p1 + H4·h·d1 + H5·h²·c1,

@@ -518,8 +518,14 @@ const std::vector<RatioSpec> ratios{
     {"verlet / midpoint, spring", "cli/spring/verlet", {"cli/spring/midpoint"}, 1.5},
     {"our CSV / bare fmt::format_to, per row", "csv/cannon/trajectory_csv", {"csv/cannon/bare_fmt"}, 1.2},
     {"tableau RK4 / built-in rk4, cannon", "cli/cannon/tableau-rk4", {"cli/cannon/rk4"}, 1.5},
-    {"RK4 --compensated / tableau RK4, cannon", "cli/cannon/rk4-compensated", {"cli/cannon/tableau-rk4"}, 1.5},
-    {"RK4 --compensated / tableau RK4, spring", "cli/spring/rk4-compensated", {"cli/spring/tableau-rk4"}, 1.5},
+    {"RK4 --compensated / tableau RK4, cannon",
+     "cli/cannon/rk4-compensated",
+     {"cli/cannon/tableau-rk4"},
+     1.5},
+    {"RK4 --compensated / tableau RK4, spring",
+     "cli/spring/rk4-compensated",
+     {"cli/spring/tableau-rk4"},
+     1.5},
     {"RK4 --compensated / built-in rk4, spring", "cli/spring/rk4-compensated", {"cli/spring/rk4"}, 2.0},
 };
 
@@ -557,8 +563,8 @@ void print_cost_model(std::ostream& out, const RatioReporter& reporter) {
 std::string cli_summary(const std::string& args) {
     const std::filesystem::path summary =
         std::filesystem::temp_directory_path() / fmt::format("odesim_bench_{}.json", ::getpid());
-    const std::string command = fmt::format("'{}' cannon {} -q -o /dev/null --summary '{}'", ODESIM_EXECUTABLE,
-                                            args, summary.string());
+    const std::string command = fmt::format("'{}' cannon {} -q -o /dev/null --summary '{}'",
+                                            ODESIM_EXECUTABLE, args, summary.string());
     const int status = std::system(command.c_str());
     std::ifstream in(summary);
     std::ostringstream text;
@@ -589,22 +595,38 @@ std::optional<double> cli_ns_per_step(std::string_view method) {
 /// summary's ns_per_step and odeint's timed here as the references are, the fastest of five each (target:
 /// at most 1.0 × odeint's), and our controller's cost per step over our fixed-step dopri5 loop's (the CLI's
 /// ns_per_step at --dt 1e-5; target ≤ 1.3). The error norms differ: ours is the RMS of err_i/(atol +
-/// rtol·max(|y_i|, |ŷ_i|)), odeint's the largest err_i/(atol + rtol·(|y_i| + h·|y_i'|)). Reported, not failed.
+/// rtol·max(|y_i|, |ŷ_i|)), odeint's the largest err_i/(atol + rtol·(|y_i| + h·|y_i'|)). For scale, odeint's
+/// own controller against its fixed-step dopri5 (do_step at 1e-5 s over the flight, fastest of 5). Reported,
+/// not failed.
 void print_controlled_dopri5(std::ostream& out, const Fixture& f) {
     constexpr double atol = 1e-9;
     std::optional<double> fixed;
+    double odeint_fixed = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 5; ++i) {
         const std::optional<double> ns = cli_ns_per_step("dopri5");
         fixed = ns && (!fixed || *ns < *fixed) ? ns : fixed;
+        const CannonSystem system = f.system;
+        const Array6 y0 = initial_array(f.cannon.scene);
+        odeint_fixed = std::min(odeint_fixed, median_ns_per_step(
+                                                  [&] {
+                                                      const Array6 y =
+                                                          odeint_do_step<OdeintDopri5, CannonSystem>(
+                                                              system, y0, dt_s, f.flight_steps);
+                                                      timing_sink = y[0];
+                                                      return f.flight_steps;
+                                                  },
+                                                  0.05));
     }
-    out << fmt::format("\nControlled Dormand-Prince 5(4) on the cannon, ours (odesim cannon --method dopri5 --rtol R "
-                       "--atol {}) against odeint's\n(make_controlled + integrate_adaptive, first step 1e-4 s, "
-                       "to our flight's end); fastest of 5 each:\n",
-                       atol);
+    out << fmt::format(
+        "\nControlled Dormand-Prince 5(4) on the cannon, ours (odesim cannon --method dopri5 --rtol R "
+        "--atol {}) against odeint's\n(make_controlled + integrate_adaptive, first step 1e-4 s, "
+        "to our flight's end); fastest of 5 each:\n",
+        atol);
     for (const double rtol : {1e-4, 1e-6, 1e-8}) {
         std::optional<double> ours_ns, steps, t_end;
         for (int i = 0; i < 5; ++i) {
-            const std::string json = cli_summary(fmt::format("--method dopri5 --rtol {} --atol {}", rtol, atol));
+            const std::string json =
+                cli_summary(fmt::format("--method dopri5 --rtol {} --atol {}", rtol, atol));
             const std::optional<double> ns = json_number(json, "ns_per_step");
             ours_ns = ns && (!ours_ns || *ns < *ours_ns) ? ns : ours_ns;
             steps = json_number(json, "accepted_steps");
@@ -621,8 +643,8 @@ void print_controlled_dopri5(std::ostream& out, const Fixture& f) {
         for (int i = 0; i < 5; ++i) {
             odeint_ns = std::min(odeint_ns, median_ns_per_step(
                                                 [&] {
-                                                    const AdaptiveEnd e =
-                                                        odeint_dopri5_adaptive(system, y0, *t_end, 1e-4, atol, rtol);
+                                                    const AdaptiveEnd e = odeint_dopri5_adaptive(
+                                                        system, y0, *t_end, 1e-4, atol, rtol);
                                                     timing_sink = e.y[0];
                                                     odeint_steps = e.accepted_steps;
                                                     return e.accepted_steps;
@@ -630,14 +652,16 @@ void print_controlled_dopri5(std::ostream& out, const Fixture& f) {
                                                 0.05));
         }
         const double step_ratio = *steps / static_cast<double>(odeint_steps);
-        out << fmt::format("rtol {:<6g} accepted steps {:>6.0f} against {:>6} ({:.3f}, target within 15 %: {}); "
-                           "ns per accepted step {:6.1f} against {:6.1f} ({:.3f}, target <= 1.0: {})",
-                           rtol, *steps, odeint_steps, step_ratio,
-                           std::abs(step_ratio - 1.0) <= 0.15 ? "met" : "missed", *ours_ns, odeint_ns,
-                           *ours_ns / odeint_ns, *ours_ns <= odeint_ns ? "met" : "missed");
+        out << fmt::format(
+            "rtol {:<6g} accepted steps {:>6.0f} against {:>6} ({:.3f}, target within 15 %: {}); "
+            "ns per accepted step {:6.1f} against {:6.1f} ({:.3f}, target <= 1.0: {})",
+            rtol, *steps, odeint_steps, step_ratio, std::abs(step_ratio - 1.0) <= 0.15 ? "met" : "missed",
+            *ours_ns, odeint_ns, *ours_ns / odeint_ns, *ours_ns <= odeint_ns ? "met" : "missed");
         if (fixed) {
-            out << fmt::format("; controller {:.2f} x our fixed-step dopri5's {:.1f} ns (target <= 1.3: {})",
-                               *ours_ns / *fixed, *fixed, *ours_ns / *fixed <= 1.3 ? "met" : "missed");
+            out << fmt::format("; controller {:.2f} x our fixed-step dopri5's {:.1f} ns (target <= 1.3: {}); "
+                               "odeint's {:.2f} x its fixed-step dopri5's {:.1f} ns",
+                               *ours_ns / *fixed, *fixed, *ours_ns / *fixed <= 1.3 ? "met" : "missed",
+                               odeint_ns / odeint_fixed, odeint_fixed);
         }
         out << '\n';
     }

@@ -67,6 +67,8 @@ using OdeintRk4 = boost::numeric::odeint::runge_kutta4<Array6>;
 /// Its hand-unrolled RK4 (same coefficients).
 using OdeintRk4Classic = boost::numeric::odeint::runge_kutta4_classic<Array6>;
 using OdeintEuler = boost::numeric::odeint::euler<Array6>;
+/// Its Dormand–Prince 5(4), whose do_step at a fixed step reuses the last stage (first same as last).
+using OdeintDopri5 = boost::numeric::odeint::runge_kutta_dopri5<Array6>;
 
 /// A reference driver: `steps` steps of dt_s from y0 (t_n = n·dt), the state it ends in.
 template <class System>
@@ -118,8 +120,9 @@ struct AdaptiveEnd {
                                                                           double atol, double rtol) {
     namespace odeint = boost::numeric::odeint;
     Array6 y = y0;
-    const std::size_t steps = odeint::integrate_adaptive(
-        odeint::make_controlled(atol, rtol, odeint::runge_kutta_dopri5<Array6>()), system, y, 0.0, t_end_s, dt0_s);
+    const std::size_t steps =
+        odeint::integrate_adaptive(odeint::make_controlled(atol, rtol, odeint::runge_kutta_dopri5<Array6>()),
+                                   system, y, 0.0, t_end_s, dt0_s);
     return {y, static_cast<std::int64_t>(steps)};
 }
 

@@ -3,6 +3,7 @@
 #include "support.hpp"
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace odesim::test {
@@ -59,6 +60,56 @@ TEST(Hermite, QuinticIsExactForQuinticsAndSixthOrderOnASine) {
         EXPECT_GE(mid_error(step), std::pow(step, 6) / 46080 / 3);
     }
     EXPECT_NEAR(mid_error(0.4) / mid_error(0.2), 64.0, 2.0);
+}
+
+// The impact's root on descending arcs of every steepness, from just above the ground to high up: the
+// returned s is a sign change at adjacent doubles (the height above 0 one double below, at or below 0 on
+// it), within 4 doubles of the one bisection to adjacent doubles finds (where the computed cubic is only
+// round-off, several doubles in a row may change its sign: either is a root), in at most 14 evaluations
+// (5 to 11 but one) where the arc meets the ground at a slant, against bisection's 53 to 86. Near a
+// tangent touch (a nanometre up, no vertical speed) Newton's method converges only linearly, and the
+// halving steps take over: there it takes 13 to 24, still fewer than bisection.
+TEST(GroundImpact, TheRootIsASignChangeAtAdjacentDoublesInAFewEvaluations) {
+    int cases = 0;
+    int slanted = 0;
+    int slanted_evaluations = 0;
+    for (double y0 : {1e-9, 1e-3, 0.3, 2.0, 40.0}) {
+        for (double dy0 : {-30.0, -1.0, 0.0, 0.5, 8.0}) {
+            for (double h : {1e-4, 0.01, 0.3}) {
+                const double dy1 = dy0 - 9.81 * h - 2.0 * y0 / h; // steeper at the end: it lands
+                const double y1 = y0 + 0.5 * (dy0 + dy1) * h;
+                if (!(y1 <= 0.0)) {
+                    continue;
+                }
+                int evaluations = 0;
+                auto height = [&](double s) {
+                    ++evaluations;
+                    return std::pair{hermite(y0, dy0, y1, dy1, h, s), hermite_slope(y0, dy0, y1, dy1, h, s)};
+                };
+                const double s = GroundImpact::first_at_or_below(height);
+                const int newton = evaluations;
+                EXPECT_LE(height(s).first, 0.0);
+                EXPECT_GT(height(std::nextafter(s, 0.0)).first, 0.0);
+                evaluations = 0;
+                double lo = 0.0;
+                double hi = 1.0;
+                for (double mid = 0.5; mid > lo && mid < hi; mid = 0.5 * (lo + hi)) {
+                    (height(mid).first > 0.0 ? lo : hi) = mid;
+                }
+                const int bisection = evaluations;
+                const double ulp = std::nextafter(hi, 2.0) - hi;
+                EXPECT_LE(std::abs(s - hi), 4 * ulp) << y0 << " " << dy0 << " " << h;
+                const bool tangent = y0 < 1e-6 && dy0 == 0.0;
+                EXPECT_LE(newton, tangent ? bisection : 14) << y0 << " " << dy0 << " " << h;
+                slanted_evaluations += tangent ? 0 : newton;
+                slanted += tangent ? 0 : 1;
+                EXPECT_GE(bisection, 50);
+                ++cases;
+            }
+        }
+    }
+    EXPECT_GE(cases, 40);
+    EXPECT_LE(slanted_evaluations, 8 * slanted); // 7.4 on average
 }
 
 TEST(GroundImpact, ImpactRowIsOnTheGroundInsideTheLastStep) {
