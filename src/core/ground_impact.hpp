@@ -61,9 +61,9 @@ struct GroundImpact {
     }
 
     template <Scene S>
-    static typename S::StateType locate(const S& scene, const typename S::StateType& before,
-                                        const typename S::StateType& after, double t0_s, double h_s,
-                                        double& t_event_s) {
+    [[gnu::noinline]] static typename S::StateType locate(const S& scene, const typename S::StateType& before,
+                                                          const typename S::StateType& after, double t0_s,
+                                                          double h_s, double& t_event_s) {
         const double y0 = before.x(1);
         const double y1 = after.x(1);
         const double dy0 = before.v(1);

@@ -10,13 +10,16 @@
 #include <cstdint>
 #include <limits>
 
-/// Unrolls the loop that follows twice, with either compiler (integrate_with's step loop).
+/// Unrolls the loop that follows twice, or not at all, with either compiler (integrate_with's step loop).
 #if defined(__clang__)
 #define ODESIM_UNROLL_2 _Pragma("clang loop unroll_count(2)")
+#define ODESIM_NO_UNROLL _Pragma("clang loop unroll(disable)")
 #elif defined(__GNUC__)
 #define ODESIM_UNROLL_2 _Pragma("GCC unroll 2")
+#define ODESIM_NO_UNROLL _Pragma("GCC unroll 1")
 #else
 #define ODESIM_UNROLL_2
+#define ODESIM_NO_UNROLL
 #endif
 
 namespace odesim {
@@ -108,10 +111,13 @@ struct NoEvent {
 ///
 /// Two passes over one copy of the step: the full steps with `full`, then the shortened last step, if
 /// there is one, with `last`. Within a pass the stepper and its step are fixed, so the loop chooses
-/// neither at each step (and the step is inlined once, not once for each stepper). The loop is unrolled
-/// twice: the state's registers then alternate between the two copies of the step instead of being moved
-/// back at the end of each, and the loop's count and branch are shared by two steps (the same arithmetic
-/// in the same order).
+/// neither at each step (and the step is inlined once, not once for each stepper). For a method of one or
+/// two stages (Unroll) the loop is unrolled twice: the state's registers then alternate between the two
+/// copies of the step instead of being moved back at the end of each, and the loop's count and branch are
+/// shared by two steps (the same arithmetic in the same order). A longer step is not: two copies of it
+/// need more registers than there are, and clang then keeps part of the state in memory, stored and
+/// reloaded at every step (RK4 on the cannon 16.9 ns a step unrolled, 13.4 not; Euler 4.7 unrolled, 7.0
+/// not; this session's 2-core EPYC, clang 14).
 ///
 /// t_n is the double nearest the decimal n·dt; the time at the end of step n (0-based) is t_{n+1}, or t_end
 /// itself for a closed horizon's last step, computed only where it is used (an observer that ignores it, a
@@ -119,7 +125,7 @@ struct NoEvent {
 /// the last step taken) and of the last state the observer saw (for a diverged run, the one before); a run
 /// out of steps is diverged. (This bookkeeping moved to a helper cost the timed loops 1 to 8 % more
 /// instructions a step, inlined or not: it stays here.)
-template <Scene S, class MakeStepper, class Event, class Observer>
+template <bool Unroll = false, Scene S, class MakeStepper, class Event, class Observer>
 [[gnu::noinline]] Outcome integrate_with(const S& scene, const MakeStepper& make_stepper, int stages,
                                          double dt_s, const Horizon& horizon, const Event& event,
                                          Observer& observer) {
@@ -145,8 +151,8 @@ template <Scene S, class MakeStepper, class Event, class Observer>
         const auto& stepper = pass == 0 ? full : last;
         const double h = pass == 0 ? dt_s : plan.last_step_s;
         const std::int64_t pass_end = pass == 0 ? plan.full_steps : total;
-        ODESIM_UNROLL_2
-        for (std::int64_t n = steps; n < pass_end; ++n) {
+        // One step from state n: false once the run has ended.
+        auto step = [&](std::int64_t n) __attribute__((always_inline)) {
             const St before = s;
             stepper.step(scene, s);
             ++steps;
@@ -154,7 +160,7 @@ template <Scene S, class MakeStepper, class Event, class Observer>
                 out.status = Status::diverged;
                 s = before;
                 ended = true;
-                break;
+                return false;
             }
             if (event.crossed(before, s)) [[unlikely]] { // the event's state, inside the step
                 const St start = before;
@@ -165,10 +171,26 @@ template <Scene S, class MakeStepper, class Event, class Observer>
                 ended = true;
                 shown = s;
                 observer(steps, t_event, shown);
-                break;
+                return false;
             }
             shown = s;
             observer(steps, end_of_step(n), shown);
+            return true;
+        };
+        if constexpr (Unroll) {
+            ODESIM_UNROLL_2
+            for (std::int64_t n = steps; n < pass_end; ++n) {
+                if (!step(n)) {
+                    break;
+                }
+            }
+        } else {
+            ODESIM_NO_UNROLL
+            for (std::int64_t n = steps; n < pass_end; ++n) {
+                if (!step(n)) {
+                    break;
+                }
+            }
         }
     }
     out.steps = steps;
@@ -191,7 +213,7 @@ template <Scene S, class MakeStepper, class Event, class Observer>
 template <Method M, Scene S, class Event, class Observer>
 requires MethodFor<M, S> Outcome integrate(const S& scene, double dt_s, const Horizon& horizon,
                                            const Event& event, Observer& observer) {
-    return integrate_with(
+    return integrate_with<(M::stages <= 2)>(
         scene, [&](double h) { return stepper<M>(scene, h); }, M::stages, dt_s, horizon, event, observer);
 }
 
