@@ -214,6 +214,7 @@ private:
             out_.status = Status::landed;
             t_ = t_event;
             ended_ = true;
+            f_known_ = false; // the event's state, not the step's end
         } else {
             s_ = next;
             t_ = last ? horizon_.t_end_s : t_ + step;
@@ -252,8 +253,9 @@ private:
     double t_unbounded_ = -1.0; ///< the time of the first unbounded state, when there is one
 };
 
-/// The adaptive time loop: steps of the pair's `stepper` (step(scene, h, y, err): y advanced by the
-/// stepped weights, err its embedded estimate), each accepted when its error norm is at most 1, the next
+/// The adaptive time loop: steps of the pair's `stepper` (step(scene, h, y, f0, err, f1): y advanced by
+/// the stepped weights from f0 = f(y), err its embedded estimate, f1 = f(y_new) if the stepper is fsal),
+/// each accepted when its error norm is at most 1, the next
 /// step from the controller. The observer sees every accepted state at its time (t the sum of the
 /// accepted steps; a closed horizon's last step shortened to end on t_end), the event is located inside
 /// the accepted step that crosses, as in the fixed-step loop; a state out of bounds diverges the run.

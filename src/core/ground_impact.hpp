@@ -27,8 +27,8 @@ struct GroundImpact {
         return after.x(1) <= 0.0;
     }
 
-    /// The smallest double s_hi in (0, 1] found with height(s_hi) ≤ 0 < height(s_lo), s_lo the double below:
-    /// the root of height, given as its value and derivative, height(0) > 0 ≥ height(1).
+    /// A double s_hi in (0, 1] with height(s_hi) ≤ 0 < height(s_lo), s_lo the double below it: the root of
+    /// height, given as its value and derivative, height(0) > 0 ≥ height(1).
     template <class Height>
     static double first_at_or_below(const Height& height) {
         double lo = 0.0; // height(lo) > 0

@@ -114,10 +114,9 @@ struct NoEvent {
 /// neither at each step (and the step is inlined once, not once for each stepper). For a method of one or
 /// two stages (Unroll) the loop is unrolled twice: the state's registers then alternate between the two
 /// copies of the step instead of being moved back at the end of each, and the loop's count and branch are
-/// shared by two steps (the same arithmetic in the same order). A longer step is not: two copies of it
-/// need more registers than there are, and clang then keeps part of the state in memory, stored and
-/// reloaded at every step (RK4 on the cannon 16.9 ns a step unrolled, 13.4 not; Euler 4.7 unrolled, 7.0
-/// not; this session's 2-core EPYC, clang 14).
+/// shared by two steps (the same arithmetic in the same order). A longer step is not unrolled: it lost by
+/// it (clang 14, cannon: RK4 8 % and the tableau loop 7 % slower unrolled, where explicit Euler is a third
+/// faster; tests/bench/compilers.py measures every method).
 ///
 /// t_n is the double nearest the decimal n·dt; the time at the end of step n (0-based) is t_{n+1}, or t_end
 /// itself for a closed horizon's last step, computed only where it is used (an observer that ignores it, a

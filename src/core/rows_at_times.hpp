@@ -18,10 +18,10 @@ namespace odesim {
 /// its value and first two derivatives at both ends, all known without solving anything on an affine scene:
 ///   x(t) from x, x' = v, x'' = a(x, v);   v(t) from v, v' = a, v'' = ∂a/∂x·v + ∂a/∂v·a.
 /// Its error is at most h⁶/46080·max|y⁽⁶⁾| (fifth order, as dopri5's solution; a cubic from x, v and v, a
-/// alone is third order, and past rtol 10⁻⁸ its error outgrew the run's), beside the run's own error at the
-/// ends. A scene that is not affine gets the cubic. f costs one evaluation at each accepted state, output's,
-/// which rhs_evals does not count (as it does not count the CSV's formatting). A time that is an accepted
-/// state's own is that state, not interpolated.
+/// alone is third order, and erred 5 × dopri5's steps on the spring at rtol 10⁻¹⁰), beside the run's own
+/// error at the ends. A scene that is not affine gets the cubic. f costs one evaluation at each accepted
+/// state, output's, which rhs_evals does not count (as it does not count the CSV's formatting). A time that
+/// is an accepted state's own is that state, not interpolated.
 template <Scene S, class Inner>
 class RowsAtTimes {
 public:
