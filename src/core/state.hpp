@@ -37,7 +37,12 @@ struct Linearisation {
 };
 
 /// Calls f(a, b) on the components of s in pairs: within x and within v as they lie in registers, and for
-/// an odd D the last x with the last v ((x0, x1), (v0, v1), (x2, v2) for the cannon: one shuffle).
+/// an odd D the last x and the last v each paired with itself ((x0, x1), (v0, v1), (x2, x2), (v2, v2) for
+/// the cannon; (x, x), (v, v) for the spring). Paired with each other, (x2, v2) as one vector, they led
+/// clang to keep x2 and v2 in one register through the whole step, shuffled apart and together again on
+/// the step's chain of dependent operations at every step: explicit Euler took 4.67 ns a step on the
+/// cannon and 4.86 on the spring, against 3.60 and 3.84 with the pairs apart (clang 14; g++ 3.8 to 4.0
+/// and 3.9 either way).
 template <int D, class F>
 [[gnu::always_inline]] inline void for_each_pair(const State<D>& s, F&& f) {
     for (int i = 0; i + 1 < D; i += 2) {
@@ -45,7 +50,8 @@ template <int D, class F>
         f(s.v(i), s.v(i + 1));
     }
     if constexpr (D % 2 == 1) {
-        f(s.x(D - 1), s.v(D - 1));
+        f(s.x(D - 1), s.x(D - 1));
+        f(s.v(D - 1), s.v(D - 1));
     }
 }
 
@@ -65,9 +71,10 @@ template <int D>
     const Pair lim = {limit, limit};
     // First the sum of the pairs' magnitudes, lane by lane, against the limit. A sum of non-negative
     // doubles is at least each of its terms (rounding is monotone), so a sum below the limit puts every
-    // component below it; NaN and infinity carry into the sum and fail. For the cannon that is three
-    // masks, two additions and one comparison, where the comparisons themselves take three comparisons
-    // and two ors: fewer operations beside the step's own chain of dependent ones.
+    // component below it; NaN and infinity carry into the sum and fail (as does a sum that overflows, or
+    // reaches the limit, with every term below it: the comparisons below then decide). For the cannon that
+    // is four masks, three additions and one comparison, where the comparisons themselves take four
+    // comparisons and three ors: fewer operations beside the step's own chain of dependent ones.
     Pair sum = {0.0, 0.0};
     bool first = true;
     for_each_pair(s, [&](double a, double b) {
