@@ -132,8 +132,9 @@ void expect_every_component_checked() {
 }
 
 TEST(Integrate, EveryComponentIsCheckedAgainstTheLimit) {
-    // The check compares the components in pairs, within x and within v, and for an odd D the last x
-    // with the last v: the spring's 1D state, a 2D one (no odd pair) and the cannon's 3D one.
+    // The check compares the components in pairs, within x and within v, and for an odd D the last x and
+    // the last v each with itself (just below the limit, their doubled sum fails the quick test and the
+    // comparisons decide): the spring's 1D state, a 2D one (no odd pair) and the cannon's 3D one.
     expect_every_component_checked<1>();
     expect_every_component_checked<2>();
     expect_every_component_checked<3>();
