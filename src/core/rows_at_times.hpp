@@ -2,7 +2,6 @@
 // states at t = n·T, each interpolated inside the accepted step that holds it.
 #pragma once
 
-#include "core/adaptive.hpp"
 #include "core/hermite.hpp"
 #include "core/scene.hpp"
 #include "core/step_times.hpp"
