@@ -25,7 +25,8 @@ public:
     /// (ExactPath), within 10⁻¹⁴ of the state, and is the closed form itself at the last state.
     void follow_steps(double dt_s) { path_ = ExactPath<S>(scene_, dt_s); }
 
-    void operator()(std::int64_t n, double t_s, const St& s) {
+    /// Inlined into the time loops (cli/scenes/measure_loops.hpp's Observed).
+    [[gnu::always_inline]] void operator()(std::int64_t n, double t_s, const St& s) {
         fold();
         last_n_ = n;
         exact_ = path_.at(n, t_s);

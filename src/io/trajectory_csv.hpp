@@ -85,8 +85,9 @@ private:
     /// The values of a row are gathered first, then written in one loop: each in fmt's shortest round-trip
     /// form, its format compiled (FMT_COMPILE) and written through a plain pointer into room reserved for
     /// the row, fmt's fastest use (no format string parsed, no capacity checked per value). One loop, not
-    /// one inlined copy of the formatting per column, keeps the row's code small.
-    void row(double t_s, const St& s) {
+    /// one inlined copy of the formatting per column, keeps the row's code small; out of line, since the
+    /// row is rare and the time loops inline the rest of the CSV's observer.
+    [[gnu::noinline]] void row(double t_s, const St& s) {
         std::array<double, 2 + 3 * S::dim> values;
         std::size_t count = 0;
         values[count++] = t_s;

@@ -14,14 +14,17 @@
 
 namespace odesim::cli {
 
-/// The observers of a measured run, called out of line: one copy per scene instead of one inlined into
-/// each method's loop (the comparison's closed form and the CSV's formatting are most of a loop's code,
-/// and a call per step is nothing beside them).
+/// The observers of a measured run, inlined into each method's loop: a call per step would make the loop
+/// store and reload its state and constants around it (every SSE register is the caller's to save), which
+/// cost a run more than the comparison itself. What is long and rare stays out of line: the closed form at
+/// an anchor (ExactPath::anchor) and the CSV's row (TrajectoryCsv::row). Cannon, dt 10⁻⁷, wall time per
+/// step over ns_per_step: explicit Euler +14.6 ns out of line, +9.9 inlined; RK4 +6.0 and +5.3; 66 kB more
+/// code.
 template <Scene S>
 struct Observed {
     Comparison<S>& comparison; // first: the CSV's exact columns read it
     RunOutput<S>& output;
-    [[gnu::noinline]] void operator()(std::int64_t n, double t_s, const typename S::StateType& s) {
+    [[gnu::always_inline]] void operator()(std::int64_t n, double t_s, const typename S::StateType& s) {
         comparison(n, t_s, s); // always: every run's verdict reads it
         output(n, t_s, s);
     }
