@@ -65,6 +65,35 @@ public:
         return anchor(n, t_s);
     }
 
+    /// The path's states from state n on, as a value that a loop of the caller's advances (so that they stay
+    /// in registers from state to state, where `at` keeps them in the path): states n, n+1, ... below `end`,
+    /// the next anchor. Every state advanced to must be on the grid, t_m = t0 + m·dt (the caller's to know);
+    /// resume() then takes the path on from the last. Empty (end = n) where `at` would not advance to n.
+    struct Run {
+        detail::AxisStates<S::dim> axes;
+        AffineStep step;
+        std::int64_t first; ///< the state the run starts from
+        std::int64_t next;  ///< the state advance() gives
+        std::int64_t end;
+        [[gnu::always_inline]] St advance() {
+            axes.advance(step);
+            ++next;
+            return axes.state();
+        }
+    };
+    Run run_from(std::int64_t n) const {
+        const bool advances = n == next_ && next_anchor_ > n;
+        return {axes_, step_, n, n, advances ? next_anchor_ : n};
+    }
+    void resume(const Run& run) {
+        if (run.next != run.first) {
+            axes_ = run.axes;
+            state_ = run.axes.state();
+            next_ = run.next;
+            closed_form_ = false;
+        }
+    }
+
     /// Whether the state `at` gave last is the closed form itself (an anchor).
     bool closed_form() const { return closed_form_; }
 

@@ -93,6 +93,30 @@ std::optional<Prediction> predict_run(const S& scene, double dt_s, const Horizon
     ExactPath<S> exact(scene, dt_s); // the closed form along the run, as the comparison takes it
     exact.at(0, 0.0);
     for (std::int64_t n = 0; n < total; ++n) {
+        // Up to the path's next anchor (and short of a closed horizon's last state, which may be off the
+        // grid) both the predicted states and the path's advance in this inner loop, in registers: the same
+        // arithmetic as the step below, which takes the anchors and the last state.
+        typename ExactPath<S>::Run run = exact.run_from(n + 1);
+        const std::int64_t run_end = std::min(run.end, closed ? total : total + 1);
+        for (; n + 1 < run_end; ++n) {
+            const St before = num.state();
+            num.advance(*full);
+            const St after = num.state();
+            if (!is_bounded(after, horizon.divergence_limit)) {
+                return p.finished(Status::diverged);
+            }
+            if (event.crossed(before, after)) {
+                double t_event = 0.0;
+                const St impact = event.locate(scene, before, after, times(n), dt_s, t_event);
+                p.observe_squared((impact.x - scene.exact(t_event).x).squaredNorm());
+                return p.finished(Status::landed);
+            }
+            p.observe_squared((after.x - run.advance().x).squaredNorm());
+        }
+        exact.resume(run);
+        if (n == total) {
+            break;
+        }
         const bool is_last = shortened && n + 1 == total;
         const St before = num.state();
         num.advance(is_last ? *last : *full);
