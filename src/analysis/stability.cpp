@@ -23,6 +23,18 @@ double spectral_radius(const Eigen::Matrix2d& m) {
     return std::abs(half_trace) + std::sqrt(disc);
 }
 
+std::array<std::complex<double>, 2> axis_modes(double omega2, double gamma) {
+    const double half = 0.5 * gamma;
+    const double disc = half * half - omega2;
+    if (disc < 0.0) {
+        const double im = std::sqrt(-disc);
+        return {std::complex<double>(-half, im), std::complex<double>(-half, -im)};
+    }
+    const double large = -(half + std::copysign(std::sqrt(disc), half));
+    const double small = large != 0.0 ? omega2 / large + 0.0 : 0.0; // + 0.0: not −0
+    return {large, small};
+}
+
 std::array<std::complex<double>, 2> eigenvalues2(const Eigen::Matrix2d& m) {
     const double half_trace = 0.5 * (m(0, 0) + m(1, 1));
     const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);

@@ -2,6 +2,7 @@
 // eigenvalues) and from measurement (the largest step whose simulated run stays bounded).
 #pragma once
 
+#include "analysis/affine_step.hpp"
 #include "analysis/comparison.hpp"
 #include "core/integrate.hpp"
 #include "core/method.hpp"
@@ -42,9 +43,25 @@ double spectral_radius(const Eigen::Matrix2d& m);
 /// where no tolerance applies: the limit found is the root of |R| = 1 itself, to an ulp or two.
 inline constexpr double radius_tolerance = 8.0 * std::numeric_limits<double>::epsilon();
 
+/// The two roots of λ² + γ·λ + ω² = 0, the modes of x'' = −ω²·x − γ·x' on one axis: a complex pair, or
+/// the larger root in magnitude by the formula and the other as their product over it, so that a small root
+/// (ω² ≪ γ²) keeps its digits; the cannon's (ω² = 0) are exactly 0 and −γ.
+std::array<std::complex<double>, 2> axis_modes(double omega2, double gamma);
+
 /// Eigenvalues λ (1/s) of the scene's first-order system y' = J·y + c, y = (x, v), J = [[0, I], [Ax, Av]].
+/// An isotropic system's (both scenes') are its axis' two modes, each D times, from their closed form; any
+/// other's from Eigen's solver.
 template <int D>
 std::vector<std::complex<double>> eigenvalues(const Linearisation<D>& lin) {
+    if (const std::optional<Eigen::Vector2d> rates = isotropic_rates(lin)) {
+        const std::array<std::complex<double>, 2> modes = axis_modes((*rates)(0), (*rates)(1));
+        std::vector<std::complex<double>> all;
+        all.reserve(2 * D);
+        for (int i = 0; i < D; ++i) {
+            all.insert(all.end(), modes.begin(), modes.end());
+        }
+        return all;
+    }
     Eigen::MatrixXd j = Eigen::MatrixXd::Zero(2 * D, 2 * D);
     j.topRightCorner(D, D) = Mat<D>::Identity();
     j.bottomLeftCorner(D, D) = lin.dadx;

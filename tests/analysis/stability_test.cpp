@@ -32,6 +32,31 @@ TEST(Eigenvalues, OfTheScenesAreTheRootsOfTheirCharacteristicPolynomials) {
     EXPECT_EQ(zeros, 3);
 }
 
+TEST(Eigenvalues, OfAnAxisAgreeWithEigensSolverAndKeepASmallRootsDigits) {
+    // Underdamped, critically damped, overdamped, undamped and the cannon's (ω² = 0): the closed form
+    // against Eigen's solver on [[0, 1], [−ω², −γ]], to a few ulps of the larger root.
+    const double cases[][2] = {{3.0, 0.6}, {4.0, 4.0}, {2.0, 5.0}, {3.0, 0.0}, {0.0, 25.0}};
+    for (const auto& [omega2, gamma] : cases) {
+        Eigen::MatrixXd j(2, 2);
+        j << 0.0, 1.0, -omega2, -gamma;
+        std::vector<std::complex<double>> solver = eigenvalues(j);
+        const std::array<std::complex<double>, 2> closed = axis_modes(omega2, gamma);
+        const double scale = std::max(std::abs(solver[0]), std::abs(solver[1]));
+        for (std::complex<double> mode : closed) {
+            const double nearest = std::min(std::abs(mode - solver[0]), std::abs(mode - solver[1]));
+            EXPECT_LE(nearest, 1e-14 * scale) << omega2 << " " << gamma << " " << mode;
+            // a root of the characteristic polynomial
+            EXPECT_LE(std::abs(mode * mode + gamma * mode + omega2), 1e-13 * (scale * scale + 1.0));
+        }
+    }
+    EXPECT_EQ(axis_modes(0.0, 25.0)[1], std::complex<double>(0.0, 0.0));
+    EXPECT_FALSE(std::signbit(axis_modes(0.0, 25.0)[1].real())); // +0, not −0
+    // ω² ≪ γ²: the small root −ω²/γ − ω⁴/γ³ − …, to an ulp or two, where −γ/2 + √(γ²/4 − ω²) keeps none
+    const double omega2 = 1e-12, gamma = 1.0;
+    const double small = axis_modes(omega2, gamma)[1].real();
+    EXPECT_NEAR(small, -omega2 / gamma - omega2 * omega2 / (gamma * gamma * gamma), 4e-16 * omega2);
+}
+
 TEST(TheoryLimit, MatchesTheClosedForms) {
     const Cannon cannon{CannonParams{}};
     const Linearisation<3> lc = cannon.linearisation();
