@@ -24,14 +24,15 @@ double spectral_radius(const Eigen::Matrix2d& m) {
 }
 
 std::array<std::complex<double>, 2> axis_modes(double omega2, double gamma) {
+    // Each "+ 0.0" turns a −0 into 0 (the undamped spring's real parts, the free fall's modes).
     const double half = 0.5 * gamma;
     const double disc = half * half - omega2;
     if (disc < 0.0) {
         const double im = std::sqrt(-disc);
-        return {std::complex<double>(-half, im), std::complex<double>(-half, -im)};
+        return {std::complex<double>(-half + 0.0, im), std::complex<double>(-half + 0.0, -im)};
     }
-    const double large = -(half + std::copysign(std::sqrt(disc), half));
-    const double small = large != 0.0 ? omega2 / large + 0.0 : 0.0; // + 0.0: not −0
+    const double large = -(half + std::copysign(std::sqrt(disc), half)) + 0.0;
+    const double small = large != 0.0 ? omega2 / large + 0.0 : 0.0;
     return {large, small};
 }
 

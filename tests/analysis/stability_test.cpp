@@ -50,7 +50,16 @@ TEST(Eigenvalues, OfAnAxisAgreeWithEigensSolverAndKeepASmallRootsDigits) {
         }
     }
     EXPECT_EQ(axis_modes(0.0, 25.0)[1], std::complex<double>(0.0, 0.0));
-    EXPECT_FALSE(std::signbit(axis_modes(0.0, 25.0)[1].real())); // +0, not −0
+    // +0, not −0: the cannon's zero mode, the free fall's two and the undamped spring's real parts
+    EXPECT_FALSE(std::signbit(axis_modes(0.0, 25.0)[1].real()));
+    for (std::complex<double> mode : axis_modes(0.0, 0.0)) {
+        EXPECT_EQ(mode, std::complex<double>(0.0, 0.0));
+        EXPECT_FALSE(std::signbit(mode.real()));
+    }
+    for (std::complex<double> mode : axis_modes(3.0, 0.0)) {
+        EXPECT_FALSE(std::signbit(mode.real()));
+        EXPECT_EQ(std::abs(mode.imag()), std::sqrt(3.0));
+    }
     // ω² ≪ γ²: the small root −ω²/γ − ω⁴/γ³ − …, to an ulp or two, where −γ/2 + √(γ²/4 − ω²) keeps none
     const double omega2 = 1e-12, gamma = 1.0;
     const double small = axis_modes(omega2, gamma)[1].real();
