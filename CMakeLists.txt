@@ -13,6 +13,22 @@ option(ODESIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBeha
 option(ODESIM_FUZZ "Build the libFuzzer target tests/fuzz (clang only; implies ODESIM_SANITIZE)" OFF)
 option(ODESIM_COVERAGE "Build with gcov instrumentation (scripts/coverage)" OFF)
 option(ODESIM_TSAN "Build everything with ThreadSanitizer (scripts/tsan; clang)" OFF)
+# A static executable starts without the dynamic loader, which with five shared libraries to load and
+# relocate was more than a third of a default run's time (start-up 4.1 ms against 2.4 static, /bin/true
+# 1.5: tests/bench/startup.py), and holds fewer pages (the 10⁸-step run's peak RSS 5.6 MB against 3.6).
+# Not a PIE: relocating itself cost the static PIE 0.15 ms more, a tenth of what the whole run does. fmt is
+# then compiled in (src/io/fmt_compiled.cpp: Debian ships no static libfmt), and the tableau reader, which
+# links toml++ and the shared muParser, is a program of its own (odesim-tableau) that odesim runs. The
+# sanitizers and coverage need dynamic linking.
+if(ODESIM_SANITIZE OR ODESIM_FUZZ OR ODESIM_COVERAGE OR ODESIM_TSAN)
+  set(odesim_static_default OFF)
+else()
+  set(odesim_static_default ON)
+endif()
+option(ODESIM_STATIC "Link the odesim executable statically (fmt compiled in)" ${odesim_static_default})
+if(ODESIM_STATIC AND (ODESIM_SANITIZE OR ODESIM_FUZZ OR ODESIM_COVERAGE OR ODESIM_TSAN))
+  message(FATAL_ERROR "ODESIM_STATIC cannot be combined with the sanitizers, the fuzzer or coverage")
+endif()
 if(ODESIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "ODESIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
@@ -54,7 +70,7 @@ find_package(fmt 9 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(GTest REQUIRED CONFIG)
 # Tableau files: TOML read by toml++, each coefficient's arithmetic evaluated by muParser, both in the
-# module odesim-tableau.so (below).
+# reader program odesim-tableau (below).
 find_package(tomlplusplus 3 REQUIRED CONFIG)
 find_package(muparser 2.3 REQUIRED CONFIG)
 
@@ -65,41 +81,43 @@ target_compile_options(odesim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 
 # Everything but main: scenes, methods, the loop, analysis, I/O and the subcommands.
 add_library(odesim_core STATIC
+  # the longest to compile first, so that the two cores finish together
+  src/cli/scenes/cannon_setup.cpp
+  src/analysis/stability.cpp
+  src/cli/scenes/spring_setup.cpp
+  $<$<BOOL:${ODESIM_STATIC}>:src/io/fmt_compiled.cpp>
+  src/cli/commands/aim_command.cpp
+  src/cli/commands/stability_command.cpp
+  src/core/linear_algebra.cpp
+  src/cli/commands/sweep_command.cpp
+  src/cli/commands.cpp
+  src/analysis/tableau.cpp
+  src/analysis/prediction.cpp
+  src/cli/commands/order_command.cpp
+  src/cli/commands/timing_command.cpp
+  src/io/summary.cpp
+  src/cli/flags/validators.cpp
+  src/analysis/drift.cpp
+  src/cli/commands/study.cpp
   src/scenes/cannon.cpp
   src/scenes/spring.cpp
-  src/core/linear_algebra.cpp
-  src/core/tableau.cpp
   src/methods/registry.cpp
+  src/core/tableau.cpp
   src/analysis/convergence.cpp
-  src/analysis/drift.cpp
   src/analysis/error_coefficient.cpp
-  src/analysis/prediction.cpp
-  src/analysis/stability.cpp
   src/analysis/verdict.cpp
-  src/analysis/tableau.cpp
   src/analysis/timing.cpp
   src/io/output_file.cpp
   src/io/progress.cpp
-  src/io/summary.cpp
   src/io/tableau_file.cpp
   src/cli/base/tableau_methods.cpp
-  src/cli/flags/validators.cpp
   src/cli/flags/flags.cpp
   src/cli/scenes/scene_setup.cpp
-  src/cli/scenes/cannon_setup.cpp
-  src/cli/scenes/spring_setup.cpp
   src/cli/scenes/run_options.cpp
   src/cli/scenes/scenes.cpp
-  src/cli/commands/study.cpp
   src/cli/config_file.cpp
   src/cli/flags/words.cpp
-  src/cli/commands.cpp
-  src/cli/commands/sweep_command.cpp
-  src/cli/commands/order_command.cpp
-  src/cli/commands/timing_command.cpp
-  src/cli/commands/stability_command.cpp
   src/cli/scenes/verdict_warning.cpp
-  src/cli/commands/aim_command.cpp
   src/cli/commands/drift_command.cpp
   src/cli/commands/methods_command.cpp
   src/cli/version.cpp
@@ -151,6 +169,18 @@ target_precompile_headers(odesim_core PRIVATE ${ODESIM_HEAVY_HEADERS})
 set_target_properties(odesim_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(src/cli/app.cpp src/cli/flags/flags.cpp src/cli/config_file.cpp src/cli/flags/words.cpp
                             TARGET_DIRECTORY odesim_core PROPERTIES UNITY_GROUP cli11)
+# The small translation units are compiled in two groups as well: each alone spent most of its time
+# loading the precompiled header and instantiating what the others instantiate again.
+set_source_files_properties(src/cli/scenes/scenes.cpp src/cli/scenes/run_options.cpp
+                            src/cli/scenes/verdict_warning.cpp src/cli/scenes/scene_setup.cpp
+                            src/cli/base/tableau_methods.cpp src/cli/version.cpp
+                            src/cli/commands/methods_command.cpp src/cli/commands/drift_command.cpp
+                            TARGET_DIRECTORY odesim_core PROPERTIES UNITY_GROUP small_cli)
+set_source_files_properties(src/scenes/cannon.cpp src/scenes/spring.cpp src/methods/registry.cpp src/core/tableau.cpp
+                            src/analysis/convergence.cpp src/analysis/error_coefficient.cpp
+                            src/analysis/timing.cpp src/analysis/verdict.cpp src/io/progress.cpp
+                            src/io/output_file.cpp src/io/tableau_file.cpp
+                            TARGET_DIRECTORY odesim_core PROPERTIES UNITY_GROUP small_core)
 # That unit, the largest, does without the precompiled header, so that it compiles while the header does
 # (everything else waits for the header): 3 s more of its own CPU, 2 s less of the build's wall time (two
 # clean builds each way, interleaved). The path is the name CMake gives the group's unit; were it to
@@ -166,8 +196,12 @@ else()
 endif()
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/odesim_core.dir/Unity/unity_cli11_cxx.cxx
                             TARGET_DIRECTORY odesim_core PROPERTIES COMPILE_OPTIONS ${odesim_cli11_optimisation})
-target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 fmt::fmt Boost::headers
-                      PRIVATE odesim_warnings ${CMAKE_DL_LIBS})
+target_link_libraries(odesim_core PUBLIC Eigen3::Eigen CLI11::CLI11 Boost::headers PRIVATE odesim_warnings)
+# A static odesim_core has fmt's headers (in the compiler's own search path) without its shared library: its
+# compiled part is ours (src/io/fmt_compiled.cpp, in the list above).
+if(NOT ODESIM_STATIC)
+  target_link_libraries(odesim_core PUBLIC fmt::fmt)
+endif()
 
 include(GNUInstallDirs)
 # The commit odesim is built from, for --version: regenerated at every build, rewritten only when it changes.
@@ -187,16 +221,16 @@ target_compile_definitions(odesim_core PRIVATE ODESIM_VERSION="${PROJECT_VERSION
                            ODESIM_SCENARIOS_FROM_BIN="${odesim_scenarios_from_bin}"
                            ODESIM_MODULES_FROM_BIN="${odesim_modules_from_bin}"
                            ODESIM_BUILD_TREE="${CMAKE_BINARY_DIR}")
-# odesim-tableau.so: the tableau file reader (toml++ and muParser, linked as the system's shared
-# libraries), loaded by odesim_core with dlopen (io/tableau_file.cpp), written beside odesim in the build
+# odesim-tableau: the tableau file reader (toml++ and muParser, linked as the system's shared libraries), a
+# program odesim_core runs (io/tableau_file.cpp, io/tableau_reader.h), written beside odesim in the build
 # tree and installed in LIBDIR/odesim.
-add_library(odesim_tableau MODULE src/io/tableau_module.cpp)
-set_target_properties(odesim_tableau PROPERTIES OUTPUT_NAME odesim-tableau PREFIX ""
-                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_executable(odesim_tableau src/io/tableau_reader.cpp)
+set_target_properties(odesim_tableau PROPERTIES OUTPUT_NAME odesim-tableau
+                      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_include_directories(odesim_tableau PRIVATE src)
 target_link_libraries(odesim_tableau PRIVATE Eigen3::Eigen fmt::fmt tomlplusplus::tomlplusplus
                       muparser::muparser odesim_warnings)
-install(TARGETS odesim_tableau LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/odesim)
+install(TARGETS odesim_tableau RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/odesim)
 file(GLOB odesim_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.toml)
 foreach(odesim_scenario IN LISTS odesim_scenarios)
   get_filename_component(odesim_scenario_file ${odesim_scenario} NAME)
@@ -210,8 +244,12 @@ endif()
 
 add_executable(odesim src/main.cpp)
 target_link_libraries(odesim PRIVATE odesim_core odesim_warnings)
-# Every odesim_core user needs the module at run time.
-add_dependencies(odesim_core odesim_tableau)
+if(ODESIM_STATIC)
+  target_link_options(odesim PRIVATE -static)
+endif()
+# Every program linking odesim_core needs the reader at run time (the list below, after the tests). The
+# dependency is theirs, not odesim_core's: on odesim_core, make built the reader first, alone, before any of
+# odesim_core's files.
 
 # The man page, from the --help of odesim and of every subcommand (help2man, through scripts/manpage):
 # one source for the help and the page. Left out, with a warning, where help2man is missing.
@@ -257,3 +295,8 @@ include(CPack)
 
 enable_testing()
 add_subdirectory(tests)
+foreach(odesim_program IN ITEMS odesim odesim_tests odesim_tsan pendulum_cli odesim_bench odesim_fuzz)
+  if(TARGET ${odesim_program})
+    add_dependencies(${odesim_program} odesim_tableau)
+  endif()
+endforeach()

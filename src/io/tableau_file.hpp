@@ -9,8 +9,8 @@
 //   order = 2          # optional; the caller checks it against the order conditions
 //
 // The TOML is read by toml++, and a coefficient given as a string is evaluated by muParser with a grammar of
-// numbers, + - * /, parentheses and sqrt only, in the module odesim-tableau.so (io/tableau_module.cpp),
-// which odesim loads the first time it reads a tableau file, so that other runs never load either library.
+// numbers, + - * /, parentheses and sqrt only, in the helper program odesim-tableau (io/tableau_reader.cpp),
+// which odesim runs the first time it reads a tableau file, so that odesim itself links neither library.
 #pragma once
 
 #include "core/tableau.hpp"
@@ -42,21 +42,31 @@ struct TableauFile {
 /// every coefficient finite. Throws TableauFileError.
 TableauFile parse_tableau_file(std::string_view text, const std::string& source);
 
+/// Several files' texts parsed at once (one run of the reader): each file's TableauFile, or its refusal.
+struct TableauFileText {
+    std::string text;
+    std::string source;
+};
+struct TableauFileRead {
+    TableauFile file;
+    std::optional<std::string> error; ///< the one-line refusal, when the file is refused
+};
+std::vector<TableauFileRead> parse_tableau_files(const std::vector<TableauFileText>& files);
+
 /// Reads and parses the file at `path` (TableauFileError also when it cannot be read).
 TableauFile read_tableau_file(const std::string& path);
 
-/// odesim-tableau.so cannot be loaded: odesim is not installed whole. Not the file's fault, so not a
+/// odesim-tableau cannot be run: odesim is not installed whole. Not the file's fault, so not a
 /// TableauFileError; the message is one line.
 struct TableauReaderMissing : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// The module that reads tableau files (io/tableau_module.cpp), its file name, and where it is looked for,
-/// in order: the installed module relative to the executable (ODESIM_MODULES_FROM_BIN), the executable's
-/// own folder (a build tree's odesim), and, for an executable in a folder below the build tree it was
-/// built in (the test executables), that tree's.
-inline constexpr const char* tableau_module_file = "odesim-tableau.so";
-std::vector<std::filesystem::path> tableau_module_paths();
+/// Where the reader of tableau files (io/tableau_reader.cpp, the program odesim-tableau) is looked for, in
+/// order: the installed reader relative to the executable (ODESIM_MODULES_FROM_BIN), the executable's own
+/// folder (a build tree's odesim), and, for an executable in a folder below the build tree it was built in
+/// (the test executables), that tree's.
+std::vector<std::filesystem::path> tableau_reader_paths();
 
 /// The value of one coefficient's arithmetic ("1/2 - sqrt(3)/6"), or a one-line reason it has none.
 struct Coefficient {

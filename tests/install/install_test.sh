@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # install_test.sh BUILD ODESIM SOURCE VERSION: odesim as a user installs it, from the build folder BUILD
 # (whose binary is ODESIM, built from SOURCE at VERSION):
-#   1. `cmake --install BUILD --prefix P` installs the binary, its tableau reader module, the man page, the
+#   1. `cmake --install BUILD --prefix P` installs the binary, its tableau reader program, the man page, the
 #      completion, the scenarios and the plot scripts, and nothing else;
 #   2. P/bin/odesim, run from another folder, reads a scenario by name (--config cannon-drag-free) exactly as
 #      the build's binary reads the file, and refuses an unknown name, listing the installed ones; it runs
-#      a library tableau (whose coefficients are arithmetic) with the installed module, not the build's;
+#      a library tableau (whose coefficients are arithmetic) with the installed reader, not the build's;
 #   3. `man -l` renders the page, which documents every subcommand (the tree `odesim --help` gives) and
 #      each one's flags;
 #   4. the completion, sourced in bash, completes subcommands, flags and method names;
 #   5. `cpack -G DEB` makes odesim_VERSION_amd64.deb with the same files under /usr, Depends on the shared
-#      libraries the binary and its module link, and Suggests gnuplot and GNU parallel.
+#      libraries the binary and its reader link (the binary, static, links none), and Suggests gnuplot and
+#      GNU parallel.
 set -euo pipefail
 build=$1 odesim=$2 source=$3 version=$4
 tmp=$(mktemp -d)
@@ -26,7 +27,7 @@ cmake --install "$build" --prefix "$prefix" >"$tmp/install.log"
 expected_files() { # expected_files ROOT: the files an install under ROOT must hold, sorted
     {
         echo "$1/bin/odesim"
-        echo "$1/lib/odesim/odesim-tableau.so"
+        echo "$1/lib/odesim/odesim-tableau"
         echo "$1/share/man/man1/odesim.1"
         echo "$1/share/bash-completion/completions/odesim"
         for f in "$source"/scenarios/*.toml; do echo "$1/share/odesim/scenarios/${f##*/}"; done
@@ -55,25 +56,27 @@ by-path.csv
 err.txt
 out.txt
 spring.csv" ] || fail "the runs left files behind: $(ls -A)"
-# A library tableau: the installed module reads it (the dynamic loader names the file it loads), as the
-# build's odesim does.
-LD_DEBUG=files "$prefix/bin/odesim" cannon --method dopri5 -q -o "$tmp/dopri5-installed.csv" 2>"$tmp/ld.log" ||
-    fail "installed odesim: --method dopri5 failed"
-grep -qF "file=$prefix/lib/odesim/odesim-tableau.so " "$tmp/ld.log" ||
-    fail "installed odesim did not load $prefix/lib/odesim/odesim-tableau.so: $(grep -F odesim-tableau "$tmp/ld.log")"
+# A library tableau: the installed reader reads it, as the build's odesim does; with the installed reader
+# moved away the installed binary finds none (not the build tree's), so it was that one it ran.
+"$prefix/bin/odesim" cannon --method dopri5 -q -o "$tmp/dopri5-installed.csv" || fail "installed odesim: --method dopri5 failed"
 "$odesim" cannon --method dopri5 -q -o "$tmp/dopri5-build.csv"
 cmp -s "$tmp/dopri5-installed.csv" "$tmp/dopri5-build.csv" || fail "--method dopri5: the installed and built odesim differ"
-# Without its module (the binary alone, elsewhere): a built-in method runs; a library tableau stops with one
-# line naming the module, exit 1, and no output file.
+mv "$prefix/lib/odesim/odesim-tableau" "$tmp/reader-aside"
+rc=0
+"$prefix/bin/odesim" cannon --method dopri5 -q -o "$tmp/dopri5-without.csv" 2>/dev/null || rc=$?
+mv "$tmp/reader-aside" "$prefix/lib/odesim/odesim-tableau"
+[ "$rc" = 1 ] || fail "installed odesim with its reader moved away, --method dopri5: exit code $rc, expected 1"
+# Without its reader (the binary alone, elsewhere): a built-in method runs; a library tableau stops with one
+# line naming the reader, exit 1, and no output file.
 mkdir -p "$tmp/lone/bin"
 cp "$prefix/bin/odesim" "$tmp/lone/bin/"
-"$tmp/lone/bin/odesim" cannon -q -o "$tmp/lone/rk4.csv" || fail "odesim without its module: the default run failed"
+"$tmp/lone/bin/odesim" cannon -q -o "$tmp/lone/rk4.csv" || fail "odesim without its reader: the default run failed"
 rc=0
 "$tmp/lone/bin/odesim" cannon --method dopri5 -q -o "$tmp/lone/dopri5.csv" 2>"$tmp/lone/err" || rc=$?
-[ "$rc" = 1 ] || fail "odesim without its module, --method dopri5: exit code $rc, expected 1"
-[ "$(wc -l <"$tmp/lone/err")" = 1 ] && grep -qF "cannot load odesim-tableau.so" "$tmp/lone/err" ||
-    fail "odesim without its module, --method dopri5: '$(cat "$tmp/lone/err")'"
-[ ! -e "$tmp/lone/dopri5.csv" ] || fail "odesim without its module left dopri5.csv"
+[ "$rc" = 1 ] || fail "odesim without its reader, --method dopri5: exit code $rc, expected 1"
+[ "$(wc -l <"$tmp/lone/err")" = 1 ] && grep -qF "cannot run odesim-tableau" "$tmp/lone/err" ||
+    fail "odesim without its reader, --method dopri5: '$(cat "$tmp/lone/err")'"
+[ ! -e "$tmp/lone/dopri5.csv" ] || fail "odesim without its reader left dopri5.csv"
 grep -qF "(commit " <("$prefix/bin/odesim" --version) || fail "installed odesim --version does not name its commit"
 
 # 3. The man page: every subcommand, each with its flags.
@@ -170,7 +173,7 @@ diff <(expected_files ./usr) <(dpkg-deb -c "$deb" | awk '$1 !~ /^d/ { print $6 }
 [ "$(dpkg-deb -f "$deb" Architecture)" = amd64 ] || fail "Architecture: $(dpkg-deb -f "$deb" Architecture)"
 [ "$(dpkg-deb -f "$deb" Suggests)" = "gnuplot, parallel" ] || fail "Suggests: $(dpkg-deb -f "$deb" Suggests)"
 depends=$(dpkg-deb -f "$deb" Depends)
-for elf in "$odesim" "$build/odesim-tableau.so"; do
+for elf in "$odesim" "$build/odesim-tableau"; do
     for needed in $(readelf -d "$elf" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p'); do
         # (ldd writes "NAME => PATH (ADDRESS)", or "PATH (ADDRESS)" for the dynamic loader itself)
         lib=$(ldd "$elf" | awk -v n="$needed" '$1 == n { print $3 } $2 != "=>" && $1 ~ ("/" n "$") { print $1 }')

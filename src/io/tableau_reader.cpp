@@ -1,8 +1,8 @@
-// The tableau file reader that odesim loads with dlopen the first time it reads a tableau (a file, or the
-// library's compiled-in text), so that every other run starts without toml++, muParser and the OpenMP
-// runtime muParser links: a shared module, odesim-tableau.so, with two C functions (io/tableau_module.h).
-// No exception leaves it. io/tableau_file.cpp loads it; src/README.md says where it is looked for.
-#include "io/tableau_module.h"
+// odesim-tableau, the helper program that reads tableau files for odesim (io/tableau_reader.h says what
+// it is asked and how it answers), so that odesim links neither toml++ nor muParser: odesim runs it the
+// first time it reads a tableau (a file, or the library's compiled-in text) and every other run starts
+// without either. io/tableau_file.cpp runs it; src/README.md says where it is looked for.
+#include "io/tableau_reader.h"
 
 #include "io/tableau_file.hpp"
 
@@ -394,65 +394,97 @@ TableauFile parse(std::string_view text, const std::string& source) {
 } // namespace
 } // namespace odesim
 
-extern "C" int odesim_evaluate_coefficient(const char* expression, double* value, char* problem,
-                                           size_t problem_size) {
-    std::string reason;
-    try {
-        if (odesim::evaluate(expression, value, &reason)) {
-            return 1;
-        }
-    } catch (const std::exception& e) {
-        reason = e.what();
-    } catch (...) {
-        reason = "the coefficient reader failed";
-    }
-    if (problem_size > 0) {
-        const std::size_t n = std::min(reason.size(), problem_size - 1);
-        std::memcpy(problem, reason.data(), n);
-        problem[n] = '\0';
-    }
-    return 0;
-}
-
 namespace {
 
-/// A malloc'd copy of `text`, for the caller to free.
-char* copy_out(const std::string& text) {
-    char* copy = static_cast<char*>(std::malloc(text.size() + 1));
-    if (copy != nullptr) {
-        std::memcpy(copy, text.data(), text.size() + 1);
+using namespace odesim;
+using namespace odesim::tableau_reader;
+
+/// One file's answer: its record, then its name, summary and refusal.
+void answer_read(std::string& out, std::string_view source, std::string_view text) {
+    static_assert(max_stages == max_tableau_stages);
+    TableauRecord record{};
+    std::string name, summary, error;
+    try {
+        const TableauFile file = parse(text, std::string(source));
+        const Tableau& t = file.tableau;
+        const int s = t.stages();
+        record.ok = 1;
+        record.stages = s;
+        for (int i = 0; i < s; ++i) {
+            for (int j = 0; j < s; ++j) {
+                record.a[i * s + j] = t.a(i, j);
+            }
+            record.b[i] = t.b(i);
+            record.c[i] = t.c(i);
+            record.b_hat[i] = t.is_pair() ? t.b_hat(i) : 0.0;
+        }
+        record.has_b_hat = t.is_pair() ? 1 : 0;
+        record.has_order = file.declared_order ? 1 : 0;
+        record.order = file.declared_order.value_or(0);
+        name = t.name;
+        summary = t.summary;
+    } catch (const std::exception& e) {
+        record = TableauRecord{};
+        error = e.what();
+    } catch (...) {
+        record = TableauRecord{};
+        error = std::string(source) + ": the tableau reader failed";
     }
-    return copy;
+    write_record(out, record);
+    write_frame(out, name);
+    write_frame(out, summary);
+    write_frame(out, error);
+}
+
+/// One coefficient's answer: its record, then the problem.
+void answer_evaluate(std::string& out, std::string_view expression) {
+    CoefficientRecord record{};
+    std::string problem;
+    try {
+        double value = 0.0;
+        if (evaluate(std::string(expression), &value, &problem)) {
+            record.ok = 1;
+            record.value = value;
+        }
+    } catch (const std::exception& e) {
+        problem = e.what();
+    } catch (...) {
+        problem = "the coefficient reader failed";
+    }
+    write_record(out, record);
+    write_frame(out, problem);
 }
 
 } // namespace
 
-extern "C" int odesim_read_tableau(const char* text, size_t size, const char* source,
-                                   OdesimTableauRecord* record) {
-    static_assert(ODESIM_TABLEAU_MAX_STAGES == odesim::max_tableau_stages);
-    try {
-        const odesim::TableauFile file = odesim::parse(std::string_view(text, size), source);
-        const odesim::Tableau& t = file.tableau;
-        const int s = t.stages();
-        record->stages = s;
-        for (int i = 0; i < s; ++i) {
-            for (int j = 0; j < s; ++j) {
-                record->a[i * s + j] = t.a(i, j);
-            }
-            record->b[i] = t.b(i);
-            record->c[i] = t.c(i);
-            record->b_hat[i] = t.is_pair() ? t.b_hat(i) : 0.0;
-        }
-        record->has_b_hat = t.is_pair() ? 1 : 0;
-        record->has_order = file.declared_order ? 1 : 0;
-        record->order = file.declared_order.value_or(0);
-        record->name = copy_out(t.name);
-        record->summary = copy_out(t.summary);
-        return 1;
-    } catch (const std::exception& e) {
-        record->error = copy_out(e.what());
-    } catch (...) {
-        record->error = copy_out(std::string(source) + ": the tableau reader failed");
+int main(int argc, char** argv) {
+    const std::string_view command = argc == 2 ? argv[1] : "";
+    if (command != "read" && command != "evaluate") {
+        std::fprintf(stderr, "odesim-tableau: odesim's tableau reader; usage: odesim-tableau read|evaluate "
+                             "(frames on stdin: io/tableau_reader.h)\n");
+        return 2;
     }
-    return 0;
+    std::string in;
+    char chunk[1 << 16];
+    for (std::size_t n; (n = std::fread(chunk, 1, sizeof chunk, stdin)) > 0;) {
+        in.append(chunk, n);
+    }
+    std::string out;
+    std::size_t pos = 0;
+    while (pos < in.size()) {
+        const std::optional<std::string_view> first = read_frame(in, pos);
+        if (!first) {
+            return 2;
+        }
+        if (command == "evaluate") {
+            answer_evaluate(out, *first);
+            continue;
+        }
+        const std::optional<std::string_view> text = read_frame(in, pos);
+        if (!text) {
+            return 2;
+        }
+        answer_read(out, *first, *text);
+    }
+    return std::fwrite(out.data(), 1, out.size(), stdout) == out.size() && std::fflush(stdout) == 0 ? 0 : 2;
 }
