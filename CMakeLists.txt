@@ -170,9 +170,11 @@ set_target_properties(odesim_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GRO
 set_source_files_properties(src/cli/app.cpp src/cli/flags/flags.cpp src/cli/config_file.cpp src/cli/flags/words.cpp
                             TARGET_DIRECTORY odesim_core PROPERTIES UNITY_GROUP cli11)
 # The small translation units are compiled in two groups as well: each alone spent most of its time
-# loading the precompiled header and instantiating what the others instantiate again.
+# loading the precompiled header and instantiating what the others instantiate again. Not the files that
+# tests/odesim_tsan compiles again, instrumented (scene_setup.cpp, sweep_command.cpp, stability_command.cpp,
+# summary.cpp): a group's object that the link pulls in for another file would define theirs twice.
 set_source_files_properties(src/cli/scenes/scenes.cpp src/cli/scenes/run_options.cpp
-                            src/cli/scenes/verdict_warning.cpp src/cli/scenes/scene_setup.cpp
+                            src/cli/scenes/verdict_warning.cpp
                             src/cli/base/tableau_methods.cpp src/cli/version.cpp
                             src/cli/commands/methods_command.cpp src/cli/commands/drift_command.cpp
                             TARGET_DIRECTORY odesim_core PROPERTIES UNITY_GROUP small_cli)
