@@ -218,10 +218,10 @@ add_dependencies(odesim_core odesim_commit)
 # any --prefix), or scenarios/ next to the binary in a build tree, where they are copied at configure time.
 file(RELATIVE_PATH odesim_scenarios_from_bin /prefix/${CMAKE_INSTALL_BINDIR}
      /prefix/${CMAKE_INSTALL_DATADIR}/odesim/scenarios)
-file(RELATIVE_PATH odesim_modules_from_bin /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR}/odesim)
+file(RELATIVE_PATH odesim_reader_from_bin /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR}/odesim)
 target_compile_definitions(odesim_core PRIVATE ODESIM_VERSION="${PROJECT_VERSION}"
                            ODESIM_SCENARIOS_FROM_BIN="${odesim_scenarios_from_bin}"
-                           ODESIM_MODULES_FROM_BIN="${odesim_modules_from_bin}"
+                           ODESIM_READER_FROM_BIN="${odesim_reader_from_bin}"
                            ODESIM_BUILD_TREE="${CMAKE_BINARY_DIR}")
 # odesim-tableau: the tableau file reader (toml++ and muParser, linked as the system's shared libraries), a
 # program odesim_core runs (io/tableau_file.cpp, io/tableau_reader.h), written beside odesim in the build

@@ -124,7 +124,7 @@ std::vector<std::filesystem::path> tableau_reader_paths() {
         return paths;
     }
     const std::filesystem::path bin = exe.parent_path();
-    paths.push_back((bin / ODESIM_MODULES_FROM_BIN / tableau_reader::file_name).lexically_normal());
+    paths.push_back((bin / ODESIM_READER_FROM_BIN / tableau_reader::file_name).lexically_normal());
     paths.push_back(bin / tableau_reader::file_name);
     // The build tree's reader, for an executable inside that tree only: an installed odesim never runs it.
     const std::filesystem::path tree = ODESIM_BUILD_TREE;

@@ -63,7 +63,7 @@ struct TableauReaderMissing : std::runtime_error {
 };
 
 /// Where the reader of tableau files (io/tableau_reader.cpp, the program odesim-tableau) is looked for, in
-/// order: the installed reader relative to the executable (ODESIM_MODULES_FROM_BIN), the executable's own
+/// order: the installed reader relative to the executable (ODESIM_READER_FROM_BIN), the executable's own
 /// folder (a build tree's odesim), and, for an executable in a folder below the build tree it was built in
 /// (the test executables), that tree's.
 std::vector<std::filesystem::path> tableau_reader_paths();
