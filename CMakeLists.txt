@@ -15,11 +15,11 @@ option(ODESIM_COVERAGE "Build with gcov instrumentation (scripts/coverage)" OFF)
 option(ODESIM_TSAN "Build everything with ThreadSanitizer (scripts/tsan; clang)" OFF)
 # A static executable starts without the dynamic loader, which with five shared libraries to load and
 # relocate was more than a third of a default run's time (start-up 4.1 ms against 2.4 static, /bin/true
-# 1.5: tests/bench/startup.py), and holds fewer pages (the 10⁸-step run's peak RSS 5.6 MB against 3.6).
-# Not a PIE: relocating itself cost the static PIE 0.15 ms more, a tenth of what the whole run does. fmt is
-# then compiled in (src/io/fmt_compiled.cpp: Debian ships no static libfmt), and the tableau reader, which
-# links toml++ and the shared muParser, is a program of its own (odesim-tableau) that odesim runs. The
-# sanitizers and coverage need dynamic linking.
+# 1.5: tests/bench/startup.py), and holds fewer pages (the 10⁸-step run's peak RSS 5.6 MB against 3.5).
+# Not a PIE: relocating itself cost the static PIE 0.15 ms more, a sixth of what odesim adds to starting a
+# process. fmt is then compiled in (src/io/fmt_compiled.cpp: Debian ships no static libfmt), and the tableau
+# reader, which links toml++ and the shared muParser, is a program of its own (odesim-tableau) that odesim
+# runs. The sanitizers and coverage need dynamic linking.
 if(ODESIM_SANITIZE OR ODESIM_FUZZ OR ODESIM_COVERAGE OR ODESIM_TSAN)
   set(odesim_static_default OFF)
 else()

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace odesim {
 namespace {
@@ -30,6 +31,31 @@ TEST(TableauFile, ReadsTheIssuesExample) {
     EXPECT_EQ(f.tableau.b(1), 0.75);
     EXPECT_EQ(f.tableau.c(1), 2.0 / 3.0);
     EXPECT_EQ(f.declared_order, 2);
+}
+
+TEST(TableauFile, SeveralFilesInOneRunOfTheReaderEachGetTheirOwnAnswerInOrder) {
+    // A refused file between two accepted ones: each answer stays with its file, the refusal names it, and
+    // an empty text (a frame of no bytes) is answered too.
+    const std::vector<TableauFileRead> read =
+        parse_tableau_files({{ralston, "first.toml"},
+                             {"[tableau]\nname = 3\n", "second.toml"},
+                             {"", "third.toml"},
+                             {"[tableau]\nname = \"e\"\na = [[0]]\nb = [1]\n", "fourth.toml"}});
+    ASSERT_EQ(read.size(), 4u);
+    EXPECT_FALSE(read[0].error);
+    EXPECT_EQ(read[0].file.tableau.name, "ralston");
+    EXPECT_EQ(read[0].file.tableau.a(1, 0), 2.0 / 3.0);
+    ASSERT_TRUE(read[1].error);
+    EXPECT_EQ(read[1].error->rfind("second.toml: ", 0), 0u) << *read[1].error;
+    ASSERT_TRUE(read[2].error);
+    EXPECT_EQ(read[2].error->rfind("third.toml: ", 0), 0u) << *read[2].error;
+    EXPECT_FALSE(read[3].error);
+    EXPECT_EQ(read[3].file.tableau.name, "e");
+    EXPECT_EQ(read[3].file.tableau.stages(), 1);
+    EXPECT_FALSE(read[3].file.declared_order);
+    // one file alone gives what parse_tableau_file gives
+    EXPECT_EQ(parse_tableau_files({{ralston, "first.toml"}}).front().file.tableau.b,
+              parse_tableau_file(ralston, "first.toml").tableau.b);
 }
 
 TEST(TableauFile, WithoutCTheRowSumsOfA) {
