@@ -92,47 +92,48 @@ std::optional<Prediction> predict_run(const S& scene, double dt_s, const Horizon
     const StepTimes times(dt_s);
     ExactPath<S> exact(scene, dt_s); // the closed form along the run, as the comparison takes it
     exact.at(0, 0.0);
+    // One predicted step from state n by `map`, a step of h, with exact_next() the closed form at state n +
+    // 1: how the predicted run ends there, if it does.
+    auto step = [&](std::int64_t n, const AffineStep& map, double h, auto&& exact_next)
+                    __attribute__((always_inline))
+                        ->std::optional<Status> {
+        const St before = num.state();
+        num.advance(map);
+        const St after = num.state();
+        if (!is_bounded(after, horizon.divergence_limit)) {
+            return Status::diverged;
+        }
+        if (event.crossed(before, after)) {
+            double t_event = 0.0;
+            const St impact = event.locate(scene, before, after, times(n), h, t_event);
+            p.observe_squared((impact.x - scene.exact(t_event).x).squaredNorm());
+            return Status::landed;
+        }
+        p.observe_squared((after.x - exact_next().x).squaredNorm());
+        return std::nullopt;
+    };
     for (std::int64_t n = 0; n < total; ++n) {
         // Up to the path's next anchor (and short of a closed horizon's last state, which may be off the
-        // grid) both the predicted states and the path's advance in this inner loop, in registers: the same
-        // arithmetic as the step below, which takes the anchors and the last state.
+        // grid) the path advances in this inner loop beside the predicted states, both in registers; the
+        // step after it takes the anchor or the last state.
         typename ExactPath<S>::Run run = exact.run_from(n + 1);
         const std::int64_t run_end = std::min(run.end, closed ? total : total + 1);
         for (; n + 1 < run_end; ++n) {
-            const St before = num.state();
-            num.advance(*full);
-            const St after = num.state();
-            if (!is_bounded(after, horizon.divergence_limit)) {
-                return p.finished(Status::diverged);
+            if (const std::optional<Status> end = step(n, *full, dt_s, [&] { return run.advance(); })) {
+                return p.finished(*end);
             }
-            if (event.crossed(before, after)) {
-                double t_event = 0.0;
-                const St impact = event.locate(scene, before, after, times(n), dt_s, t_event);
-                p.observe_squared((impact.x - scene.exact(t_event).x).squaredNorm());
-                return p.finished(Status::landed);
-            }
-            p.observe_squared((after.x - run.advance().x).squaredNorm());
         }
         exact.resume(run);
         if (n == total) {
             break;
         }
         const bool is_last = shortened && n + 1 == total;
-        const St before = num.state();
-        num.advance(is_last ? *last : *full);
-        const St after = num.state();
-        if (!is_bounded(after, horizon.divergence_limit)) {
-            return p.finished(Status::diverged);
-        }
-        if (event.crossed(before, after)) {
-            double t_event = 0.0;
-            const St impact =
-                event.locate(scene, before, after, times(n), is_last ? plan.last_step_s : dt_s, t_event);
-            p.observe_squared((impact.x - scene.exact(t_event).x).squaredNorm());
-            return p.finished(Status::landed);
-        }
         const double t_s = closed && n + 1 == total ? horizon.t_end_s : times(n + 1);
-        p.observe_squared((after.x - exact.at(n + 1, t_s).x).squaredNorm());
+        if (const std::optional<Status> end =
+                step(n, is_last ? *last : *full, is_last ? plan.last_step_s : dt_s,
+                     [&]() -> St { return exact.at(n + 1, t_s); })) {
+            return p.finished(*end);
+        }
     }
     return p.finished(closed ? Status::completed : Status::diverged); // open: out of steps before the event
 }
