@@ -60,7 +60,7 @@ struct AxisStates {
             w.col(j) = t;
         }
     }
-    State<D> state() const {
+    [[gnu::always_inline]] State<D> state() const {
         State<D> s;
         s.x = w.row(0).transpose();
         s.v = w.row(1).transpose();

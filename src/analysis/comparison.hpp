@@ -70,8 +70,8 @@ public:
 
 private:
     /// The last state's error and what it adds to the statistics, kept apart until the next state (finish()
-    /// may measure it again).
-    void measure(std::int64_t n, const St& s) {
+    /// may measure it again). Inlined with the rest: g++ (12) kept it out of line.
+    [[gnu::always_inline]] void measure(std::int64_t n, const St& s) {
         // Both norms' square roots in one instruction (each is correctly rounded either way).
         const Eigen::Array2d norms =
             Eigen::Array2d((s.x - exact_.x).squaredNorm(), exact_.x.squaredNorm()).sqrt();
@@ -88,7 +88,7 @@ private:
     }
 
     /// The state before joins the statistics.
-    void fold() {
+    [[gnu::always_inline]] void fold() {
         max_exact_norm_m_ = std::max(max_exact_norm_m_, exact_norm_m_);
         max_energy_error_j_ = std::max(max_energy_error_j_, energy_error_j_);
         if (counted_) {

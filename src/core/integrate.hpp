@@ -154,6 +154,7 @@ template <bool Unroll = false, Scene S, class MakeStepper, class Event, class Ob
         auto step = [&](std::int64_t n) __attribute__((always_inline)) {
             const St before = s;
             stepper.step(scene, s);
+            keep_scalar<Unroll>(s);
             ++steps;
             if (!is_bounded(s, limit)) [[unlikely]] {
                 out.status = Status::diverged;

@@ -55,6 +55,28 @@ template <int D, class F>
     }
 }
 
+/// Between two steps of a fixed-step loop (core/integrate.hpp), a component is made a scalar of its own
+/// register, as an empty asm's operand, so that clang cannot carry it into the next step packed with
+/// another. clang 14's SLP vectorizer otherwise pairs the step's last updates (x += h·(..), v += h·(..))
+/// in one register and keeps them so around the loop; every acceleration then unpacks the pair on the
+/// step's chain of dependent operations, and every update packs it again. The asm emits no instruction
+/// (the component already lives in an SSE register), and g++, which keeps them apart anyway, is unchanged.
+/// Which component, measured per loop (ns a step, clang, cannon at dt 1e-5 s, spring at 1e-4 s):
+/// - the spring's x, in every loop: midpoint 10.6 -> 8.2, Heun 11.8 -> 9.0, the tableau loop's rk38
+///   26.9 -> 16.9 and dopri5 46.5 -> 36.1, RK4 16.1 either way (with v made scalar too, RK4 took 17.9: its
+///   stages' updates pair x and v to their gain);
+/// - the cannon's last x, x(2) (the odd one, which no pair holds), in the unrolled loop of one- and
+///   two-stage steps (`short_steps`): Heun 9.1 -> 7.6 and Verlet 8.3 -> 7.7, the others within 2 %. In the
+///   tableau loop it cost rk38 7 % and dopri5 16 %, so that loop keeps clang's own choice.
+template <bool short_steps, int D>
+[[gnu::always_inline]] inline void keep_scalar(State<D>& s) {
+    if constexpr (D == 1) {
+        asm("" : "+x"(s.x(0)));
+    } else if constexpr (D == 3 && short_steps) {
+        asm("" : "+x"(s.x(2)));
+    }
+}
+
 /// True when every component is finite and below `limit` in magnitude.
 ///
 /// Always inlined: it is called after every step, and g++ (12, -O3) keeps it out of line on its own, a
