@@ -6,6 +6,7 @@
 #include "core/scene.hpp"
 #include "core/step_times.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -124,6 +125,17 @@ struct NoEvent {
 /// the last step taken) and of the last state the observer saw (for a diverged run, the one before); a run
 /// out of steps is diverged. (This bookkeeping moved to a helper cost the timed loops 1 to 8 % more
 /// instructions a step, inlined or not: it stays here.)
+/// An observer that can take a stretch of states on the grid, t_n = t0 + n·dt, in the loop's registers:
+/// quiet_from(n) gives a value that takes states n, n+1, ... below its `end` (as quiet(n, state), the
+/// times implied), and resume() hands the observer back its last state. What the observer would do out of
+/// line (a row, an anchor of the closed form) lies at or past `end`.
+template <class O, class St>
+concept QuietObserver = requires(O& o, const St& s) {
+    { o.quiet_from(std::int64_t{}).end } -> std::convertible_to<std::int64_t>;
+    o.quiet_from(std::int64_t{})(std::int64_t{}, s);
+    o.resume(o.quiet_from(std::int64_t{}));
+};
+
 template <bool Unroll = false, Scene S, class MakeStepper, class Event, class Observer>
 [[gnu::noinline]] Outcome integrate_with(const S& scene, const MakeStepper& make_stepper, int stages,
                                          double dt_s, const Horizon& horizon, const Event& event,
@@ -177,19 +189,47 @@ template <bool Unroll = false, Scene S, class MakeStepper, class Event, class Ob
             observer(steps, end_of_step(n), shown);
             return true;
         };
-        if constexpr (Unroll) {
-            ODESIM_UNROLL_2
-            for (std::int64_t n = steps; n < pass_end; ++n) {
-                if (!step(n)) {
-                    break;
+        // A quiet step from state n: the next state, if it is neither unbounded nor past the event, goes to
+        // the stretch `quiet` alone; false (and the state kept) if it is, for step(n) to take it again.
+        auto quiet_step = [&](auto& quiet) __attribute__((always_inline)) {
+            St next = s;
+            stepper.step(scene, next);
+            keep_scalar<Unroll>(next);
+            if (!is_bounded(next, limit) || event.crossed(s, next)) [[unlikely]] {
+                return false;
+            }
+            s = next;
+            ++steps;
+            quiet(steps, s);
+            return true;
+        };
+        for (std::int64_t n = steps; n < pass_end; ++n) {
+            if constexpr (QuietObserver<Observer, St>) {
+                // The states n + 1, ... below the stretch's end, and short of the pass's last state (which
+                // may be t_end, off the grid): on the grid, seen by the stretch.
+                auto quiet = observer.quiet_from(n + 1);
+                const std::int64_t end = std::min(quiet.end, pass_end);
+                if (n + 1 < end) {
+                    if constexpr (Unroll) {
+                        ODESIM_UNROLL_2
+                        for (; n + 1 < end; ++n) {
+                            if (!quiet_step(quiet)) {
+                                break;
+                            }
+                        }
+                    } else {
+                        ODESIM_NO_UNROLL
+                        for (; n + 1 < end; ++n) {
+                            if (!quiet_step(quiet)) {
+                                break;
+                            }
+                        }
+                    }
+                    observer.resume(quiet);
                 }
             }
-        } else {
-            ODESIM_NO_UNROLL
-            for (std::int64_t n = steps; n < pass_end; ++n) {
-                if (!step(n)) {
-                    break;
-                }
+            if (!step(n)) {
+                break;
             }
         }
     }

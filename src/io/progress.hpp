@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 
 namespace odesim {
 
@@ -46,6 +47,13 @@ public:
         if (terminal_ != nullptr && (n & check_mask) == 0) {
             update(t_s);
         }
+    }
+    /// The first state from n on at which the line may be updated (for a stretch of states without one).
+    std::int64_t next_check(std::int64_t n) const {
+        if (terminal_ == nullptr) {
+            return std::numeric_limits<std::int64_t>::max();
+        }
+        return (n & check_mask) == 0 ? n : (n | check_mask) + 1;
     }
     template <class St>
     void finish(std::int64_t /*n*/, double /*t_s*/, const St& /*s*/) {

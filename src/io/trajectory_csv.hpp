@@ -62,6 +62,9 @@ public:
         }
     }
 
+    /// The next state that gets a row (for a stretch of states without one).
+    std::int64_t next_row() const { return next_row_; }
+
     /// The last row is kept whatever `every` says; then everything buffered is written.
     void finish(std::int64_t n, double t_s, const St& s) {
         if (last_written_ != n) {

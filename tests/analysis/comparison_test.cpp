@@ -54,5 +54,99 @@ TEST(Comparison, EnergyErrorUsesTheExactSolutionsEnergyAtThatTime) {
                 1e-12);
 }
 
+/// The comparison as a time loop's observer, state by state.
+template <Scene S>
+struct EachState {
+    Comparison<S>& c;
+    void operator()(std::int64_t n, double t_s, const typename S::StateType& s) { c(n, t_s, s); }
+    void finish(std::int64_t n, double t_s, const typename S::StateType& s) { c.finish(n, t_s, s); }
+};
+
+/// The same, taking stretches of the grid's states in the loop's registers (core/integrate.hpp's
+/// QuietObserver), and counting the states it took so.
+template <Scene S>
+struct InStretches : EachState<S> {
+    std::int64_t* quiet_states;
+    struct Quiet {
+        typename Comparison<S>::Stretch comparison;
+        std::int64_t end;
+        std::int64_t taken = 0;
+        void operator()(std::int64_t n, const typename S::StateType& s) {
+            comparison(n, s);
+            ++taken;
+        }
+    };
+    Quiet quiet_from(std::int64_t n) const {
+        const auto stretch = this->c.stretch_from(n);
+        return {stretch, stretch.end()};
+    }
+    void resume(const Quiet& q) {
+        this->c.resume(q.comparison);
+        *quiet_states += q.taken;
+    }
+};
+
+template <Scene S>
+void expect_same_statistics(const Comparison<S>& a, const Comparison<S>& b) {
+    EXPECT_EQ(a.count(), b.count());
+    EXPECT_EQ(a.max_error_m(), b.max_error_m());
+    EXPECT_EQ(a.mean_error_m(), b.mean_error_m());
+    EXPECT_EQ(a.rms_error_m(), b.rms_error_m());
+    EXPECT_EQ(a.error_m(), b.error_m());
+    EXPECT_EQ(a.mean_relative_error(), b.mean_relative_error());
+    EXPECT_EQ(a.max_exact_norm_m(), b.max_exact_norm_m());
+    EXPECT_EQ(a.max_energy_error_j(), b.max_energy_error_j());
+    EXPECT_EQ(a.max_position_m(), b.max_position_m());
+    EXPECT_EQ(a.final_state().x, b.final_state().x);
+    EXPECT_EQ(a.exact().x, b.exact().x);
+}
+
+/// Measured in stretches or state by state, a run's statistics are the same bits: on the cannon to its
+/// ground impact (the event's state off the grid) and on the damped spring to a t_end that dt does not
+/// divide (a shortened last step), both with the closed form advanced along the run and anchored.
+TEST(Comparison, StretchesInTheLoopsRegistersMeasureWhatEachStateDoes) {
+    {
+        CannonParams p;
+        p.drag_kg_per_s = 5.0;
+        const Cannon cannon(p);
+        Comparison<Cannon> each(cannon);
+        Comparison<Cannon> stretched(cannon);
+        each.follow_steps(1e-3);
+        stretched.follow_steps(1e-3);
+        std::int64_t quiet = 0;
+        EachState<Cannon> a{each};
+        InStretches<Cannon> b{{stretched}, &quiet};
+        const Outcome ra = integrate<Rk4>(cannon, 1e-3, Horizon{}, GroundImpact{}, a);
+        const Outcome rb = integrate<Rk4>(cannon, 1e-3, Horizon{}, GroundImpact{}, b);
+        EXPECT_EQ(ra.status, Status::landed);
+        EXPECT_EQ(ra.steps, rb.steps);
+        EXPECT_EQ(ra.t_end_s, rb.t_end_s);
+        expect_same_statistics(each, stretched);
+        EXPECT_GT(quiet, ra.steps * 9 / 10); // nearly every state taken in a stretch
+    }
+    {
+        SpringParams p;
+        p.damping_kg_per_s = 1.0;
+        const Spring spring(p);
+        Horizon h;
+        h.t_end_s = 7.3;
+        Comparison<Spring> each(spring);
+        Comparison<Spring> stretched(spring);
+        each.follow_steps(0.007);
+        stretched.follow_steps(0.007);
+        std::int64_t quiet = 0;
+        EachState<Spring> a{each};
+        InStretches<Spring> b{{stretched}, &quiet};
+        const Outcome ra = integrate<Heun>(spring, 0.007, h, NoEvent{}, a);
+        const Outcome rb = integrate<Heun>(spring, 0.007, h, NoEvent{}, b);
+        EXPECT_EQ(ra.steps, rb.steps);
+        EXPECT_EQ(rb.t_end_s, 7.3);
+        expect_same_statistics(each, stretched);
+        EXPECT_GT(each.max_energy_error_j(), 0.0);
+        EXPECT_GT(quiet, ra.steps * 9 / 10);
+        EXPECT_LT(quiet, ra.steps); // the anchors and the last state are not
+    }
+}
+
 } // namespace
 } // namespace odesim::test

@@ -15,8 +15,10 @@
 #include "io/trajectory_csv.hpp"
 #include "methods/registry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace odesim::cli {
 
@@ -58,6 +60,20 @@ struct RunOutput {
         if (progress != nullptr) {
             (*progress)(n, t_s, s);
         }
+    }
+    /// The first state from n on at which this output does anything (rows at fixed times: n itself).
+    std::int64_t quiet_until(std::int64_t n) const {
+        std::int64_t until = std::numeric_limits<std::int64_t>::max();
+        if (csv != nullptr) {
+            until = std::min(until, csv->next_row());
+        }
+        if (timed != nullptr) {
+            until = n;
+        }
+        if (progress != nullptr) {
+            until = std::min(until, progress->next_check(n));
+        }
+        return until;
     }
     void finish(std::int64_t n, double t_s, const typename S::StateType& s) {
         if (csv != nullptr) {

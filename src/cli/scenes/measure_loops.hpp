@@ -32,6 +32,21 @@ struct Observed {
         comparison.finish(n, t_s, s);
         output.finish(n, t_s, s);
     }
+
+    /// A quiet stretch from state n (core/integrate.hpp's QuietObserver): up to the path's next anchor and
+    /// short of the output's next row or progress check, the comparison alone, in the loop's registers.
+    struct Quiet {
+        typename Comparison<S>::Stretch comparison;
+        std::int64_t end;
+        [[gnu::always_inline]] void operator()(std::int64_t n, const typename S::StateType& s) {
+            comparison(n, s);
+        }
+    };
+    Quiet quiet_from(std::int64_t n) const {
+        const typename Comparison<S>::Stretch stretch = comparison.stretch_from(n);
+        return {stretch, std::min(stretch.end(), output.quiet_until(n))};
+    }
+    void resume(const Quiet& quiet) { comparison.resume(quiet.comparison); }
 };
 
 template <class Setup>
