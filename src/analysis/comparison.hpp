@@ -40,8 +40,14 @@ struct ComparisonStats {
 
     /// State n, s, against the closed form p there.
     [[gnu::always_inline]] void measure(std::int64_t n, const St& p, const St& s, const S& scene) {
-        last_n = n;
         exact = p;
+        final = s;
+        record(n, p, s, scene);
+    }
+
+    /// The same but for the two states themselves, which a stretch keeps elsewhere (Comparison::Stretch).
+    [[gnu::always_inline]] void record(std::int64_t n, const St& p, const St& s, const S& scene) {
+        last_n = n;
         // Both norms' square roots in one instruction (each is correctly rounded either way).
         const Eigen::Array2d norms = Eigen::Array2d((s.x - p.x).squaredNorm(), p.x.squaredNorm()).sqrt();
         error_m = norms[0];
@@ -50,26 +56,23 @@ struct ComparisonStats {
         if constexpr (requires { scene.energy_j(s); }) {
             energy_error_j = std::abs(scene.energy_j(s) - scene.energy_j(p));
         }
-        final = s;
         counted = n != 0;
         counted_relative = counted && exact_norm_m > 0.0;
         relative = counted_relative ? error_m / exact_norm_m : 0.0;
     }
 
-    /// The last state joins the statistics of those before it.
+    /// The last state joins the statistics of those before it. Without branches: a state not counted adds
+    /// +0 to sums and maxima of non-negative terms, which leaves them as they are, bit for bit.
     [[gnu::always_inline]] void fold() {
         max_exact_norm_m = std::max(max_exact_norm_m, exact_norm_m);
         max_energy_error_j = std::max(max_energy_error_j, energy_error_j);
-        if (counted) {
-            ++count;
-            sum_error_m += error_m;
-            sum_error2_m2 += error_m * error_m;
-            max_error_m = std::max(max_error_m, error_m);
-        }
-        if (counted_relative) {
-            sum_relative += relative;
-            ++count_relative;
-        }
+        const double e = counted ? error_m : 0.0;
+        count += counted ? 1 : 0;
+        sum_error_m += e;
+        sum_error2_m2 += e * e;
+        max_error_m = std::max(max_error_m, e);
+        sum_relative += relative; // 0 unless counted_relative
+        count_relative += counted_relative ? 1 : 0;
     }
 };
 } // namespace detail
@@ -106,13 +109,19 @@ public:
         /// State `n`, the next on the grid.
         [[gnu::always_inline]] void operator()(std::int64_t n, const St& s) {
             stats.fold();
-            stats.measure(n, path.advance(), s, *scene);
+            stats.record(n, path.advance(), s, *scene);
         }
     };
     Stretch stretch_from(std::int64_t n) const { return {path_.run_from(n), stats_, &scene_}; }
-    void resume(const Stretch& stretch) {
+    /// `last`, the last state the stretch took, if any.
+    void resume(const Stretch& stretch, const St& last) {
         path_.resume(stretch.path);
+        const St exact = stats_.exact;
+        const St final = stats_.final;
         stats_ = stretch.stats;
+        const bool took = stretch.path.next != stretch.path.first;
+        stats_.exact = took ? stretch.path.axes.state() : exact;
+        stats_.final = took ? last : final;
     }
 
     /// The last state, measured against the closed form itself if the path had advanced to it.

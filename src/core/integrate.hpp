@@ -127,13 +127,14 @@ struct NoEvent {
 /// instructions a step, inlined or not: it stays here.)
 /// An observer that can take a stretch of states on the grid, t_n = t0 + n·dt, in the loop's registers:
 /// quiet_from(n) gives a value that takes states n, n+1, ... below its `end` (as quiet(n, state), the
-/// times implied), and resume() hands the observer back its last state. What the observer would do out of
-/// line (a row, an anchor of the closed form) lies at or past `end`.
+/// times implied), and resume(quiet, s) takes the observer on from it, s the last state the loop has (the
+/// stretch's last, if it took any). What the observer would do out of line (a row, an anchor of the closed
+/// form) lies at or past `end`.
 template <class O, class St>
 concept QuietObserver = requires(O& o, const St& s) {
     { o.quiet_from(std::int64_t{}).end } -> std::convertible_to<std::int64_t>;
     o.quiet_from(std::int64_t{})(std::int64_t{}, s);
-    o.resume(o.quiet_from(std::int64_t{}));
+    o.resume(o.quiet_from(std::int64_t{}), s);
 };
 
 template <bool Unroll = false, Scene S, class MakeStepper, class Event, class Observer>
@@ -225,7 +226,7 @@ template <bool Unroll = false, Scene S, class MakeStepper, class Event, class Ob
                             }
                         }
                     }
-                    observer.resume(quiet);
+                    observer.resume(quiet, s);
                 }
             }
             if (!step(n)) {

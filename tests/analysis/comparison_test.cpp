@@ -80,8 +80,8 @@ struct InStretches : EachState<S> {
         const auto stretch = this->c.stretch_from(n);
         return {stretch, stretch.end()};
     }
-    void resume(const Quiet& q) {
-        this->c.resume(q.comparison);
+    void resume(const Quiet& q, const typename S::StateType& last) {
+        this->c.resume(q.comparison, last);
         *quiet_states += q.taken;
     }
 };

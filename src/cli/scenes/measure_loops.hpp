@@ -46,7 +46,9 @@ struct Observed {
         const typename Comparison<S>::Stretch stretch = comparison.stretch_from(n);
         return {stretch, std::min(stretch.end(), output.quiet_until(n))};
     }
-    void resume(const Quiet& quiet) { comparison.resume(quiet.comparison); }
+    void resume(const Quiet& quiet, const typename S::StateType& last) {
+        comparison.resume(quiet.comparison, last);
+    }
 };
 
 template <class Setup>
