@@ -77,6 +77,18 @@ template <bool short_steps, int D>
     }
 }
 
+/// The same for a value inside a step (D = 1): it is made a scalar of its own register where clang would
+/// pair it with a value of the same shape computed beside it. The trapezoid's two accelerations,
+/// a(x, v) + a(x + h/2·v, 0), were packed into one register, (x, x + h/2·v) multiplied by ω² as a pair and
+/// unpacked to be summed, on the step's chain: spring at dt 1e-4 s, 10.1 -> 8.5 ns a step (g++ 8.5), the
+/// cannon unchanged (clang 14).
+template <int D>
+[[gnu::always_inline]] inline void keep_scalar(Vec<D>& a) {
+    if constexpr (D == 1) {
+        asm("" : "+x"(a(0)));
+    }
+}
+
 /// True when every component is finite and below `limit` in magnitude.
 ///
 /// Always inlined: it is called after every step, and g++ (12, -O3) keeps it out of line on its own, a

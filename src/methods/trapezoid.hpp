@@ -36,8 +36,10 @@ struct Trapezoid {
         ODESIM_PREPARED_STEP void step(const S& scene, typename S::StateType& s) const {
             constexpr int d = S::dim;
             const Vec<d> x_half = s.x + (0.5 * h) * s.v;
-            const Vec<d> v_new = inverse * (s.v + (0.5 * h) * (scene.acceleration(s.x, s.v) +
-                                                               scene.acceleration(x_half, Vec<d>::Zero())));
+            Vec<d> a_start = scene.acceleration(s.x, s.v);
+            keep_scalar(a_start); // not paired with the second acceleration (core/state.hpp)
+            const Vec<d> v_new =
+                inverse * (s.v + (0.5 * h) * (a_start + scene.acceleration(x_half, Vec<d>::Zero())));
             s.x += (0.5 * h) * (s.v + v_new);
             s.v = v_new;
         }
