@@ -11,8 +11,8 @@
 
 namespace odesim {
 
-void Summary::add(std::string key, double value) {
-    add(std::move(key), std::isfinite(value) ? SummaryValue(value) : SummaryValue());
+void Summary::add(SummaryKey key, double value) {
+    add(key, std::isfinite(value) ? SummaryValue(value) : SummaryValue());
 }
 
 const SummaryValue* Summary::find(std::string_view key) const {

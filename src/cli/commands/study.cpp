@@ -148,9 +148,9 @@ void write_table(const std::vector<Summary>& rows, const std::string& output_pat
     out.commit();
 }
 
-void copy_field(Summary& to, const Summary& from, std::string_view key) {
-    const SummaryValue* v = from.find(key);
-    to.add(std::string(key), v != nullptr ? *v : SummaryValue{});
+void copy_field(Summary& to, const Summary& from, SummaryKey key) {
+    const SummaryValue* v = from.find(key.text);
+    to.add(key, v != nullptr ? *v : SummaryValue{});
 }
 
 } // namespace odesim::cli

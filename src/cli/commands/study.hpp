@@ -116,6 +116,6 @@ Runner study_runner(std::shared_ptr<StudyOptions> opt, std::function<int(const R
 void write_table(const std::vector<Summary>& rows, const std::string& output_path);
 
 /// Copies `key` of `from` into `to`.
-void copy_field(Summary& to, const Summary& from, std::string_view key);
+void copy_field(Summary& to, const Summary& from, SummaryKey key);
 
 } // namespace odesim::cli

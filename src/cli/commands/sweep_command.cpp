@@ -213,7 +213,7 @@ private:
                                              : SummaryValue{});
             }
             row.add("ns_per_sim_s", SummaryValue{});
-            row.add(std::string(Setup::sweep_key), SummaryValue{});
+            row.add(Setup::sweep_key, SummaryValue{});
             add_target_columns(row, setup, nullptr);
             add_parameter_columns(row, setup);
             row.add("rtol", SummaryValue{});

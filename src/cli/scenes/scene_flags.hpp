@@ -126,7 +126,7 @@ template <class Flags>
 void add_parameter_columns(Summary& s, const Flags& flags, std::span<const SceneFlag<Flags>> table) {
     for (const SceneFlag<Flags>& f : table) {
         if (!f.column.empty()) {
-            s.add(std::string(f.column), flags.*std::get<double Flags::*>(f.member));
+            s.add(f.column, flags.*std::get<double Flags::*>(f.member));
         }
     }
 }

@@ -5,9 +5,9 @@
 #include "cli/scenes/pendulum_setup.hpp"
 
 #include "cli/base/errors.hpp"
+#include "cli/base/tableau_methods.hpp"
 #include "cli/scenes/cannon_setup.hpp"
 #include "cli/scenes/spring_setup.hpp"
-#include "cli/base/tableau_methods.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,7 +61,7 @@ TEST(PendulumScene, ItsTableGivesItsSummaryColumns) {
     cli::add_parameter_columns(s, setup);
     std::vector<std::string> keys;
     for (const auto& [key, value] : s.fields()) {
-        keys.push_back(key);
+        keys.emplace_back(key);
     }
     // A sweep's rows and a run's summary end with these (add_parameter_columns), in the table's order.
     EXPECT_EQ(keys, (std::vector<std::string>{"omega0_per_s", "theta0_rad", "duration_s"}));

@@ -62,7 +62,7 @@ TEST(SceneFlags, ParameterColumnsInTableOrderWithTheValuesGiven) {
     add_parameter_columns(s, setup);
     std::vector<std::string> keys;
     for (const auto& [key, value] : s.fields()) {
-        keys.push_back(key);
+        keys.emplace_back(key);
     }
     EXPECT_EQ(keys, (std::vector<std::string>{"mass_kg", "k_n_per_m", "damping_kg_per_s", "gravity_mps2",
                                               "y0_m", "v0_mps", "duration_s"}));
