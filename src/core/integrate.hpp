@@ -137,14 +137,32 @@ concept QuietObserver = requires(O& o, const St& s) {
     o.resume(o.quiet_from(std::int64_t{}), s);
 };
 
+namespace detail {
+/// A state outside the stretches of a QuietObserver, handed on out of line: one copy of the observer's
+/// code per observer type, not one inlined into each method's loop beside the stretch's (which doubled the
+/// loops' code: the clean Release build of odesim took 10 s more, CI's sanitized one 17 s).
+template <class Observer, class St>
+[[gnu::noinline]] void observe_out_of_line(Observer& observer, std::int64_t n, double t_s, const St& s) {
+    observer(n, t_s, s);
+}
+} // namespace detail
+
 template <bool Unroll = false, Scene S, class MakeStepper, class Event, class Observer>
 [[gnu::noinline]] Outcome integrate_with(const S& scene, const MakeStepper& make_stepper, int stages,
                                          double dt_s, const Horizon& horizon, const Event& event,
                                          Observer& observer) {
     using St = typename S::StateType;
+    // Each state outside a stretch (QuietObserver, above), or every state for another observer.
+    auto observe = [&observer](std::int64_t n, double t_s, const St& shown) __attribute__((always_inline)) {
+        if constexpr (QuietObserver<Observer, St>) {
+            detail::observe_out_of_line(observer, n, t_s, shown);
+        } else {
+            observer(n, t_s, shown);
+        }
+    };
     St s = scene.initial_state();
     St shown = s;
-    observer(std::int64_t{0}, 0.0, shown);
+    observe(std::int64_t{0}, 0.0, shown);
     Outcome out;
     const StepPlan plan = plan_steps(horizon, dt_s);
     const bool closed = std::isfinite(horizon.t_end_s);
@@ -183,11 +201,11 @@ template <bool Unroll = false, Scene S, class MakeStepper, class Event, class Ob
                 out.status = Status::landed;
                 ended = true;
                 shown = s;
-                observer(steps, t_event, shown);
+                observe(steps, t_event, shown);
                 return false;
             }
             shown = s;
-            observer(steps, end_of_step(n), shown);
+            observe(steps, end_of_step(n), shown);
             return true;
         };
         // A quiet step from state n: the next state, if it is neither unbounded nor past the event, goes to
