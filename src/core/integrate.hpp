@@ -93,6 +93,28 @@ struct NoEvent {
     }
 };
 
+/// An observer that can take a stretch of states on the grid, t_n = t0 + n·dt, in the loop's registers:
+/// quiet_from(n) gives a value that takes states n, n+1, ... below its `end` (as quiet(n, state), the
+/// times implied), and resume(quiet, s) takes the observer on from it, s the last state the loop has (the
+/// stretch's last, if it took any). What the observer would do out of line (a row, an anchor of the closed
+/// form) lies at or past `end`.
+template <class O, class St>
+concept QuietObserver = requires(O& o, const St& s) {
+    { o.quiet_from(std::int64_t{}).end } -> std::convertible_to<std::int64_t>;
+    o.quiet_from(std::int64_t{})(std::int64_t{}, s);
+    o.resume(o.quiet_from(std::int64_t{}), s);
+};
+
+namespace detail {
+/// A state outside the stretches of a QuietObserver, handed on out of line: one copy of the observer's
+/// code per observer type, not one inlined into each method's loop beside the stretch's (which doubled the
+/// loops' code: the clean Release build of odesim took 10 s more, CI's sanitized one 17 s).
+template <class Observer, class St>
+[[gnu::noinline]] void observe_out_of_line(Observer& observer, std::int64_t n, double t_s, const St& s) {
+    observer(n, t_s, s);
+}
+} // namespace detail
+
 /// Integrate `scene` from its initial state with method M at fixed step dt_s.
 /// The observer sees (n, t_n, state) for n = 0, 1, ... with t_n the double nearest the decimal n·dt_s,
 /// from the integer step count (StepTimes; the shortened final step ends on t_end itself and an event
@@ -125,28 +147,6 @@ struct NoEvent {
 /// the last step taken) and of the last state the observer saw (for a diverged run, the one before); a run
 /// out of steps is diverged. (This bookkeeping moved to a helper cost the timed loops 1 to 8 % more
 /// instructions a step, inlined or not: it stays here.)
-/// An observer that can take a stretch of states on the grid, t_n = t0 + n·dt, in the loop's registers:
-/// quiet_from(n) gives a value that takes states n, n+1, ... below its `end` (as quiet(n, state), the
-/// times implied), and resume(quiet, s) takes the observer on from it, s the last state the loop has (the
-/// stretch's last, if it took any). What the observer would do out of line (a row, an anchor of the closed
-/// form) lies at or past `end`.
-template <class O, class St>
-concept QuietObserver = requires(O& o, const St& s) {
-    { o.quiet_from(std::int64_t{}).end } -> std::convertible_to<std::int64_t>;
-    o.quiet_from(std::int64_t{})(std::int64_t{}, s);
-    o.resume(o.quiet_from(std::int64_t{}), s);
-};
-
-namespace detail {
-/// A state outside the stretches of a QuietObserver, handed on out of line: one copy of the observer's
-/// code per observer type, not one inlined into each method's loop beside the stretch's (which doubled the
-/// loops' code: the clean Release build of odesim took 10 s more, CI's sanitized one 17 s).
-template <class Observer, class St>
-[[gnu::noinline]] void observe_out_of_line(Observer& observer, std::int64_t n, double t_s, const St& s) {
-    observer(n, t_s, s);
-}
-} // namespace detail
-
 template <bool Unroll = false, Scene S, class MakeStepper, class Event, class Observer>
 [[gnu::noinline]] Outcome integrate_with(const S& scene, const MakeStepper& make_stepper, int stages,
                                          double dt_s, const Horizon& horizon, const Event& event,
@@ -222,6 +222,24 @@ template <bool Unroll = false, Scene S, class MakeStepper, class Event, class Ob
             quiet(steps, s);
             return true;
         };
+        if constexpr (!QuietObserver<Observer, St>) {
+            if constexpr (Unroll) {
+                ODESIM_UNROLL_2
+                for (std::int64_t n = steps; n < pass_end; ++n) {
+                    if (!step(n)) {
+                        break;
+                    }
+                }
+            } else {
+                ODESIM_NO_UNROLL
+                for (std::int64_t n = steps; n < pass_end; ++n) {
+                    if (!step(n)) {
+                        break;
+                    }
+                }
+            }
+            continue; // the next pass
+        }
         for (std::int64_t n = steps; n < pass_end; ++n) {
             if constexpr (QuietObserver<Observer, St>) {
                 // The states n + 1, ... below the stretch's end, and short of the pass's last state (which
