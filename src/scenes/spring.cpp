@@ -62,12 +62,6 @@ Spring::StateType Spring::exact(double t_s) const {
     return s;
 }
 
-double Spring::energy_j(const StateType& s) const {
-    const double y = s.x(0);
-    const double v = s.v(0);
-    return 0.5 * p_.mass_kg * v * v + 0.5 * p_.k_n_per_m * y * y + p_.mass_kg * p_.gravity_mps2 * y;
-}
-
 double Spring::energy_scale_j() const {
     const double mg = p_.mass_kg * p_.gravity_mps2;
     if (mg > 0.0) {

@@ -43,7 +43,13 @@ public:
     StateType exact(double t_s) const;
 
     /// Mechanical energy E = ½·m·v² + ½·k·y² + m·g·y (J); the zero of the potential is y = 0.
-    double energy_j(const StateType& s) const;
+    /// Inline: the comparison takes it at every state, twice (the run's and the closed form's), and a call
+    /// there would make the loop save its registers around it.
+    double energy_j(const StateType& s) const {
+        const double y = s.x(0);
+        const double v = s.v(0);
+        return 0.5 * p_.mass_kg * v * v + 0.5 * p_.k_n_per_m * y * y + p_.mass_kg * p_.gravity_mps2 * y;
+    }
 
     /// Scale for energy errors, (m·g)²/k (J). Without gravity that is 0, and the scale is the energy of
     /// the initial oscillation, ½·k·y0² + ½·m·v0², or 1 J when the mass starts at rest at y = 0.
