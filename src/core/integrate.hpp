@@ -135,11 +135,13 @@ template <class Observer, class St>
 /// Two passes over one copy of the step: the full steps with `full`, then the shortened last step, if
 /// there is one, with `last`. Within a pass the stepper and its step are fixed, so the loop chooses
 /// neither at each step (and the step is inlined once, not once for each stepper). For a method of one or
-/// two stages (Unroll) the loop is unrolled twice: the state's registers then alternate between the two
-/// copies of the step instead of being moved back at the end of each, and the loop's count and branch are
-/// shared by two steps (the same arithmetic in the same order). A longer step is not unrolled: it lost by
-/// it (clang 14, cannon: RK4 8 % and the tableau loop 7 % slower unrolled, where explicit Euler is a third
-/// faster; tests/bench/compilers.py measures every method).
+/// two stages (Unroll) a QuietObserver's stretch is unrolled twice: the state's registers then alternate
+/// between the two copies of the step instead of being moved back at the end of each, and the loop's count
+/// and branch are shared by two steps (the same arithmetic in the same order). A longer step is not
+/// unrolled: it lost by it (clang 14, cannon: RK4 8 % and the tableau loop 7 % slower unrolled, where
+/// explicit Euler is a third faster; tests/bench/compilers.py measures every method). The one loop of any
+/// other observer (a timing run's) is left to the compiler: the same pragmas there gained clang 1 to 3 % on
+/// the short steps, and cost g++ 12 2.4 × on RK4 and 2 × on dopri5 (cannon, dt 1e-5).
 ///
 /// t_n is the double nearest the decimal n·dt; the time at the end of step n (0-based) is t_{n+1}, or t_end
 /// itself for a closed horizon's last step, computed only where it is used (an observer that ignores it, a
@@ -222,24 +224,6 @@ template <bool Unroll = false, Scene S, class MakeStepper, class Event, class Ob
             quiet(steps, s);
             return true;
         };
-        if constexpr (!QuietObserver<Observer, St>) {
-            if constexpr (Unroll) {
-                ODESIM_UNROLL_2
-                for (std::int64_t n = steps; n < pass_end; ++n) {
-                    if (!step(n)) {
-                        break;
-                    }
-                }
-            } else {
-                ODESIM_NO_UNROLL
-                for (std::int64_t n = steps; n < pass_end; ++n) {
-                    if (!step(n)) {
-                        break;
-                    }
-                }
-            }
-            continue; // the next pass
-        }
         for (std::int64_t n = steps; n < pass_end; ++n) {
             if constexpr (QuietObserver<Observer, St>) {
                 // The states n + 1, ... below the stretch's end, and short of the pass's last state (which
