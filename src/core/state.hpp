@@ -55,6 +55,19 @@ template <int D, class F>
     }
 }
 
+/// A value inside a step (D = 1) made a scalar of its own register, as an empty asm's operand (keep_scalar
+/// of a state, below, says why that costs nothing), where clang would pair it with a value of the same
+/// shape computed beside it. The trapezoid's two accelerations,
+/// a(x, v) + a(x + h/2·v, 0), were packed into one register, (x, x + h/2·v) multiplied by ω² as a pair and
+/// unpacked to be summed, on the step's chain: spring at dt 1e-4 s, 10.1 -> 8.5 ns a step (g++ 8.5), the
+/// cannon unchanged (clang 14).
+template <int D>
+[[gnu::always_inline]] inline void keep_scalar(Vec<D>& a) {
+    if constexpr (D == 1) {
+        asm("" : "+x"(a(0)));
+    }
+}
+
 /// Between two steps of a fixed-step loop (core/integrate.hpp), a component is made a scalar of its own
 /// register, as an empty asm's operand, so that clang cannot carry it into the next step packed with
 /// another. clang 14's SLP vectorizer otherwise pairs the step's last updates (x += h·(..), v += h·(..))
@@ -71,21 +84,9 @@ template <int D, class F>
 template <bool short_steps, int D>
 [[gnu::always_inline]] inline void keep_scalar(State<D>& s) {
     if constexpr (D == 1) {
-        asm("" : "+x"(s.x(0)));
+        keep_scalar(s.x);
     } else if constexpr (D == 3 && short_steps) {
         asm("" : "+x"(s.x(2)));
-    }
-}
-
-/// The same for a value inside a step (D = 1): it is made a scalar of its own register where clang would
-/// pair it with a value of the same shape computed beside it. The trapezoid's two accelerations,
-/// a(x, v) + a(x + h/2·v, 0), were packed into one register, (x, x + h/2·v) multiplied by ω² as a pair and
-/// unpacked to be summed, on the step's chain: spring at dt 1e-4 s, 10.1 -> 8.5 ns a step (g++ 8.5), the
-/// cannon unchanged (clang 14).
-template <int D>
-[[gnu::always_inline]] inline void keep_scalar(Vec<D>& a) {
-    if constexpr (D == 1) {
-        asm("" : "+x"(a(0)));
     }
 }
 
