@@ -34,6 +34,7 @@ add_library(odesim_unit_tests OBJECT
   cli/base/tableau_methods_test.cpp
   cli/flags/validators_test.cpp
   cli/flags/words_test.cpp
+  core/fixed_power_test.cpp
   core/ground_impact_test.cpp
   core/integrate_test.cpp
   core/step_times_test.cpp

@@ -3,6 +3,7 @@
 // any scene, diagonally implicit on an affine one), with the same event and observers as the fixed-step loop.
 #pragma once
 
+#include "core/fixed_power.hpp"
 #include "core/integrate.hpp"
 #include "core/scene.hpp"
 
@@ -21,13 +22,15 @@ struct Tolerance {
 
 /// The square of the error norm of a step from y0 to y1 with error estimate err: the mean over the 2·dim
 /// components of (err_i / (atol + rtol·max(|y0_i|, |y1_i|)))². The loop compares it with 1 and takes its
-/// log, so that no square root lies between a step and the next step's size.
+/// log, so that no square root lies between a step and the next step's size (nor a division: the mean is
+/// a product with 1/(2·dim)).
 template <int D>
 double squared_error_norm(const State<D>& err, const State<D>& y0, const State<D>& y1, const Tolerance& tol) {
     const Vec<D> sx = tol.atol + tol.rtol * y0.x.cwiseAbs().cwiseMax(y1.x.cwiseAbs()).array();
     const Vec<D> sv = tol.atol + tol.rtol * y0.v.cwiseAbs().cwiseMax(y1.v.cwiseAbs()).array();
     const double sum = err.x.cwiseQuotient(sx).squaredNorm() + err.v.cwiseQuotient(sv).squaredNorm();
-    return sum / (2.0 * D);
+    constexpr double mean = 1.0 / (2.0 * D);
+    return sum * mean;
 }
 
 /// The error norm of a step from y0 to y1 with error estimate err: the RMS over the 2·dim components of
@@ -60,25 +63,32 @@ struct Controller {
     double grow_max = 5.0;
     double shrink_min = 0.2;
 
-    /// The factor, from log_e = log err and log_prev = previous_from_log(log err_prev):
-    /// the loop keeps the last accepted step's, so that a step takes one log and one exp, not two powers.
-    /// The exponents' divisions by k depend on q alone, so the core computes them beside the step: only
-    /// two multiplications and an addition lie between the error and the exponential. (Written as
-    /// (−0.85·log e + 0.2·log e_prev)/k, the division waited on the error: 5 % of a dopri5 step's time.)
-    double factor_of_logs(double log_e, double log_prev, bool after_rejection) const {
+    /// What the loop needs of the controller, worked out once per run (Controller::gains).
+    struct Gains {
+        const FixedPower* of_error;    ///< (err²)^(−1/(2k)) (I) or (err²)^(−0.85/(2k)) (PI)
+        const FixedPower* of_previous; ///< (err_prev²)^(0.1/k) (PI), 1 (I)
+        double safety = 0.9;
+        double shrink_min = 0.2;
+        double grow_max = 5.0;
+
+        /// The factor, from e2 = err² (taken at least 10⁻²⁰: an exact step may grow by grow_max, no more)
+        /// and memory = memory_of the last accepted step's err² (safety before any):
+        ///   of_error(err²)·memory = err^(−0.85/k)·safety·err_prev^(0.2/k)   (PI),
+        /// so that only a power (FixedPower: a polynomial and a load, no library call), a multiplication
+        /// and the limits lie between a step's error and the next step's size.
+        double factor(double e2, double memory, bool after_rejection) const {
+            return std::clamp((*of_error)(std::max(e2, 1e-20)) * memory, shrink_min,
+                              after_rejection ? 1.0 : grow_max);
+        }
+        /// The memory the next factor takes of an accepted step's e2 = err²: err_prev at least 10⁻⁴.
+        double memory_of(double e2) const { return safety * (*of_previous)(std::max(e2, 1e-8)); }
+    };
+
+    Gains gains() const {
         const double k = q + 1.0;
-        const double exponent =
-            kind == ControllerKind::i ? (-1.0 / k) * log_e : (-0.85 / k) * log_e + (0.2 / k) * log_prev;
-        return std::clamp(safety * std::exp(exponent), shrink_min, after_rejection ? 1.0 : grow_max);
-    }
-    /// log err from err² (squared_error_norm), err at least 10⁻¹⁰: an exact step may grow by grow_max, no
-    /// more.
-    static double log_of_squared_error(double err2) { return 0.5 * std::log(std::max(err2, 1e-20)); }
-    /// log err_prev, err_prev at least 10⁻⁴, from log_of_squared_error(err_prev²), without a second log
-    /// (log is monotonic).
-    static double previous_from_log(double log_e) {
-        constexpr double floor = -9.210340371976182; // log 10⁻⁴, to the double
-        return std::max(log_e, floor);
+        const bool pi = kind == ControllerKind::pi;
+        return {&FixedPower::of((pi ? -0.85 : -1.0) / (2.0 * k)), &FixedPower::of(pi ? 0.1 / k : 0.0), safety,
+                shrink_min, grow_max};
     }
 };
 
@@ -88,7 +98,8 @@ struct Controller {
 /// of h0 and d2 = ‖f(y1) − f(y0)‖/h0; h1 = (0.01/max(d1, d2))^(1/(p+1)) (max(10⁻⁶, h0·10⁻³) when both are
 /// at most 10⁻¹⁵); the step is min(100·h0, h1). Costs two evaluations.
 template <Scene S>
-double starting_step(const S& scene, const typename S::StateType& y0, int p, const Tolerance& tol) {
+[[gnu::noinline]] double starting_step(const S& scene, const typename S::StateType& y0, int p,
+                                       const Tolerance& tol) {
     using St = typename S::StateType;
     const St f0 = derivative(scene, y0);
     const double d0 = error_norm(y0, y0, y0, tol);
@@ -138,9 +149,10 @@ public:
     AdaptiveRun(const S& scene, const Stepper& stepper, int stages, const AdaptivePlan& plan,
                 const Horizon& horizon, const Event& event, Observer& observer, AdaptiveStats& stats)
         : scene_(scene), stepper_(stepper), stages_(stages), plan_(plan), horizon_(horizon), event_(event),
-          observer_(observer), stats_(stats), s_(scene.initial_state()) {
+          observer_(observer), stats_(stats), gains_(plan.controller.gains()), s_(scene.initial_state()) {
         shown_ = s_;
         observer_(std::int64_t{0}, 0.0, shown_);
+        memory_ = gains_.safety;
         h_ = plan.dt0_s > 0.0 ? plan.dt0_s : starting_step(scene, s_, plan.order, plan.tol);
         out_.rhs_evals += plan.dt0_s > 0.0 ? 0 : 2;
         h_ = std::min(h_, plan.dt_max_s);
@@ -168,10 +180,7 @@ public:
         const double e2 = squared_error_norm(err, s_, next, plan_.tol);
         if (!(e2 <= 1.0)) { // rejected (a NaN norm too): a smaller step
             ++stats_.rejected;
-            h_ = step *
-                 (std::isfinite(e2)
-                      ? plan_.controller.factor_of_logs(Controller::log_of_squared_error(e2), log_prev_, true)
-                      : plan_.controller.shrink_min);
+            h_ = step * (std::isfinite(e2) ? gains_.factor(e2, memory_, true) : gains_.shrink_min);
             after_rejection_ = true;
             return true;
         }
@@ -228,22 +237,21 @@ private:
         }
         shown_ = s_;
         observer_(stats_.accepted, t_, shown_);
-        const double log_e = Controller::log_of_squared_error(e2);
-        h_ = std::min(step * plan_.controller.factor_of_logs(log_e, log_prev_, after_rejection_),
-                      plan_.dt_max_s);
-        log_prev_ = Controller::previous_from_log(log_e);
+        h_ = std::min(step * gains_.factor(e2, memory_, after_rejection_), plan_.dt_max_s);
+        memory_ = gains_.memory_of(e2);
         after_rejection_ = false;
         return !ended_ && stats_.accepted < horizon_.max_steps;
     }
 
     const S& scene_;
-    const Stepper& stepper_;
+    const Stepper stepper_; ///< a copy: a PairStepper's Shaped is a reference to its coefficients
     int stages_;
     const AdaptivePlan& plan_;
     const Horizon& horizon_;
     const Event& event_;
     Observer& observer_;
     AdaptiveStats& stats_;
+    Controller::Gains gains_;
     St s_;
     St f_; ///< f(s_), when f_known_: kept across a rejected step, and a first-same-as-last pair's last stage
     bool f_known_ = false;
@@ -251,22 +259,17 @@ private:
     Outcome out_;
     double t_ = 0.0;
     double h_ = 0.0;
-    double log_prev_ = 0.0; ///< Controller::previous_from_log of the last accepted step's norm (1 before any)
+    double memory_ = 0.0; ///< Gains::memory_of the last accepted step (safety before any)
     bool after_rejection_ = false;
     bool ended_ = false;
     double t_unbounded_ = -1.0; ///< the time of the first unbounded state, when there is one
 };
 
-/// The adaptive time loop: steps of the pair's `stepper` (step(scene, h, y, f0, err, f1): y advanced by
-/// the stepped weights from f0 = f(y), err its embedded estimate, f1 = f(y_new) if the stepper is fsal),
-/// each accepted when its error norm is at most 1, the next
-/// step from the controller. The observer sees every accepted state at its time (t the sum of the
-/// accepted steps; a closed horizon's last step shortened to end on t_end), the event is located inside
-/// the accepted step that crosses, as in the fixed-step loop; a state out of bounds diverges the run.
+namespace detail {
 template <Scene S, class Stepper, class Event, class Observer>
-[[gnu::noinline]] Outcome integrate_adaptive(const S& scene, const Stepper& stepper, int stages,
-                                             const AdaptivePlan& plan, const Horizon& horizon,
-                                             const Event& event, Observer& observer, AdaptiveStats& stats) {
+[[gnu::noinline, gnu::flatten]] Outcome
+adaptive_loop(const S& scene, const Stepper& stepper, int stages, const AdaptivePlan& plan,
+              const Horizon& horizon, const Event& event, Observer& observer, AdaptiveStats& stats) {
     AdaptiveRun<S, Stepper, Event, Observer> run(scene, stepper, stages, plan, horizon, event, observer,
                                                  stats);
     if (horizon.max_steps > 0) {
@@ -274,6 +277,28 @@ template <Scene S, class Stepper, class Event, class Observer>
         }
     }
     return run.finish();
+}
+} // namespace detail
+
+/// The adaptive time loop: steps of the pair's `stepper` (step(scene, h, y, f0, err, f1): y advanced by
+/// the stepped weights from f0 = f(y), err its embedded estimate, f1 = f(y_new) if the stepper is fsal),
+/// each accepted when its error norm is at most 1, the next
+/// step from the controller. The observer sees every accepted state at its time (t the sum of the
+/// accepted steps; a closed horizon's last step shortened to end on t_end), the event is located inside
+/// the accepted step that crosses, as in the fixed-step loop; a state out of bounds diverges the run.
+/// A stepper with shapes (PairStepper::with_shape) is given its shape here, once, and the loop is that
+/// shape's.
+template <Scene S, class Stepper, class Event, class Observer>
+Outcome integrate_adaptive(const S& scene, const Stepper& stepper, int stages, const AdaptivePlan& plan,
+                           const Horizon& horizon, const Event& event, Observer& observer,
+                           AdaptiveStats& stats) {
+    if constexpr (requires { stepper.with_shape([](const auto&) {}); }) {
+        return stepper.with_shape([&](const auto& shaped) {
+            return detail::adaptive_loop(scene, shaped, stages, plan, horizon, event, observer, stats);
+        });
+    } else {
+        return detail::adaptive_loop(scene, stepper, stages, plan, horizon, event, observer, stats);
+    }
 }
 
 } // namespace odesim

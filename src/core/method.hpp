@@ -43,6 +43,10 @@ concept MethodFor = Method<M> && Scene<S> && requires(const S& scene, typename S
 /// For a prepared stepper's step(): always inlined into the loop, as ODESIM_STEP is.
 #define ODESIM_PREPARED_STEP [[gnu::always_inline]] inline
 
+/// For a lambda that is part of a step (a stage's body in an unrolled loop): always inlined, written after
+/// its parameter list.
+#define ODESIM_INLINE_LAMBDA __attribute__((always_inline))
+
 /// A method whose step of a fixed size h can be prepared once per run: M::prepare(scene, h) returns a
 /// stepper whose step(scene, state) advances the state by h as M::step(scene, state, h) does, with what
 /// is the same at every step computed once (the implicit methods and Verlet factor their matrix, which

@@ -16,6 +16,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 
 namespace odesim {
@@ -185,28 +186,56 @@ public:
         Mat<S::dim> ax = Mat<S::dim>::Zero(); ///< an implicit pair's scene linearisation: ∂a/∂x
         Mat<S::dim> av = Mat<S::dim>::Zero(); ///< and ∂a/∂v
         bool fsal = false;                    ///< the last stage is f at the new state
+        bool implicit = false;                ///< a stage's a_ii is nonzero (a diagonally implicit pair)
+
+        /// The stepper with its shape fixed: its stage count a Count (a Fixed<N>, or an int read at run
+        /// time), whether it is first-same-as-last, and whether a stage may be implicit. What the
+        /// adaptive loop steps with (with_shape): its step is only that shape's code.
+        template <class Count, bool Fsal, bool Dirk>
+        struct Shaped {
+            const PairStepper& pair;
+            static constexpr bool fsal = Fsal;
+            ODESIM_PREPARED_STEP void step(const S& scene, double h, typename S::StateType& s,
+                                           const typename S::StateType& f0, typename S::StateType& err,
+                                           typename S::StateType& f1) const {
+                if constexpr (std::is_same_v<Count, int>) {
+                    pair.template stages_of<Fsal, Dirk>(scene, h, s, f0, err, f1, pair.n);
+                } else {
+                    pair.template stages_of<Fsal, Dirk>(scene, h, s, f0, err, f1, Count{});
+                }
+            }
+        };
+
+        /// f(shaped), shaped this stepper's Shaped: the library's explicit pairs with their stage counts
+        /// known to the compiler, every stage and sum unrolled (stages_of's loops over constants), so that
+        /// the stages stay in registers and no code of the implicit solve is in their loop; any other
+        /// pair, and every diagonally implicit one, with the count read at run time. Chosen once a run,
+        /// outside the loop (integrate_adaptive), so that each shape's loop holds its own step alone.
+        template <class F>
+        decltype(auto) with_shape(F&& f) const {
+            if (!implicit) {
+                switch (n) {
+                case 2:
+                    return f(Shaped<Fixed<2>, false, false>{*this});
+                case 4:
+                    return fsal ? f(Shaped<Fixed<4>, true, false>{*this})
+                                : f(Shaped<Fixed<4>, false, false>{*this});
+                case 6:
+                    return f(Shaped<Fixed<6>, false, false>{*this});
+                case 7:
+                    return fsal ? f(Shaped<Fixed<7>, true, false>{*this})
+                                : f(Shaped<Fixed<7>, false, false>{*this});
+                default:
+                    break;
+                }
+            }
+            return fsal ? f(Shaped<int, true, true>{*this}) : f(Shaped<int, false, true>{*this});
+        }
 
         /// y advanced by h, err its estimate; f0 = f(y) on entry, f1 = f(y_new) on return when fsal.
-        ODESIM_PREPARED_STEP void step(const S& scene, double h, typename S::StateType& s,
-                                       const typename S::StateType& f0, typename S::StateType& err,
-                                       typename S::StateType& f1) const {
-            // As ExplicitStepper: the library's stage counts known to the compiler, any other read at run
-            // time.
-            switch (n) {
-            case 2:
-                return stages<2, false>(scene, h, s, f0, err, f1, 2);
-            case 4:
-                return fsal ? stages<4, true>(scene, h, s, f0, err, f1, 4)
-                            : stages<4, false>(scene, h, s, f0, err, f1, 4);
-            case 6:
-                return stages<6, false>(scene, h, s, f0, err, f1, 6);
-            case 7:
-                return fsal ? stages<7, true>(scene, h, s, f0, err, f1, 7)
-                            : stages<7, false>(scene, h, s, f0, err, f1, 7);
-            default:
-                return fsal ? stages<max_stages, true>(scene, h, s, f0, err, f1, n)
-                            : stages<max_stages, false>(scene, h, s, f0, err, f1, n);
-            }
+        void step(const S& scene, double h, typename S::StateType& s, const typename S::StateType& f0,
+                  typename S::StateType& err, typename S::StateType& f1) const {
+            with_shape([&](const auto& shaped) { shaped.step(scene, h, s, f0, err, f1); });
         }
 
         /// The step on its own: f0 evaluated here, f1 dropped.
@@ -215,35 +244,70 @@ public:
             step(scene, h, s, derivative(scene, s), err, f1);
         }
 
-        template <int N, bool Fsal>
-        ODESIM_PREPARED_STEP void stages(const S& scene, double h, typename S::StateType& s,
-                                         const typename S::StateType& f0, typename S::StateType& err,
-                                         typename S::StateType& f1, int count) const {
+        /// A stage count known to the compiler.
+        template <int N>
+        using Fixed = std::integral_constant<int, N>;
+
+        /// f(i) for i = 0, 1, ..., count − 1: a loop when count is an int, unrolled when it is a Fixed<N>
+        /// (each i then a Fixed, so that a loop nested in f over j < i is unrolled too).
+        template <class Count, class F>
+        ODESIM_PREPARED_STEP static void for_each_below(Count count, F&& f) {
+            if constexpr (std::is_same_v<Count, int>) {
+                for (int i = 0; i < count; ++i) {
+                    f(i);
+                }
+            } else {
+                [&]<int... I>(std::integer_sequence<int, I...>) ODESIM_INLINE_LAMBDA {
+                    (f(Fixed<I>{}), ...);
+                }
+                (std::make_integer_sequence<int, Count::value>{});
+            }
+        }
+
+        /// How many stages a count of type Count may be: max_stages for an int.
+        template <class Count>
+        static constexpr int capacity() {
+            if constexpr (std::is_same_v<Count, int>) {
+                return max_stages;
+            } else {
+                return Count::value;
+            }
+        }
+
+        /// The stages, count of them; Dirk: a stage's diagonal coefficient may be nonzero (solved, on an
+        /// affine scene).
+        template <bool Fsal, bool Dirk, class Count>
+        ODESIM_PREPARED_STEP void stages_of(const S& scene, double h, typename S::StateType& s,
+                                            const typename S::StateType& f0, typename S::StateType& err,
+                                            typename S::StateType& f1, Count count) const {
             constexpr int d = S::dim;
+            constexpr int N = capacity<Count>();
             std::array<Vec<d>, N> kx;
             std::array<Vec<d>, N> kv;
             Vec<d> dx = Vec<d>::Zero();
             Vec<d> dv = Vec<d>::Zero();
             Vec<d> ex = Vec<d>::Zero();
             Vec<d> ev = Vec<d>::Zero();
-            for (int i = 0; i < count; ++i) {
-                const auto k = static_cast<std::size_t>(i);
-                if (i == 0) {
+            for_each_below(count, [&](auto i) ODESIM_INLINE_LAMBDA {
+                const auto k = static_cast<std::size_t>(static_cast<int>(i));
+                const bool last = static_cast<int>(i) == static_cast<int>(count) - 1;
+                if (k == 0) {
                     kx[0] = f0.x;
                     kv[0] = f0.v;
                 } else {
                     Vec<d> xi = s.x;
                     Vec<d> vi = s.v;
-                    for (int j = 0; j < i; ++j) {
-                        const double c = a[static_cast<std::size_t>(i * max_stages + j)];
+                    for_each_below(i, [&](auto j) ODESIM_INLINE_LAMBDA {
+                        const auto m = static_cast<std::size_t>(static_cast<int>(j));
+                        const double c = a[k * max_stages + m];
                         if (c != 0.0) {
-                            xi += (h * c) * kx[static_cast<std::size_t>(j)];
-                            vi += (h * c) * kv[static_cast<std::size_t>(j)];
+                            xi += (h * c) * kx[m];
+                            vi += (h * c) * kv[m];
                         }
-                    }
+                    });
                     kx[k] = vi;
                     kv[k] = scene.acceleration(xi, vi);
-                    if (Fsal && i == count - 1) {
+                    if (Fsal && last) {
                         // The last stage's argument is y + h·Σ_j b_j·k_j: the new state, evaluated.
                         ex += e[k] * kx[k];
                         ev += e[k] * kv[k];
@@ -251,12 +315,10 @@ public:
                         s.v = vi;
                         f1.x = kx[k];
                         f1.v = kv[k];
-                        err.x = h * ex;
-                        err.v = h * ev;
                         return;
                     }
                 }
-                if constexpr (AffineScene<S>) {
+                if constexpr (Dirk && AffineScene<S>) {
                     if (diag[k] != 0.0) [[unlikely]] {
                         const double g = h * diag[k];
                         const Mat<d> m = Mat<d>::Identity() - g * av - (g * g) * ax;
@@ -272,9 +334,11 @@ public:
                     ex += e[k] * kx[k];
                     ev += e[k] * kv[k];
                 }
+            });
+            if constexpr (!Fsal) {
+                s.x += h * dx;
+                s.v += h * dv;
             }
-            s.x += h * dx;
-            s.v += h * dv;
             err.x = h * ex;
             err.v = h * ev;
         }
@@ -334,6 +398,7 @@ public:
                     st.a[static_cast<std::size_t>(i * max_stages + j)] = t.a(i, j);
                 }
                 st.diag[static_cast<std::size_t>(i)] = t.a(i, i);
+                st.implicit = st.implicit || t.a(i, i) != 0.0;
                 st.b[static_cast<std::size_t>(i)] = t.b(i);
                 st.e[static_cast<std::size_t>(i)] = t.b(i) - t.b_hat(i);
             }

@@ -79,22 +79,27 @@ TEST(EmbeddedPair, AFirstSameAsLastPairHandsOnFAtTheNewState) {
 
 // The PI factor by hand, k = 5 (q = 4): err = 0.5, err_prev = 0.25: 0.9·0.5^(−0.17)·0.25^(0.04)
 // = 0.9·1.125058·0.946058 = 0.957933; the I factor 0.9·0.5^(−0.2) = 1.033829; within the limits, and at
-// most 1 after a rejection.
+// most 1 after a rejection; err_prev taken at least 10⁻⁴, err at least 10⁻¹⁰.
 TEST(Controller, FactorsByHand) {
     Controller c;
     c.q = 4;
-    const double log_e = std::log(0.5);
-    const double log_prev = Controller::previous_from_log(std::log(0.25));
-    EXPECT_NEAR(c.factor_of_logs(log_e, log_prev, false), 0.9 * std::pow(0.5, -0.17) * std::pow(0.25, 0.04),
-                1e-15);
-    EXPECT_NEAR(c.factor_of_logs(log_e, log_prev, false), 0.957933, 1e-6);
+    const Controller::Gains pi = c.gains();
+    const double e2 = 0.25;                     // err 0.5
+    const double memory = pi.memory_of(0.0625); // err_prev 0.25
+    const double by_hand = 0.9 * std::pow(0.5, -0.17) * std::pow(0.25, 0.04);
+    EXPECT_NEAR(pi.factor(e2, memory, false), by_hand, 1e-9 * by_hand); // FixedPower's accuracy
+    EXPECT_NEAR(pi.factor(e2, memory, false), 0.957933, 1e-6);
     c.kind = ControllerKind::i;
-    EXPECT_NEAR(c.factor_of_logs(log_e, log_prev, false), 1.033829, 1e-6);
-    EXPECT_EQ(c.factor_of_logs(log_e, log_prev, true), 1.0);
-    EXPECT_EQ(c.factor_of_logs(std::log(1e-10), 0.0, false), 5.0);
-    EXPECT_EQ(c.factor_of_logs(std::log(1e10), 0.0, false), 0.2);
-    EXPECT_NEAR(Controller::log_of_squared_error(0.25), std::log(0.5), 1e-15);
-    EXPECT_EQ(Controller::previous_from_log(std::log(1e-9)), std::log(1e-4));
+    const Controller::Gains i = c.gains();
+    EXPECT_EQ(i.memory_of(0.0625), 0.9); // no memory
+    EXPECT_NEAR(i.factor(e2, i.memory_of(0.0625), false), 1.033829, 1e-6);
+    EXPECT_EQ(i.factor(e2, i.memory_of(0.0625), true), 1.0);
+    EXPECT_EQ(pi.factor(1e-30, pi.safety, false), 5.0);
+    EXPECT_EQ(pi.factor(1e20, pi.safety, false), 0.2);
+    // err at least 10⁻¹⁰, err_prev at least 10⁻⁴.
+    EXPECT_EQ(pi.factor(1e-30, memory, false), pi.factor(1e-20, memory, false));
+    EXPECT_EQ(pi.memory_of(1e-18), pi.memory_of(1e-8));
+    EXPECT_NEAR(pi.memory_of(1e-8), 0.9 * std::pow(1e-4, 0.04), 1e-9);
 }
 
 TEST(EmbeddedPair, TheEstimateIsTheDifferenceOfTheTwoSolutions) {
