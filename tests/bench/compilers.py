@@ -8,7 +8,8 @@ shares, and dopri5), on both scenes: the CLI summary's ns_per_step of `odesim SC
 --quiet -o /dev/null --summary -` (the CLI's own loop, its event and divergence check included), for each
 binary the fastest of RUNS (default 5) runs, the two binaries alternating, so that the machine's drift
 falls on both. The cannon at dt 1e-5 s (its default 148,161-step flight), the spring at 1e-4 s over its
-20 s. Prints each pair and the ratio g++/clang, against the target of within 10 % either way.
+20 s; then dopri5 adaptive at --rtol 1e-6 on both (ns per accepted step: the adaptive loop). Prints each
+pair and the ratio g++/clang, against the target of within 10 % either way.
 
 Python 3 standard library only.
 """
@@ -32,7 +33,8 @@ def methods(odesim):
 
 def ns_per_step(odesim, scene, args, method):
     """The summary's ns_per_step of one run, or None when the run failed or had no figure."""
-    run = subprocess.run([odesim, scene, *args, "--method", method, "--quiet", "-o", "/dev/null", "--summary", "-"],
+    run = subprocess.run([odesim, scene, *args, "--method", method.split()[0], "--quiet", "-o", "/dev/null",
+                          "--summary", "-"],
                          capture_output=True, text=True)
     if run.returncode != 0:
         return None
@@ -47,8 +49,8 @@ def main():
     print(f"\nodesim built by clang ({clang}) and by g++ ({gxx}): ns per step, fastest of {runs} alternating "
           "runs each;\ntarget: within 10 % of each other on every method")
     worst = 1.0
-    for scene, args in SCENES:
-        for method in methods(clang):
+    for scene, fixed_args in SCENES:
+        for method, args in [(m, fixed_args) for m in methods(clang)] + [("dopri5 rtol 1e-6", ["--rtol", "1e-6"])]:
             best = {clang: None, gxx: None}
             for _ in range(runs):
                 for odesim in (clang, gxx):
