@@ -206,27 +206,25 @@ public:
             }
         };
 
-        /// f(shaped), shaped this stepper's Shaped: the library's explicit pairs with their stage counts
-        /// known to the compiler, every stage and sum unrolled (stages_of's loops over constants), so that
-        /// the stages stay in registers and no code of the implicit solve is in their loop; any other
+        /// f(shaped), shaped this stepper's Shaped: the library's explicit pairs' shapes with their stage
+        /// counts known to the compiler, every stage and sum unrolled (stages_of's loops over constants), so
+        /// that the stages stay in registers and no code of the implicit solve is in their loop; any other
         /// pair, and every diagonally implicit one, with the count read at run time. Chosen once a run,
         /// outside the loop (integrate_adaptive), so that each shape's loop holds its own step alone.
         template <class F>
         decltype(auto) with_shape(F&& f) const {
             if (!implicit) {
-                switch (n) {
-                case 2:
-                    return f(Shaped<Fixed<2>, false, false>{*this});
-                case 4:
-                    return fsal ? f(Shaped<Fixed<4>, true, false>{*this})
-                                : f(Shaped<Fixed<4>, false, false>{*this});
-                case 6:
-                    return f(Shaped<Fixed<6>, false, false>{*this});
-                case 7:
-                    return fsal ? f(Shaped<Fixed<7>, true, false>{*this})
-                                : f(Shaped<Fixed<7>, false, false>{*this});
-                default:
-                    break;
+                if (n == 2 && !fsal) {
+                    return f(Shaped<Fixed<2>, false, false>{*this}); // heun-euler
+                }
+                if (n == 4 && fsal) {
+                    return f(Shaped<Fixed<4>, true, false>{*this}); // bogacki-shampine
+                }
+                if (n == 6 && !fsal) {
+                    return f(Shaped<Fixed<6>, false, false>{*this}); // fehlberg45, cash-karp
+                }
+                if (n == 7 && fsal) {
+                    return f(Shaped<Fixed<7>, true, false>{*this}); // dopri5, tsitouras5
                 }
             }
             return fsal ? f(Shaped<int, true, true>{*this}) : f(Shaped<int, false, true>{*this});

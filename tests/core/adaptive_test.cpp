@@ -213,5 +213,51 @@ TEST(Adaptive, AStepBelowTheMinimumFailsTheRun) {
     EXPECT_LT(o.t_end_s, 20.0);
 }
 
+// A pair of a shape the library has none of steps through the loop whose stage count is read at run time
+// (PairStepper::with_shape): bogacki-shampine with a fifth stage of zeros (five stages, not first-same-
+// as-last) gives the library's four-stage, first-same-as-last pair's estimate, and an adaptive run of
+// the same steps to the same end, to round-off (the last stage's argument is the new state in one,
+// y + h·Σ b_i·k_i summed apart in the other).
+TEST(EmbeddedPair, APairOfAnotherShapeStepsAsTheSamePairInALibraryShape) {
+    const std::vector<TableauRk> pairs = adaptive_pairs();
+    const auto bs = std::find_if(pairs.begin(), pairs.end(),
+                                 [](const TableauRk& p) { return p.name() == "bogacki-shampine"; });
+    ASSERT_NE(bs, pairs.end());
+    const Tableau& t = bs->tableau();
+    Tableau padded = t;
+    padded.name = "bogacki-shampine-padded";
+    padded.a = Eigen::MatrixXd::Zero(5, 5);
+    padded.a.topLeftCorner(4, 4) = t.a;
+    padded.b = Eigen::VectorXd::Zero(5);
+    padded.b.head(4) = t.b;
+    padded.b_hat = Eigen::VectorXd::Zero(5);
+    padded.b_hat.head(4) = t.b_hat;
+    padded.c = Eigen::VectorXd::Zero(5);
+    padded.c.head(4) = t.c;
+    const TableauRk other(padded, bs->order());
+    ASSERT_FALSE(TableauRk::first_same_as_last(padded));
+    CannonParams cp;
+    cp.drag_kg_per_s = 50.0;
+    const Cannon cannon(cp);
+    Cannon::StateType y_lib = cannon.initial_state();
+    Cannon::StateType y_other = y_lib;
+    Cannon::StateType err_lib;
+    Cannon::StateType err_other;
+    bs->pair_stepper(cannon).step(cannon, 0.01, y_lib, err_lib);
+    other.pair_stepper(cannon).step(cannon, 0.01, y_other, err_other);
+    const double scale = y_lib.v.norm();
+    EXPECT_LE((y_other.x - y_lib.x).norm() + (y_other.v - y_lib.v).norm(), 1e-14 * scale);
+    EXPECT_LE((err_other.x - err_lib.x).norm() + (err_other.v - err_lib.v).norm(), 1e-14 * scale);
+    EXPECT_GT(err_lib.v.norm(), 0.0);
+    Horizon open;
+    const AdaptiveRun lib = run_pair(*bs, cannon, 1e-6, open, GroundImpact{});
+    const AdaptiveRun run = run_pair(other, cannon, 1e-6, open, GroundImpact{});
+    EXPECT_EQ(run.outcome.status, Status::landed);
+    EXPECT_EQ(run.stats.accepted, lib.stats.accepted);
+    EXPECT_EQ(run.stats.rejected, lib.stats.rejected);
+    EXPECT_NEAR(run.outcome.t_end_s, lib.outcome.t_end_s, 1e-12 * lib.outcome.t_end_s);
+    EXPECT_NEAR(run.max_error_m, lib.max_error_m, 1e-6 * lib.max_error_m);
+}
+
 } // namespace
 } // namespace odesim
