@@ -5,6 +5,7 @@
 
 #include "core/fixed_power.hpp"
 #include "core/integrate.hpp"
+#include "core/method.hpp"
 #include "core/scene.hpp"
 
 #include <algorithm>
@@ -267,9 +268,10 @@ private:
 
 namespace detail {
 template <Scene S, class Stepper, class Event, class Observer>
-[[gnu::noinline, gnu::flatten]] Outcome
-adaptive_loop(const S& scene, const Stepper& stepper, int stages, const AdaptivePlan& plan,
-              const Horizon& horizon, const Event& event, Observer& observer, AdaptiveStats& stats) {
+[[gnu::noinline]] ODESIM_FLATTEN Outcome adaptive_loop(const S& scene, const Stepper& stepper, int stages,
+                                                       const AdaptivePlan& plan, const Horizon& horizon,
+                                                       const Event& event, Observer& observer,
+                                                       AdaptiveStats& stats) {
     AdaptiveRun<S, Stepper, Event, Observer> run(scene, stepper, stages, plan, horizon, event, observer,
                                                  stats);
     if (horizon.max_steps > 0) {

@@ -13,12 +13,13 @@
 
 namespace odesim {
 
-/// x^p for x in [2^min_exponent, 2^(max_exponent + 1)) (x outside is taken at the nearer end), to a
-/// relative error below 2·10⁻⁹ for |p| ≤ 1/2 (tests/core/fixed_power_test.cpp); x^0 is 1 exactly. With x =
-/// 2^e·m, m in [1, 2): x^p = 2^(p·e)·m^p, the first a table over e, the second a polynomial in t = 2m − 3 ∈
-/// [−1, 1), the degree-10 Chebyshev interpolant of ((t + 3)/2)^p written in powers of t and evaluated by
-/// Estrin's scheme: about a dozen multiplications and additions, four deep, beside a load, where std::pow and
-/// exp(p·log x) take two library calls one after the other (tests/bench/README.md measures the loop).
+/// x^p for x in [2^min_exponent, 2^(max_exponent + 1)) (x outside is taken at the nearer end, a NaN at
+/// the lower), to a relative error below 2·10⁻⁹ for |p| ≤ 1/2 (tests/core/fixed_power_test.cpp); x^0 is
+/// 1 exactly. With x = 2^e·m, m in [1, 2): x^p = 2^(p·e)·m^p, the first a table over e, the second a
+/// polynomial in t = 2m − 3 ∈ [−1, 1), the degree-10 Chebyshev interpolant of ((t + 3)/2)^p written in
+/// powers of t and evaluated by Estrin's scheme: about a dozen multiplications and additions, four deep,
+/// beside a load, where std::pow and exp(p·log x) take two library calls one after the other
+/// (tests/bench/README.md measures the loop).
 class FixedPower {
 public:
     static constexpr int min_exponent = -80;
@@ -83,7 +84,9 @@ public:
     double operator()(double x) const {
         constexpr double lo = 0x1p-80;
         constexpr double hi = 0x1.fffffffffffffp80;
-        const auto bits = std::bit_cast<std::uint64_t>(std::clamp(x, lo, hi));
+        // max(lo, min(x, hi)): a NaN or a negative x is taken as lo, so that the table is never read
+        // outside.
+        const auto bits = std::bit_cast<std::uint64_t>(std::max(lo, std::min(x, hi)));
         const auto e = static_cast<int>(bits >> 52) - 1023; // x is positive and normal
         const double m = std::bit_cast<double>((bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL);
         const double t = 2.0 * m - 3.0;

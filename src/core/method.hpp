@@ -43,6 +43,20 @@ concept MethodFor = Method<M> && Scene<S> && requires(const S& scene, typename S
 /// For a prepared stepper's step(): always inlined into the loop, as ODESIM_STEP is.
 #define ODESIM_PREPARED_STEP [[gnu::always_inline]] inline
 
+/// For a loop whose every call is to be inlined: g++ otherwise leaves Eigen's small operations out of line
+/// in a long loop (core/adaptive.hpp's). Nothing under AddressSanitizer or ThreadSanitizer, whose builds
+/// check and do not time.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define ODESIM_FLATTEN
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define ODESIM_FLATTEN
+#endif
+#endif
+#ifndef ODESIM_FLATTEN
+#define ODESIM_FLATTEN __attribute__((flatten))
+#endif
+
 /// For a lambda that is part of a step (a stage's body in an unrolled loop): always inlined, written after
 /// its parameter list.
 #define ODESIM_INLINE_LAMBDA __attribute__((always_inline))
