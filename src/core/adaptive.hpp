@@ -23,8 +23,8 @@ struct Tolerance {
 
 /// The square of the error norm of a step from y0 to y1 with error estimate err: the mean over the 2·dim
 /// components of (err_i / (atol + rtol·max(|y0_i|, |y1_i|)))². The loop compares it with 1 and takes its
-/// log, so that no square root lies between a step and the next step's size (nor a division: the mean is
-/// a product with 1/(2·dim)).
+/// power (Controller::Gains), so that no square root lies between a step and the next step's size (nor a
+/// division: the mean is a product with 1/(2·dim)).
 template <int D>
 double squared_error_norm(const State<D>& err, const State<D>& y0, const State<D>& y1, const Tolerance& tol) {
     const Vec<D> sx = tol.atol + tol.rtol * y0.x.cwiseAbs().cwiseMax(y1.x.cwiseAbs()).array();
@@ -66,8 +66,8 @@ struct Controller {
 
     /// What the loop needs of the controller, worked out once per run (Controller::gains).
     struct Gains {
-        const FixedPower* of_error;    ///< (err²)^(−1/(2k)) (I) or (err²)^(−0.85/(2k)) (PI)
-        const FixedPower* of_previous; ///< (err_prev²)^(0.1/k) (PI), 1 (I)
+        const FixedPower* of_error = nullptr;    ///< (err²)^(−1/(2k)) (I) or (err²)^(−0.85/(2k)) (PI)
+        const FixedPower* of_previous = nullptr; ///< (err_prev²)^(0.1/k) (PI), 1 (I)
         double safety = 0.9;
         double shrink_min = 0.2;
         double grow_max = 5.0;
