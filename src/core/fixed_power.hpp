@@ -14,17 +14,18 @@
 namespace odesim {
 
 /// x^p for x in [2^min_exponent, 2^(max_exponent + 1)) (x outside is taken at the nearer end, a NaN at
-/// the lower), to a relative error below 2·10⁻⁹ for |p| ≤ 1/2 (tests/core/fixed_power_test.cpp); x^0 is
-/// 1 exactly. With x = 2^e·m, m in [1, 2): x^p = 2^(p·e)·m^p, the first a table over e, the second a
-/// polynomial in t = 2m − 3 ∈ [−1, 1), the degree-10 Chebyshev interpolant of ((t + 3)/2)^p written in
-/// powers of t and evaluated by Estrin's scheme: about a dozen multiplications and additions, four deep,
-/// beside a load, where std::pow and exp(p·log x) take two library calls one after the other
-/// (tests/bench/README.md measures the loop).
+/// the lower), to a relative error below 5·10⁻⁷ for |p| ≤ 1/2, 1.5·10⁻⁷ for |p| ≤ 1/4 (the controllers'
+/// exponents; tests/core/fixed_power_test.cpp); x^0 is 1 exactly. With x = 2^e·m, m in [1, 2): x^p =
+/// 2^(p·e)·m^p, the first a table over e, the second a polynomial in t = 2m − 3 ∈ [−1, 1), the degree-7
+/// Chebyshev interpolant of ((t + 3)/2)^p written in powers of t and evaluated by Estrin's scheme (t², t⁴
+/// and the pairs beside them), beside a load, where std::pow and exp(p·log x) take two library calls one
+/// after the other. (Degree 10, one level deeper, was accurate to 2·10⁻⁹ and took dopri5's adaptive step
+/// 4 ns longer: a step's size needs no more than a few digits; tests/bench/README.md.)
 class FixedPower {
 public:
     static constexpr int min_exponent = -80;
     static constexpr int max_exponent = 80;
-    static constexpr int degree = 10;
+    static constexpr int degree = 7;
 
     explicit FixedPower(double p = 0.0) {
         of_exponent_.fill(1.0);
@@ -93,11 +94,9 @@ public:
         const auto& c = coefficient_;
         const double t2 = t * t;
         const double t4 = t2 * t2;
-        const double t8 = t4 * t4;
-        const double low =
-            ((c[0] + c[1] * t) + (c[2] + c[3] * t) * t2) + ((c[4] + c[5] * t) + (c[6] + c[7] * t) * t2) * t4;
-        const double high = (c[8] + c[9] * t) + c[10] * t2;
-        return (low + high * t8) * of_exponent_[static_cast<std::size_t>(e - min_exponent)];
+        const double low = (c[0] + c[1] * t) + (c[2] + c[3] * t) * t2;
+        const double high = (c[4] + c[5] * t) + (c[6] + c[7] * t) * t2;
+        return (low + high * t4) * of_exponent_[static_cast<std::size_t>(e - min_exponent)];
     }
 
 private:

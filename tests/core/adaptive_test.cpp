@@ -87,7 +87,8 @@ TEST(Controller, FactorsByHand) {
     const double e2 = 0.25;                     // err 0.5
     const double memory = pi.memory_of(0.0625); // err_prev 0.25
     const double by_hand = 0.9 * std::pow(0.5, -0.17) * std::pow(0.25, 0.04);
-    EXPECT_NEAR(pi.factor(e2, memory, false), by_hand, 1e-9 * by_hand); // FixedPower's accuracy
+    // To the accuracy of its two FixedPowers (each within 1.5·10⁻⁷ at the controllers' exponents).
+    EXPECT_NEAR(pi.factor(e2, memory, false), by_hand, 3e-7 * by_hand);
     EXPECT_NEAR(pi.factor(e2, memory, false), 0.957933, 1e-6);
     c.kind = ControllerKind::i;
     const Controller::Gains i = c.gains();
@@ -99,7 +100,7 @@ TEST(Controller, FactorsByHand) {
     // err at least 10⁻¹⁰, err_prev at least 10⁻⁴.
     EXPECT_EQ(pi.factor(1e-30, memory, false), pi.factor(1e-20, memory, false));
     EXPECT_EQ(pi.memory_of(1e-18), pi.memory_of(1e-8));
-    EXPECT_NEAR(pi.memory_of(1e-8), 0.9 * std::pow(1e-4, 0.04), 1e-9);
+    EXPECT_NEAR(pi.memory_of(1e-8), 0.9 * std::pow(1e-4, 0.04), 1.5e-7 * 0.9 * std::pow(1e-4, 0.04));
 }
 
 TEST(EmbeddedPair, TheEstimateIsTheDifferenceOfTheTwoSolutions) {

@@ -1,4 +1,5 @@
-// FixedPower against std::pow: every exponent the controllers use and the ends of ±1/2, over the whole
+// FixedPower against std::pow, to the bounds fixed_power.hpp states: every exponent the controllers use
+// (|p| ≤ 1/4) and the ends of ±1/2, over the whole
 // range of x it takes, its table's ends and the significand's, and outside the range.
 #include "core/fixed_power.hpp"
 
@@ -11,7 +12,7 @@
 namespace odesim {
 namespace {
 
-TEST(FixedPower, MatchesStdPowToTwoPartsInTenToTheNineOverItsRange) {
+TEST(FixedPower, MatchesStdPowToItsStatedAccuracyOverItsRange) {
     std::vector<double> exponents{-0.5, 0.5, 0.25};
     for (int k = 2; k <= 9; ++k) { // Controller::gains: k = q + 1
         exponents.push_back(-1.0 / (2.0 * k));
@@ -35,7 +36,7 @@ TEST(FixedPower, MatchesStdPowToTwoPartsInTenToTheNineOverItsRange) {
             check(std::ldexp(std::nextafter(2.0, 0.0), e)); // m just below 2: t → 1
             check(std::ldexp(1.5, e));                      // t = 0
         }
-        EXPECT_LT(worst, 2e-9) << "p = " << p;
+        EXPECT_LT(worst, std::abs(p) <= 0.25 ? 1.5e-7 : 5e-7) << "p = " << p; // fixed_power.hpp's bounds
         // Outside the range, the nearer end's value.
         EXPECT_EQ(power(1e-300), power(std::ldexp(1.0, FixedPower::min_exponent))) << p;
         EXPECT_EQ(power(1e300), power(std::nextafter(std::ldexp(1.0, FixedPower::max_exponent + 1), 0.0)))
