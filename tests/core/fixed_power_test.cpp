@@ -1,13 +1,15 @@
 // FixedPower against std::pow, to the bounds fixed_power.hpp states: every exponent the controllers use
-// (|p| ≤ 1/4) and the ends of ±1/2, over the whole
-// range of x it takes, its table's ends and the significand's, and outside the range.
+// (|p| ≤ 1/4) and the ends of ±1/2, over the whole range of x it takes, its table's ends and the
+// significand's, and outside the range (infinity, a NaN, a negative x).
 #include "core/fixed_power.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace odesim {
 namespace {
@@ -41,6 +43,11 @@ TEST(FixedPower, MatchesStdPowToItsStatedAccuracyOverItsRange) {
         EXPECT_EQ(power(1e-300), power(std::ldexp(1.0, FixedPower::min_exponent))) << p;
         EXPECT_EQ(power(1e300), power(std::nextafter(std::ldexp(1.0, FixedPower::max_exponent + 1), 0.0)))
             << p;
+        // Infinity at the upper end; a NaN and a negative x at the lower, so that the table is never read
+        // outside.
+        EXPECT_EQ(power(std::numeric_limits<double>::infinity()), power(1e300)) << p;
+        EXPECT_EQ(power(std::numeric_limits<double>::quiet_NaN()), power(1e-300)) << p;
+        EXPECT_EQ(power(-1.0), power(1e-300)) << p;
     }
 }
 
