@@ -97,7 +97,8 @@ struct Controller {
 /// algorithm after (4.14)), for a method of order p, in the norm of error_norm with y1 = y0 (sc_i = atol +
 /// rtol·|y0_i|): d0 = ‖y0‖, d1 = ‖f(y0)‖, h0 = 0.01·d0/d1 (10⁻⁶ when either is below 10⁻⁵); one Euler step
 /// of h0 and d2 = ‖f(y1) − f(y0)‖/h0; h1 = (0.01/max(d1, d2))^(1/(p+1)) (max(10⁻⁶, h0·10⁻³) when both are
-/// at most 10⁻¹⁵); the step is min(100·h0, h1). Costs two evaluations.
+/// at most 10⁻¹⁵); the step is min(100·h0, h1). Costs two evaluations. Out of line: the flattened loop
+/// (adaptive_loop) calls it once a run.
 template <Scene S>
 [[gnu::noinline]] double starting_step(const S& scene, const typename S::StateType& y0, int p,
                                        const Tolerance& tol) {

@@ -33,8 +33,7 @@ def methods(odesim):
 
 def ns_per_step(odesim, scene, args, method):
     """The summary's ns_per_step of one run, or None when the run failed or had no figure."""
-    run = subprocess.run([odesim, scene, *args, "--method", method.split()[0], "--quiet", "-o", "/dev/null",
-                          "--summary", "-"],
+    run = subprocess.run([odesim, scene, *args, "--method", method, "--quiet", "-o", "/dev/null", "--summary", "-"],
                          capture_output=True, text=True)
     if run.returncode != 0:
         return None
@@ -50,7 +49,8 @@ def main():
           "runs each;\ntarget: within 10 % of each other on every method")
     worst = 1.0
     for scene, fixed_args in SCENES:
-        for method, args in [(m, fixed_args) for m in methods(clang)] + [("dopri5 rtol 1e-6", ["--rtol", "1e-6"])]:
+        cases = [(m, m, fixed_args) for m in methods(clang)] + [("dopri5 rtol 1e-6", "dopri5", ["--rtol", "1e-6"])]
+        for label, method, args in cases:
             best = {clang: None, gxx: None}
             for _ in range(runs):
                 for odesim in (clang, gxx):
@@ -58,11 +58,11 @@ def main():
                     if ns is not None and (best[odesim] is None or ns < best[odesim]):
                         best[odesim] = ns
             if best[clang] is None or best[gxx] is None:
-                print(f"  {scene:<7} {method:<17} failed")
+                print(f"  {scene:<7} {label:<17} failed")
                 continue
             ratio = best[gxx] / best[clang]
             worst = max(worst, ratio, 1.0 / ratio)
-            print(f"  {scene:<7} {method:<17} clang {best[clang]:6.2f}  g++ {best[gxx]:6.2f}  g++/clang {ratio:.3f}"
+            print(f"  {scene:<7} {label:<17} clang {best[clang]:6.2f}  g++ {best[gxx]:6.2f}  g++/clang {ratio:.3f}"
                   f"{'' if abs(ratio - 1.0) <= 0.10 else '  (outside 10 %)'}")
     print(f"  largest ratio either way {worst:.3f}: {'met' if worst <= 1.10 else 'missed'}")
 
